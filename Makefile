@@ -1,0 +1,31 @@
+# havmj: `make demo` runs the main job, `make test` the whole suite. Both build .venv first.
+VENV   ?= .venv
+PY     := $(VENV)/bin/python
+HAVMJ  := $(VENV)/bin/havmj
+STAMP  := $(VENV)/.installed-stamp
+
+.PHONY: install test demo models bench lint clean
+
+$(STAMP): pyproject.toml
+	python3 -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -e '.[test]'
+	touch $(STAMP)
+
+install: $(STAMP)
+
+lint: install
+	$(VENV)/bin/ruff check .
+
+test: install lint
+	$(PY) -m pytest -q
+
+demo: install
+	$(HAVMJ) modes gloved --params paper-optimum
+	$(HAVMJ) transmissibility --params paper-optimum --format json -o out/transmissibility.json
+
+bench: install
+	$(PY) -m benchmarks
+
+clean:
+	rm -rf $(VENV) out .pytest_cache

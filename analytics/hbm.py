@@ -1,0 +1,172 @@
+"""Harmonic balance: the exact steady state of a linear mechanism under base excitation.
+
+For ``z(t) = Z0 cos(w t)`` the paper looks for ``z_i(t) = A_i cos(w t) + B_i sin(w t)`` (Eq. 13) and
+balances the cosine and sine terms (Eqs. 15-16). Written with complex amplitudes
+``Z_i = A_i - i B_i`` (so that ``z_i(t) = Re(Z_i e^{i w t})``), the two real balances are the one
+complex linear system
+
+    (K - w^2 M + i w C) Z = (kb + i w cb) Z0,
+
+which this module solves exactly, vectorised over frequencies and designs. Transmissibility is
+``|Z_i| / Z0`` and relative transmissibility is gloved over bare at the same frequency
+(ERRATA points 7-8).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from havmj.errors import HavmjError
+from havmj.mechanism import Mechanism, SystemMatrices
+
+PALM, FINGER = "zp", "zf"
+
+
+def _system(system: Mechanism | SystemMatrices) -> SystemMatrices:
+    return system.matrices() if isinstance(system, Mechanism) else system
+
+
+def frequency_grid(fmin: float = 0.0, fmax: float = 500.0, df: float = 1.0) -> np.ndarray:
+    """Evenly spaced frequencies ``fmin, fmin+df, ..., fmax`` in Hz, shape ``(F,)``."""
+    for label, value in (("fmin", fmin), ("fmax", fmax), ("df", df)):
+        if not np.isfinite(value):
+            raise HavmjError(f"--{label}: must be a finite number of Hz, got {value!r}")
+    if fmin < 0:
+        raise HavmjError(f"--fmin: must be >= 0 Hz, got {fmin!r}")
+    if fmax <= fmin:
+        raise HavmjError(f"--fmax: must be > fmin ({fmin!r} Hz), got {fmax!r}")
+    if df <= 0 or df > fmax - fmin:
+        raise HavmjError(f"--df: must be in (0, fmax - fmin] = (0, {fmax - fmin!r}] Hz, got {df!r}")
+    n = int(np.floor((fmax - fmin) / df + 1e-9)) + 1
+    if n > 10_000_000:
+        raise HavmjError(f"--df: {df!r} Hz gives {n} frequencies; at most 10,000,000")
+    return fmin + df * np.arange(n)
+
+
+def check_frequencies(freq_hz: np.ndarray | list[float] | float) -> np.ndarray:
+    """Frequencies as a 1-D float array in Hz; each finite and >= 0."""
+    f = np.array(freq_hz, dtype=float, ndmin=1)
+    if f.ndim != 1 or f.size == 0:
+        raise HavmjError(f"frequencies: expected a non-empty list of Hz, got shape {f.shape}")
+    bad = ~np.isfinite(f) | (f < 0)
+    if bad.any():
+        raise HavmjError(f"frequencies: each must be a finite number >= 0 Hz, got {f[bad][0]!r}")
+    return f
+
+
+@dataclass(frozen=True)
+class FrequencyResponse:
+    """Complex steady-state amplitudes per unit base amplitude (m/m).
+
+    ``response`` has shape ``(..., F, n)``: optional design axes, then frequency, then DOF.
+    ``response[..., j, i]`` is ``Z_i / Z0`` at ``freq_hz[j]``, with ``z_i(t) = Re(Z_i e^{i w t})``.
+    Unpacks as ``freq_hz, response``.
+    """
+
+    freq_hz: np.ndarray
+    response: np.ndarray
+    dofs: tuple[str, ...]
+
+    def __iter__(self):
+        return iter((self.freq_hz, self.response))
+
+    def dof(self, name: str) -> np.ndarray:
+        """Complex response of one DOF, shape ``(..., F)``."""
+        if name not in self.dofs:
+            raise HavmjError(f"unknown DOF {name!r} (model has {', '.join(self.dofs)})")
+        return self.response[..., self.dofs.index(name)]
+
+    @property
+    def magnitude(self) -> np.ndarray:
+        """Transmissibility ``|Z| / Z0``, shape ``(..., F, n)``."""
+        return np.abs(self.response)
+
+
+def frequency_response(
+    system: Mechanism | SystemMatrices, freq_hz: np.ndarray | list[float] | float
+) -> FrequencyResponse:
+    """Exact steady-state complex amplitudes of every DOF per unit base amplitude.
+
+    Parameters
+    ----------
+    system : a mechanism, or system matrices with optional leading design axes ``(..., n, n)``.
+    freq_hz : frequencies in Hz, shape ``(F,)``.
+
+    Returns
+    -------
+    FrequencyResponse with ``response`` of shape ``(..., F, n)``.
+    """
+    s = _system(system)
+    f = check_frequencies(freq_hz)
+    w = 2 * np.pi * f
+    M, C, K = (x[..., None, :, :] for x in (s.M, s.C, s.K))
+    kb, cb = (x[..., None, :] for x in (s.kb, s.cb))
+    wc = w[:, None, None]
+    A = K - wc**2 * M + 1j * wc * C
+    b = kb + 1j * w[:, None] * cb
+    try:
+        Z = np.linalg.solve(A, b[..., None])[..., 0]
+    except np.linalg.LinAlgError:
+        raise HavmjError(
+            "frequency response: singular dynamic stiffness (an undamped resonance or a body "
+            "with no path to ground or base)"
+        ) from None
+    return FrequencyResponse(f, Z, s.dofs)
+
+
+def transmissibility(system: Mechanism | SystemMatrices, freq_hz, dof: str) -> np.ndarray:
+    """``|Z_dof| / Z0`` (m/m), shape ``(..., F)``."""
+    return np.abs(frequency_response(system, freq_hz).dof(dof))
+
+
+@dataclass(frozen=True)
+class Transmissibility:
+    """Palm (``zp``) and finger (``zf``) transmissibility, bare, gloved and relative.
+
+    Arrays have shape ``(..., F)``; ``area_palm``/``area_finger`` are the integrals of the relative
+    transmissibility over ``freq_hz`` in Hz (trapezoid rule), shape ``(...)``.
+    """
+
+    freq_hz: np.ndarray
+    bare_palm: np.ndarray
+    bare_finger: np.ndarray
+    gloved_palm: np.ndarray
+    gloved_finger: np.ndarray
+
+    @property
+    def relative_palm(self) -> np.ndarray:
+        return self.gloved_palm / self.bare_palm
+
+    @property
+    def relative_finger(self) -> np.ndarray:
+        return self.gloved_finger / self.bare_finger
+
+    @property
+    def area_palm(self) -> np.ndarray:
+        return area(self.freq_hz, self.relative_palm)
+
+    @property
+    def area_finger(self) -> np.ndarray:
+        return area(self.freq_hz, self.relative_finger)
+
+
+def relative_transmissibility(
+    gloved: Mechanism | SystemMatrices, bare: Mechanism | SystemMatrices, freq_hz
+) -> Transmissibility:
+    """Transmissibility of palm and fingers with and without the glove (Eqs. 17-21)."""
+    g = frequency_response(gloved, freq_hz)
+    b = frequency_response(bare, freq_hz)
+    return Transmissibility(
+        g.freq_hz,
+        np.abs(b.dof(PALM)),
+        np.abs(b.dof(FINGER)),
+        np.abs(g.dof(PALM)),
+        np.abs(g.dof(FINGER)),
+    )
+
+
+def area(freq_hz: np.ndarray, curve: np.ndarray) -> np.ndarray:
+    """Area under ``curve`` (shape ``(..., F)``) over ``freq_hz`` in Hz, by the trapezoid rule."""
+    return np.trapezoid(curve, freq_hz, axis=-1)

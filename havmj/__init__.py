@@ -1,0 +1,24 @@
+"""havmj: a validation suite and design tool for anti-vibration gloves.
+
+The mechanism description (``havmj.mechanism``) is the hub; ``havmj.hand_arm`` builds the paper's
+models on it, and the spokes read it: ``analytics`` (exact harmonic balance, modes, optimisation),
+``havmj.mjcf`` (MuJoCo models), ``havmj.simulate`` (MuJoCo time simulation), ``havmj.record``
+(rerun). All quantities are SI: kg, N/m, N·s/m, m, s; frequencies in Hz at the interfaces.
+"""
+
+from havmj.errors import HavmjError
+from havmj.hand_arm import GLOVE_PARAMETERS, TABLE1, model, parameters
+from havmj.mechanism import Body, Link, Mechanism, SystemMatrices
+
+__all__ = [
+    "GLOVE_PARAMETERS",
+    "TABLE1",
+    "Body",
+    "HavmjError",
+    "Link",
+    "Mechanism",
+    "SystemMatrices",
+    "model",
+    "parameters",
+]
+__version__ = "0.1.0"

@@ -1,0 +1,56 @@
+"""The ``havmj`` command line. Each command lives in a module of this package with a
+``register(subparsers)`` function; ``main`` turns every ``HavmjError`` into a one-line message and
+exit code 2."""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+
+from havmj.errors import HavmjError
+
+#: Command modules, in the order ``havmj --help`` lists them.
+COMMAND_MODULES = ("havmj.cli.analytic",)
+
+DESCRIPTION = """\
+havmj: hand-arm vibration models with and without an anti-vibration glove, solved exactly by
+harmonic balance and simulated in MuJoCo. Units are SI everywhere: masses in kg, stiffness in N/m,
+damping in N s/m, displacements in m, time in s; frequencies are given and printed in Hz.
+"""
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="havmj", description=DESCRIPTION, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    parser.add_argument("--version", action="version", version=f"havmj {_version()}")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
+    for name in COMMAND_MODULES:
+        importlib.import_module(name).register(sub)
+    return parser
+
+
+def _version() -> str:
+    from havmj import __version__
+
+    return __version__
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry point of the ``havmj`` console script; returns the exit code."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        code = args.run(args)
+    except HavmjError as exc:
+        print(f"havmj {args.command}: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("havmj: interrupted", file=sys.stderr)
+        return 130
+    return int(code or 0)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

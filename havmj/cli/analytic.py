@@ -1,0 +1,127 @@
+"""``havmj models | frf | transmissibility | modes``: the exact analytic side."""
+
+from __future__ import annotations
+
+import argparse
+
+from analytics.hbm import FINGER, PALM, frequency_response, relative_transmissibility
+from analytics.modes import modes
+from havmj.cli import common
+from havmj.hand_arm import GLOVE_PARAMETERS, MODELS, PARAMETER_SETS, PARAMETER_SOURCES, TABLE1, model, unit
+
+
+def register(sub) -> None:
+    common.add_command(sub, "models", "list the built-in models and parameter sets (SI units)", run_models)
+
+    p = common.add_command(
+        sub,
+        "frf",
+        "complex steady-state amplitude of every DOF per unit base amplitude (m/m), exact harmonic balance",
+        run_frf,
+    )
+    common.add_model(p)
+    common.add_grid(p)
+    common.add_output(p)
+
+    p = common.add_command(
+        sub,
+        "transmissibility",
+        "palm (zp) and finger (zf) transmissibility |Z|/Z0 bare, gloved and relative (gloved/bare), "
+        "and the areas under the relative curves (integral over Hz)",
+        run_transmissibility,
+    )
+    common.add_params(p)
+    common.add_grid(p)
+    common.add_output(p)
+
+    p = common.add_command(
+        sub,
+        "modes",
+        "natural frequencies (Hz, |lambda|/2pi) and damping ratios from the state-space eigenvalues",
+        run_modes,
+    )
+    common.add_model(p)
+    common.add_output(p, ("table", "json"))
+
+
+def run_models(args: argparse.Namespace) -> int:
+    lines = ["Built-in models (MODEL):"]
+    for name, t in MODELS.items():
+        lines.append(f"  {name:8s} {len(t.dofs)} DOF [{', '.join(t.dofs)}]: {t.description}")
+    lines.append("Parameter sets (--params):")
+    for name in PARAMETER_SETS:
+        lines.append(f"  {name:14s} {PARAMETER_SOURCES[name]}")
+    lines.append("  FILE.toml      name = value pairs (SI units) overriding any parameter of table1")
+    lines.append("Parameters (table1 value, unit; * = one of the 14 glove parameters):")
+    for name, value in TABLE1.items():
+        star = "*" if name in GLOVE_PARAMETERS else " "
+        lines.append(f"  {star}{name:4s} {value:>12g} {unit(name)}")
+    print("\n".join(lines))
+    return 0
+
+
+def run_frf(args: argparse.Namespace) -> int:
+    mech = common.mechanism(args)
+    f = common.frequencies(args)
+    H = frequency_response(mech, f)
+    if args.format == "json":
+        text = common.to_json(
+            {
+                "model": mech.name,
+                "dofs": list(H.dofs),
+                "freq_hz": f,
+                "response": {d: {"re": H.dof(d).real, "im": H.dof(d).imag} for d in H.dofs},
+            }
+        )
+    else:
+        header = ["freq_hz"] + [f"{d}_{part}" for d in H.dofs for part in ("re", "im")]
+        cols = [f] + [getattr(H.dof(d), part) for d in H.dofs for part in ("real", "imag")]
+        text = common.to_csv(header, cols, [f"model {mech.name}: Z/Z0 (m/m), z(t) = Re(Z exp(i 2 pi f t))"])
+    common.emit(text, args.output)
+    return 0
+
+
+def run_transmissibility(args: argparse.Namespace) -> int:
+    f = common.frequencies(args)
+    t = relative_transmissibility(model("gloved", args.params), model("bare", args.params), f)
+    groups = {
+        "bare": {"palm": t.bare_palm, "finger": t.bare_finger},
+        "gloved": {"palm": t.gloved_palm, "finger": t.gloved_finger},
+        "relative": {"palm": t.relative_palm, "finger": t.relative_finger},
+    }
+    areas = {"palm": float(t.area_palm), "finger": float(t.area_finger)}
+    if args.format == "json":
+        text = common.to_json({"freq_hz": f, **groups, "area": areas})
+    else:
+        header = ["freq_hz"] + [f"{g}_{part}" for g in groups for part in ("palm", "finger")]
+        cols = [f] + [groups[g][part] for g in groups for part in ("palm", "finger")]
+        text = common.to_csv(
+            header,
+            cols,
+            [
+                f"palm = {PALM}, finger = {FINGER}; transmissibility |Z|/Z0 (m/m); relative = gloved/bare",
+                f"area_palm = {areas['palm']!r} Hz, area_finger = {areas['finger']!r} Hz "
+                f"(trapezoid over {f[0]:g}-{f[-1]:g} Hz)",
+            ],
+        )
+    common.emit(text, args.output)
+    return 0
+
+
+def run_modes(args: argparse.Namespace) -> int:
+    mech = common.mechanism(args)
+    m = modes(mech)
+    if args.format == "json":
+        text = common.to_json({"model": mech.name, "freq_hz": m.freq_hz, "damping_ratio": m.damping_ratio})
+    else:
+        rows = [
+            f"model {mech.name}: {mech.n_dof} DOF [{', '.join(mech.dofs)}]",
+            "mode  freq_hz  damping_ratio",
+        ]
+        rows += [
+            f"{i + 1:4d} {fr:9.3f} {z:14.4f}"
+            for i, (fr, z) in enumerate(zip(m.freq_hz, m.damping_ratio, strict=True))
+        ]
+        text = "\n".join(rows) + "\n"
+    common.emit(text, args.output)
+    return 0

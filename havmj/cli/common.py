@@ -1,0 +1,124 @@
+"""Options and output shared by the ``havmj`` commands."""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import io
+import json
+import math
+import sys
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from havmj.errors import HavmjError
+from havmj.hand_arm import resolve
+from havmj.mechanism import Mechanism
+
+FORMATTER = argparse.ArgumentDefaultsHelpFormatter
+
+
+def add_command(sub, name: str, help: str, run, description: str | None = None) -> argparse.ArgumentParser:
+    p = sub.add_parser(name, help=help, description=description or help, formatter_class=FORMATTER)
+    p.set_defaults(run=run)
+    return p
+
+
+def add_model(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "model",
+        metavar="MODEL",
+        help="'bare' (4 DOF), 'gloved' (6 DOF) or the path of a mechanism TOML file",
+    )
+    add_params(p)
+
+
+def add_params(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--params",
+        metavar="SET|FILE",
+        default=None,
+        help="parameter set of the built-in models: 'table1' (default), 'paper-optimum', or a TOML "
+        "file of name = value pairs in SI units (kg, N/m, N s/m) overriding table1",
+    )
+
+
+def add_grid(p: argparse.ArgumentParser, fmin: float = 0.0, fmax: float = 500.0, df: float = 1.0) -> None:
+    g = p.add_argument_group("frequencies (Hz)")
+    g.add_argument("--fmin", type=float, default=fmin, help="first frequency of the grid, Hz")
+    g.add_argument("--fmax", type=float, default=fmax, help="last frequency of the grid, Hz")
+    g.add_argument("--df", type=float, default=df, help="grid step, Hz")
+    g.add_argument(
+        "--freqs", default=None, metavar="F1,F2,...", help="explicit frequencies in Hz (overrides the grid)"
+    )
+
+
+def add_output(p: argparse.ArgumentParser, formats: Sequence[str] = ("csv", "json")) -> None:
+    p.add_argument("--format", choices=formats, default=formats[0], help="output format")
+    p.add_argument("-o", "--output", metavar="FILE", default=None, help="write to FILE instead of stdout")
+
+
+def mechanism(args: argparse.Namespace) -> Mechanism:
+    return resolve(args.model, args.params)
+
+
+def frequencies(args: argparse.Namespace) -> np.ndarray:
+    from analytics.hbm import check_frequencies, frequency_grid
+
+    if args.freqs is not None:
+        try:
+            values = [float(x) for x in str(args.freqs).split(",") if x.strip()]
+        except ValueError:
+            raise HavmjError(f"--freqs: expected comma-separated numbers of Hz, got {args.freqs!r}") from None
+        return check_frequencies(values)
+    return frequency_grid(args.fmin, args.fmax, args.df)
+
+
+def clean(obj: Any) -> Any:
+    """JSON-ready copy: arrays to lists, numpy scalars to floats, non-finite floats to None."""
+    if isinstance(obj, dict):
+        return {str(k): clean(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [clean(v) for v in obj]
+    if isinstance(obj, np.ndarray):
+        return clean(obj.tolist())
+    if isinstance(obj, (np.floating, float)):
+        x = float(obj)
+        return x if math.isfinite(x) else None
+    if isinstance(obj, np.integer):
+        return int(obj)
+    if isinstance(obj, np.bool_):
+        return bool(obj)
+    return obj
+
+
+def to_json(obj: Any) -> str:
+    return json.dumps(clean(obj), indent=1) + "\n"
+
+
+def to_csv(header: Sequence[str], columns: Sequence[np.ndarray], comments: Sequence[str] = ()) -> str:
+    buf = io.StringIO()
+    for line in comments:
+        buf.write(f"# {line}\n")
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(header)
+    for row in zip(*columns, strict=True):
+        w.writerow([repr(float(v)) for v in row])
+    return buf.getvalue()
+
+
+def emit(text: str, output: str | None) -> None:
+    """Write ``text`` to ``output`` (creating folders) or to stdout."""
+    if output is None:
+        sys.stdout.write(text)
+        return
+    path = Path(output)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        path.write_text(text)
+    except OSError as exc:
+        raise HavmjError(f"-o {output!r}: cannot write: {exc.strerror or exc}") from None
+    print(f"wrote {path}", file=sys.stderr)

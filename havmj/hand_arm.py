@@ -1,0 +1,273 @@
+"""The paper's hand-arm models and parameter sets, as mechanisms.
+
+``bare`` is the 4-DOF model without a glove, ``[z0, zf, zp, zH]`` (Eqs. 4-5, ERRATA point 3: the
+tissue masses move with the handle, so ``zH`` carries ``mtf + mtp + mH``). ``gloved`` is the 6-DOF
+model ``[z0, zf, zp, ztp, ztf, zH]`` (Eqs. 10-11, ERRATA point 4).
+
+Parameters are named as in the paper (``m0``, ``mg1``, ``k4``, ``c7``, ...), in SI units: kg, N/m,
+N·s/m. ``table1`` is Table 1 with the reference-glove rule ``mg2 = mg1, mg4 = mg3, mg6 = mg5,
+k7 = k6, c7 = c6`` (ERRATA point 5); ``paper-optimum`` is Table 1's hand with the paper's reported
+optimum glove ``{x}_optimum``.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from havmj.errors import HavmjError
+from havmj.mechanism import BASE, GROUND, Body, Link, Mechanism, SystemMatrices, assemble, read_toml
+
+#: Units of every named parameter, by its first letter.
+UNITS = {"m": "kg", "k": "N/m", "c": "N s/m"}
+
+#: Table 1 of the paper (Dong et al. [26]), SI units, plus the reference-glove rule (ERRATA 5).
+TABLE1: dict[str, float] = {
+    "m0": 6.015, "mp": 1.4618, "mf": 0.0958, "mtp": 0.0338, "mtf": 0.0186, "mH": 3.0,
+    "mg1": 0.0674, "mg3": 0.0651, "mg5": 0.0005,
+    "k0": 7567.0, "kw": 2978.0, "k1": 4221.0, "k2": 196038.0, "k3": 55564.0,
+    "k4": 2417.0, "k5": 0.0, "k6": 454779.0, "ks": 940.0,
+    "c0": 106.0, "cw": 134.0, "c1": 52.0, "c2": 122.0, "c3": 126.0,
+    "c4": 1.0, "c5": 0.0, "c6": 106.0, "cs": 79.0,
+}  # fmt: skip
+TABLE1.update(mg2=TABLE1["mg1"], mg4=TABLE1["mg3"], mg6=TABLE1["mg5"], k7=TABLE1["k6"], c7=TABLE1["c6"])
+
+#: The 14 glove parameters {x} of the optimisation, in the paper's order.
+GLOVE_PARAMETERS: tuple[str, ...] = (
+    "mg1", "mg2", "mg3", "mg4", "mg5", "mg6", "k4", "k5", "k6", "k7", "c4", "c5", "c6", "c7",
+)  # fmt: skip
+
+#: The paper's bounds {lb}, {ub} on the glove parameters (kg, N/m, N s/m), shape (14,) each.
+GLOVE_LOWER = np.array([1e-4, 1e-4, 1e-4, 1e-4, 0, 0, 1e5, 1e5, 1e5, 1e5, 10, 10, 10, 10], float)
+GLOVE_UPPER = np.array([5e-3, 1e-2, 5e-3, 1e-2, 1e-4, 5e-3, 1e6, 1e6, 1e6, 1e6, 50, 50, 50, 50], float)
+
+#: The paper's reported optimum {x}_optimum, in GLOVE_PARAMETERS order.
+PAPER_OPTIMUM = np.array(
+    [0.0011, 0.0098, 0.00015, 0.0099, 0, 0.0048, 788764, 323467, 101677, 102020, 27.5, 12.3, 31.5, 10.3],
+    float,
+)
+
+PARAMETER_SETS: dict[str, dict[str, float]] = {
+    "table1": dict(TABLE1),
+    "paper-optimum": {**TABLE1, **dict(zip(GLOVE_PARAMETERS, PAPER_OPTIMUM.tolist(), strict=True))},
+}
+PARAMETER_SOURCES = {
+    "table1": "Table 1 (Dong et al. [26]) with mg2=mg1, mg4=mg3, mg6=mg5, k7=k6, c7=c6",
+    "paper-optimum": "Table 1's hand with the paper's reported optimum glove {x}_optimum",
+}
+
+
+def unit(name: str) -> str:
+    """SI unit of a named parameter (``kg``, ``N/m`` or ``N s/m``)."""
+    return UNITS[name[0]]
+
+
+@dataclass(frozen=True)
+class Template:
+    """A model whose element values are sums of named parameters.
+
+    ``bodies`` maps each DOF to the parameters whose sum is its mass; ``links`` are
+    ``(name, a, b, stiffness parameter, damping parameter)``. Because the matrices are linear in the
+    parameters, a batch of designs is assembled in one vectorised call (``matrices``).
+    """
+
+    name: str
+    bodies: tuple[tuple[str, tuple[str, ...]], ...]
+    links: tuple[tuple[str, str, str, str, str], ...]
+    positions: Mapping[str, tuple[float, float, float]]
+    description: str
+
+    @property
+    def dofs(self) -> tuple[str, ...]:
+        return tuple(name for name, _ in self.bodies)
+
+    @property
+    def parameters(self) -> tuple[str, ...]:
+        """Every parameter the model reads."""
+        names = [p for _, terms in self.bodies for p in terms]
+        names += [p for *_, k, c in self.links for p in (k, c)]
+        return tuple(dict.fromkeys(names))
+
+    def _incidence(self) -> tuple[np.ndarray, np.ndarray]:
+        index = {d: i for i, d in enumerate(self.dofs)}
+        G = np.zeros((len(self.links), len(self.bodies)))
+        beta = np.zeros(len(self.links))
+        for row, (_, a, b, _, _) in enumerate(self.links):
+            for end, sign in ((a, 1.0), (b, -1.0)):
+                if end == BASE:
+                    beta[row] = sign
+                elif end != GROUND:
+                    G[row, index[end]] = sign
+        return G, beta
+
+    def matrices(self, params: Mapping[str, float | np.ndarray]) -> SystemMatrices:
+        """System matrices for a batch of designs.
+
+        ``params`` maps every name in ``parameters`` to a scalar or an array of shape ``(N,)``;
+        the result has shapes ``(N, n, n)`` and ``(N, n)`` (no batch axis if all are scalars).
+        """
+        vals = {p: np.asarray(params[p], dtype=float) for p in self.parameters}
+        shape = np.broadcast_shapes(*(v.shape for v in vals.values()))
+        masses = np.stack(
+            [np.broadcast_to(sum(vals[p] for p in terms), shape) for _, terms in self.bodies], -1
+        )
+        k = np.stack([np.broadcast_to(vals[kp], shape) for *_, kp, _ in self.links], -1)
+        c = np.stack([np.broadcast_to(vals[cp], shape) for *_, cp in self.links], -1)
+        G, beta = self._incidence()
+        return assemble(G, beta, masses, k, c, self.dofs)
+
+    def mechanism(self, params: Mapping[str, float], name: str | None = None) -> Mechanism:
+        """The mechanism for one parameter set. A link whose spring and damper are both 0 (e.g.
+        Table 1's ``k5 = c5 = 0``) is no link and is left out."""
+        params = check_parameters(params)
+        bodies = tuple(
+            Body(dof, float(sum(params[p] for p in terms)), self.positions.get(dof))
+            for dof, terms in self.bodies
+        )
+        links = tuple(
+            Link(name_, a, b, params[kp], params[cp])
+            for name_, a, b, kp, cp in self.links
+            if params[kp] != 0 or params[cp] != 0
+        )
+        return Mechanism(name or self.name, bodies, links, source=self.description)
+
+
+# Display layout of the clamp-like hand (m): arm to the left, handle at the origin, palm below,
+# fingers wrapping over the top. Used by the MJCF visuals and the rerun scene.
+_POSITIONS = {
+    "z0": (-0.30, 0.0, 0.0),
+    "zp": (-0.09, 0.0, 0.0),
+    "ztp": (-0.045, 0.0, 0.0),
+    "zH": (0.0, 0.0, 0.0),
+    "ztf": (0.045, 0.0, 0.0),
+    "zf": (0.09, 0.0, 0.0),
+}
+
+BARE = Template(
+    name="bare",
+    bodies=(("z0", ("m0",)), ("zf", ("mf",)), ("zp", ("mp",)), ("zH", ("mtf", "mtp", "mH"))),
+    links=(
+        ("k0", "z0", GROUND, "k0", "c0"),
+        ("kw", "z0", "zp", "kw", "cw"),
+        ("k1", "zp", "zf", "k1", "c1"),
+        ("k2", "zH", "zf", "k2", "c2"),
+        ("k3", "zp", "zH", "k3", "c3"),
+        ("ks", "zH", BASE, "ks", "cs"),
+    ),
+    positions=_POSITIONS,
+    description="paper Eqs. (1)-(5), Appendix A M, C, K: hand-arm model without a glove (4 DOF)",
+)
+
+GLOVED = Template(
+    name="gloved",
+    bodies=(
+        ("z0", ("m0",)),
+        ("zf", ("mf", "mg1")),
+        ("zp", ("mp", "mg2")),
+        ("ztp", ("mtp", "mg4")),
+        ("ztf", ("mtf", "mg3")),
+        ("zH", ("mH", "mg5", "mg6")),
+    ),
+    links=(
+        ("k0", "z0", GROUND, "k0", "c0"),
+        ("kw", "z0", "zp", "kw", "cw"),
+        ("k1", "zp", "zf", "k1", "c1"),
+        ("k2", "ztf", "zf", "k2", "c2"),
+        ("k3", "zp", "ztp", "k3", "c3"),
+        ("k4", "zp", "zf", "k4", "c4"),
+        ("k5", "ztp", "ztf", "k5", "c5"),
+        ("k6", "zH", "ztf", "k6", "c6"),
+        ("k7", "ztp", "zH", "k7", "c7"),
+        ("ks", "zH", BASE, "ks", "cs"),
+    ),
+    positions=_POSITIONS,
+    description="paper Eqs. (6)-(11), Appendix A M1, C1, K1: hand-arm model with a glove (6 DOF)",
+)
+
+MODELS: dict[str, Template] = {"bare": BARE, "gloved": GLOVED}
+
+
+def check_parameters(params: Mapping[str, float], where: str = "parameters") -> dict[str, float]:
+    """Validate a full parameter set: every name of ``TABLE1`` present, finite and >= 0."""
+    out: dict[str, float] = {}
+    for name in TABLE1:
+        if name not in params:
+            raise HavmjError(f"{where}: missing parameter {name!r}")
+        value = params[name]
+        if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):
+            raise HavmjError(f"{where}: {name} must be a number in {unit(name)}, got {value!r}")
+        x = float(value)
+        if not math.isfinite(x) or x < 0:
+            raise HavmjError(f"{where}: {name} must be a finite number >= 0 {unit(name)}, got {value!r}")
+        out[name] = x
+    unknown = set(params) - set(TABLE1)
+    if unknown:
+        raise HavmjError(f"{where}: unknown parameter {sorted(unknown)[0]!r}")
+    return out
+
+
+def load_parameters(path: str | Path) -> dict[str, float]:
+    """A TOML file of ``name = value`` pairs (SI units) overriding any of ``table1``'s 32."""
+    data = read_toml(path)
+    where = str(path)
+    for name, value in data.items():
+        if name not in TABLE1:
+            raise HavmjError(f"{where}: unknown parameter {name!r} (known: see 'havmj models')")
+        if isinstance(value, dict):
+            raise HavmjError(f"{where}: {name} must be a number in {unit(name)}, got a table")
+    return check_parameters({**TABLE1, **data}, where)
+
+
+def parameters(spec: str | Path | Mapping[str, float] | None = None) -> dict[str, float]:
+    """Resolve a parameter set: ``None`` (table1), a set name, a TOML path, or a mapping."""
+    if spec is None:
+        return dict(TABLE1)
+    if isinstance(spec, Mapping):
+        return check_parameters({**TABLE1, **spec})
+    if str(spec) in PARAMETER_SETS:
+        return dict(PARAMETER_SETS[str(spec)])
+    if Path(spec).suffix == ".toml" or Path(spec).exists():
+        return load_parameters(spec)
+    raise HavmjError(
+        f"--params: unknown parameter set {str(spec)!r} (built-in: {', '.join(PARAMETER_SETS)}; "
+        "or a .toml file of name = value pairs)"
+    )
+
+
+def model(name: str, params: str | Path | Mapping[str, float] | None = None) -> Mechanism:
+    """A built-in model (``bare`` or ``gloved``) for a parameter set."""
+    if name not in MODELS:
+        raise HavmjError(f"unknown model {name!r} (built-in: {', '.join(MODELS)})")
+    label = name
+    if isinstance(params, str) and params in PARAMETER_SETS and params != "table1":
+        label = f"{name}-{params}"
+    return MODELS[name].mechanism(parameters(params), name=label)
+
+
+def resolve(model_arg: str, params: str | Path | None = None) -> Mechanism:
+    """What the CLI's MODEL argument means: a built-in name or a mechanism TOML path."""
+    if model_arg in MODELS:
+        return model(model_arg, params)
+    if params is not None:
+        raise HavmjError(
+            f"--params {params!r}: a mechanism file ({model_arg}) carries its own numbers; "
+            "--params applies only to the built-in models"
+        )
+    if not Path(model_arg).exists():
+        raise HavmjError(f"MODEL: {model_arg!r} is neither a built-in model ({', '.join(MODELS)}) nor a file")
+    return Mechanism.load(model_arg)
+
+
+def glove_parameters(x: np.ndarray, hand: Mapping[str, float] | None = None) -> dict[str, np.ndarray]:
+    """Full parameter mapping for a batch of glove designs ``x`` of shape ``(N, 14)`` (or ``(14,)``)
+    in ``GLOVE_PARAMETERS`` order, on ``hand`` (default: Table 1's)."""
+    x = np.asarray(x, dtype=float)
+    if x.shape[-1] != len(GLOVE_PARAMETERS):
+        raise HavmjError(f"glove designs: expected last axis of length 14, got shape {x.shape}")
+    base = dict(TABLE1 if hand is None else hand)
+    base.update({p: x[..., i] for i, p in enumerate(GLOVE_PARAMETERS)})
+    return base

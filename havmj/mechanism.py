@@ -1,0 +1,383 @@
+"""The mechanism description: the hub every other part of havmj reads.
+
+A mechanism is a set of point masses (``Body``), each with one translational degree of freedom
+along z, joined by ``Link`` elements: a linear spring (N/m) and a viscous damper (N·s/m) in parallel.
+A link joins two bodies, or a body and ``ground`` (fixed), or a body and ``base`` (the support that
+moves with the excitation ``z(t) = Z0 cos(w t)``, m).
+
+With ``z`` the DOF vector in body order, the equations of motion are
+
+    M z'' + C z' + K z = kb z(t) + cb z'(t),
+
+where ``kb`` and ``cb`` are the base-forcing vectors (N/m and N·s/m). Damping enters through a
+Rayleigh dissipation function with the same structure as the potential energy (ERRATA point 2), and
+a base link forces its body with ``k z + c z'`` (ERRATA point 1).
+
+The TOML form (SI units)::
+
+    name = "my-variant"
+    [[body]]
+    name = "z0"
+    mass = 6.015            # kg
+    position = [0, 0, 0.3]  # m, optional, only for display
+    [[link]]
+    name = "k0"
+    from = "z0"
+    to = "ground"           # a body name, "ground" or "base"
+    stiffness = 7567.0      # N/m
+    damping = 106.0         # N s/m
+
+Body order in the file is DOF order.
+"""
+
+from __future__ import annotations
+
+import math
+import tomllib
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import tomli_w
+
+from havmj.errors import HavmjError
+
+GROUND = "ground"
+BASE = "base"
+RESERVED = (GROUND, BASE)
+
+
+@dataclass(frozen=True)
+class Body:
+    """A point mass with one slide DOF along z.
+
+    Parameters
+    ----------
+    name : DOF name, e.g. ``"zp"``.
+    mass : kg, finite and > 0.
+    position : optional display position (x, y, z) in m (rerun and MJCF layout only).
+    """
+
+    name: str
+    mass: float
+    position: tuple[float, float, float] | None = None
+
+
+@dataclass(frozen=True)
+class Link:
+    """A spring and a damper in parallel between ``a`` and ``b`` (body names, ``ground`` or ``base``).
+
+    The link's elongation is ``z_a - z_b``; ``stiffness`` in N/m and ``damping`` in N·s/m, both
+    finite and >= 0, not both 0.
+    """
+
+    name: str
+    a: str
+    b: str
+    stiffness: float
+    damping: float
+
+
+@dataclass(frozen=True)
+class SystemMatrices:
+    """Second-order system ``M z'' + C z' + K z = kb z(t) + cb z'(t)``.
+
+    Shapes: ``M, C, K`` are ``(..., n, n)`` and ``kb, cb`` are ``(..., n)``; the leading axes, if
+    any, index a batch of designs. Units: kg, N·s/m, N/m, N/m, N·s/m.
+    """
+
+    M: np.ndarray
+    C: np.ndarray
+    K: np.ndarray
+    kb: np.ndarray
+    cb: np.ndarray
+    dofs: tuple[str, ...] = ()
+
+    @property
+    def n_dof(self) -> int:
+        return self.M.shape[-1]
+
+
+def assemble(
+    incidence: np.ndarray,
+    base: np.ndarray,
+    masses: np.ndarray,
+    stiffness: np.ndarray,
+    damping: np.ndarray,
+    dofs: tuple[str, ...] = (),
+) -> SystemMatrices:
+    """Assemble the system matrices from link incidence and (batches of) element values.
+
+    Parameters
+    ----------
+    incidence : ``(L, n)``; row ``l`` has +1 at link l's ``a`` body and -1 at its ``b`` body.
+    base : ``(L,)``; the coefficient of the base motion in link l's elongation (+1 if ``a`` is
+        ``base``, -1 if ``b`` is, else 0).
+    masses : ``(..., n)`` kg.
+    stiffness, damping : ``(..., L)`` N/m and N·s/m.
+
+    The potential energy is ``sum_l k_l (G_l z + beta_l z_b)^2 / 2``, hence ``K = G^T diag(k) G``
+    and ``kb = -G^T (k * beta)``; damping likewise through the Rayleigh function.
+    """
+    G = np.asarray(incidence, dtype=float)
+    beta = np.asarray(base, dtype=float)
+    masses = np.asarray(masses, dtype=float)
+    stiffness = np.asarray(stiffness, dtype=float)
+    damping = np.asarray(damping, dtype=float)
+    eye = np.eye(G.shape[1])
+    M = masses[..., :, None] * eye
+    K = np.einsum("li,...l,lj->...ij", G, stiffness, G)
+    C = np.einsum("li,...l,lj->...ij", G, damping, G)
+    kb = -np.einsum("li,...l->...i", G, stiffness * beta)
+    cb = -np.einsum("li,...l->...i", G, damping * beta)
+    return SystemMatrices(M, C, K, kb, cb, tuple(dofs))
+
+
+def _number(value: Any, where: str, unit: str, *, positive: bool) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise HavmjError(f"{where}: expected a number in {unit}, got {value!r}")
+    x = float(value)
+    if not math.isfinite(x) or (x <= 0 if positive else x < 0):
+        bound = "> 0" if positive else ">= 0"
+        raise HavmjError(f"{where}: must be a finite number {bound} {unit}, got {value!r}")
+    return x
+
+
+@dataclass(frozen=True)
+class Mechanism:
+    """Bodies and links of a lumped model; validated on construction.
+
+    ``bodies`` are in DOF order. Every body must be connected, through links, to ``ground`` or
+    ``base``, so that the stiffness or damping matrix makes the system well posed.
+    """
+
+    name: str
+    bodies: tuple[Body, ...]
+    links: tuple[Link, ...]
+    source: str = field(default="", compare=False)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "bodies", tuple(self.bodies))
+        object.__setattr__(self, "links", tuple(self.links))
+        self._validate()
+
+    # --- validation -------------------------------------------------------------------------
+    def _validate(self) -> None:
+        where = f"mechanism {self.name!r}"
+        if not isinstance(self.name, str) or not self.name:
+            raise HavmjError(f"mechanism: 'name' must be a non-empty string, got {self.name!r}")
+        if not self.bodies:
+            raise HavmjError(f"{where}: needs at least one [[body]]")
+        names: set[str] = set()
+        for body in self.bodies:
+            if not isinstance(body.name, str) or not body.name.isidentifier():
+                raise HavmjError(f"{where}: body name must be an identifier, got {body.name!r}")
+            if body.name in RESERVED:
+                raise HavmjError(f"{where}: body name {body.name!r} is reserved")
+            if body.name in names:
+                raise HavmjError(f"{where}: duplicate body name {body.name!r}")
+            names.add(body.name)
+            _number(body.mass, f"{where}: body {body.name!r}: mass", "kg", positive=True)
+            if body.position is not None:
+                p = body.position
+                if len(p) != 3 or not all(
+                    isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) for v in p
+                ):
+                    raise HavmjError(
+                        f"{where}: body {body.name!r}: position must be [x, y, z] in m, got {p!r}"
+                    )
+        link_names: set[str] = set()
+        for link in self.links:
+            lw = f"{where}: link {link.name!r}"
+            if not isinstance(link.name, str) or not link.name.isidentifier():
+                raise HavmjError(f"{where}: link name must be an identifier, got {link.name!r}")
+            if link.name in link_names or link.name in names:
+                raise HavmjError(f"{where}: duplicate element name {link.name!r}")
+            link_names.add(link.name)
+            for end, key in ((link.a, "from"), (link.b, "to")):
+                if end not in names and end not in RESERVED:
+                    raise HavmjError(f"{lw}: '{key}' names unknown body {end!r}")
+            if link.a == link.b:
+                raise HavmjError(f"{lw}: joins {link.a!r} to itself")
+            if link.a in RESERVED and link.b in RESERVED:
+                raise HavmjError(f"{lw}: joins {link.a!r} to {link.b!r}; one end must be a body")
+            k = _number(link.stiffness, f"{lw}: stiffness", "N/m", positive=False)
+            c = _number(link.damping, f"{lw}: damping", "N s/m", positive=False)
+            if k == 0 and c == 0:
+                raise HavmjError(f"{lw}: stiffness and damping are both 0")
+        self._check_anchored()
+
+    def _check_anchored(self) -> None:
+        adjacent: dict[str, set[str]] = {b.name: set() for b in self.bodies}
+        anchored: set[str] = set()
+        for link in self.links:
+            for x, y in ((link.a, link.b), (link.b, link.a)):
+                if x in adjacent:
+                    if y in RESERVED:
+                        anchored.add(x)
+                    else:
+                        adjacent[x].add(y)
+        seen = set(anchored)
+        stack = list(anchored)
+        while stack:
+            for nxt in adjacent[stack.pop()] - seen:
+                seen.add(nxt)
+                stack.append(nxt)
+        floating = [b.name for b in self.bodies if b.name not in seen]
+        if floating:
+            raise HavmjError(
+                f"mechanism {self.name!r}: body {floating[0]!r} has no path of links to "
+                "'ground' or 'base' (the model would drift)"
+            )
+
+    # --- views ------------------------------------------------------------------------------
+    @property
+    def dofs(self) -> tuple[str, ...]:
+        """DOF names in order."""
+        return tuple(b.name for b in self.bodies)
+
+    @property
+    def n_dof(self) -> int:
+        return len(self.bodies)
+
+    def index(self, dof: str) -> int:
+        """Position of a DOF in the state vector."""
+        try:
+            return self.dofs.index(dof)
+        except ValueError:
+            raise HavmjError(
+                f"mechanism {self.name!r}: unknown DOF {dof!r} (has {', '.join(self.dofs)})"
+            ) from None
+
+    def body(self, name: str) -> Body:
+        return self.bodies[self.index(name)]
+
+    def link(self, name: str) -> Link:
+        for link in self.links:
+            if link.name == name:
+                return link
+        raise HavmjError(f"mechanism {self.name!r}: unknown link {name!r}")
+
+    def incidence(self) -> tuple[np.ndarray, np.ndarray]:
+        """``(G, beta)``: link-body incidence ``(L, n)`` and base coefficients ``(L,)``."""
+        G = np.zeros((len(self.links), self.n_dof))
+        beta = np.zeros(len(self.links))
+        for row, link in enumerate(self.links):
+            for end, sign in ((link.a, 1.0), (link.b, -1.0)):
+                if end == BASE:
+                    beta[row] = sign
+                elif end != GROUND:
+                    G[row, self.index(end)] = sign
+        return G, beta
+
+    def matrices(self) -> SystemMatrices:
+        """Mass, damping, stiffness matrices ``(n, n)`` and base-forcing vectors ``(n,)``."""
+        G, beta = self.incidence()
+        return assemble(
+            G,
+            beta,
+            [b.mass for b in self.bodies],
+            [link.stiffness for link in self.links],
+            [link.damping for link in self.links],
+            self.dofs,
+        )
+
+    # --- TOML -------------------------------------------------------------------------------
+    def to_dict(self) -> dict[str, Any]:
+        out: dict[str, Any] = {"name": self.name, "body": [], "link": []}
+        for b in self.bodies:
+            entry: dict[str, Any] = {"name": b.name, "mass": b.mass}
+            if b.position is not None:
+                entry["position"] = [float(v) for v in b.position]
+            out["body"].append(entry)
+        for link in self.links:
+            out["link"].append(
+                {
+                    "name": link.name,
+                    "from": link.a,
+                    "to": link.b,
+                    "stiffness": link.stiffness,
+                    "damping": link.damping,
+                }
+            )
+        return out
+
+    def to_toml(self) -> str:
+        header = (
+            f"# havmj mechanism {self.name!r}: masses in kg, stiffness in N/m, damping in N s/m,\n"
+            "# positions in m (display only). Body order is DOF order.\n"
+        )
+        return header + tomli_w.dumps(self.to_dict())
+
+    def save(self, path: str | Path) -> None:
+        Path(path).write_text(self.to_toml())
+
+    @classmethod
+    def from_dict(cls, data: dict[str, Any], source: str = "") -> Mechanism:
+        where = f"mechanism file {source}" if source else "mechanism"
+        if not isinstance(data, dict):
+            raise HavmjError(f"{where}: expected a table at the top level")
+        unknown = set(data) - {"name", "body", "link"}
+        if unknown:
+            raise HavmjError(f"{where}: unknown key {sorted(unknown)[0]!r} at top level")
+        if "name" not in data:
+            raise HavmjError(f"{where}: missing field 'name'")
+        bodies = [_body_from(entry, i, where) for i, entry in enumerate(_tables(data, "body", where))]
+        links = [_link_from(entry, i, where) for i, entry in enumerate(_tables(data, "link", where))]
+        return cls(data["name"], tuple(bodies), tuple(links), source=source)
+
+    @classmethod
+    def load(cls, path: str | Path) -> Mechanism:
+        """Read a mechanism TOML file; any problem raises a one-line ``HavmjError``."""
+        return cls.from_dict(read_toml(path), source=str(path))
+
+
+def read_toml(path: str | Path) -> dict[str, Any]:
+    """Parse a TOML file, turning I/O and syntax errors into one-line ``HavmjError``."""
+    p = Path(path)
+    try:
+        text = p.read_text()
+    except OSError as exc:
+        raise HavmjError(f"cannot read {str(p)!r}: {exc.strerror or exc}") from None
+    try:
+        return tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise HavmjError(f"{p}: malformed TOML: {exc}") from None
+
+
+def _tables(data: dict[str, Any], key: str, where: str) -> list[dict[str, Any]]:
+    entries = data.get(key, [])
+    if not isinstance(entries, list) or not all(isinstance(e, dict) for e in entries):
+        raise HavmjError(f"{where}: '{key}' must be an array of tables ([[{key}]])")
+    return entries
+
+
+def _require(entry: dict[str, Any], keys: tuple[str, ...], optional: tuple[str, ...], where: str):
+    for k in keys:
+        if k not in entry:
+            raise HavmjError(f"{where}: missing field {k!r}")
+    unknown = set(entry) - set(keys) - set(optional)
+    if unknown:
+        raise HavmjError(f"{where}: unknown field {sorted(unknown)[0]!r}")
+
+
+def _body_from(entry: dict[str, Any], i: int, where: str) -> Body:
+    label = f"{where}: body[{i}]" + (f" {entry['name']!r}" if "name" in entry else "")
+    _require(entry, ("name", "mass"), ("position",), label)
+    pos = entry.get("position")
+    if pos is not None:
+        if not isinstance(pos, list):
+            raise HavmjError(f"{label}: position must be [x, y, z] in m, got {pos!r}")
+        pos = tuple(pos)
+    return Body(entry["name"], entry["mass"], pos)
+
+
+def _link_from(entry: dict[str, Any], i: int, where: str) -> Link:
+    label = f"{where}: link[{i}]" + (f" {entry['name']!r}" if "name" in entry else "")
+    _require(entry, ("name", "from", "to"), ("stiffness", "damping"), label)
+    if "stiffness" not in entry and "damping" not in entry:
+        raise HavmjError(f"{label}: needs 'stiffness' (N/m) or 'damping' (N s/m)")
+    return Link(
+        entry["name"], entry["from"], entry["to"], entry.get("stiffness", 0.0), entry.get("damping", 0.0)
+    )
