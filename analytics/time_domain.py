@@ -8,26 +8,13 @@ amplitude of every DOF is fitted by least squares over whole periods.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import numpy as np
 from scipy.integrate import solve_ivp
 
 from analytics.modes import modes, state_matrix
 from havmj.errors import HavmjError
 from havmj.mechanism import Mechanism, SystemMatrices
-from havmj.signals import fit_harmonics, settling_time
-
-
-@dataclass(frozen=True)
-class TimeResponse:
-    """DOF motions ``z`` of shape ``(T, n)`` in m at times ``t`` (s), with the base motion ``zb``
-    ``(T,)`` in m."""
-
-    t: np.ndarray
-    z: np.ndarray
-    zb: np.ndarray
-    dofs: tuple[str, ...]
+from havmj.signals import TimeResponse, fit_harmonics, settling_time
 
 
 def simulate(

@@ -6,9 +6,28 @@ of ``a cos(w t) + b sin(w t)`` gives ``Z = a - i b``.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from havmj.errors import HavmjError
+
+
+@dataclass(frozen=True)
+class TimeResponse:
+    """A simulated motion: DOF displacements ``z`` of shape ``(T, n)`` in m at times ``t`` (s,
+    shape ``(T,)``), with the base motion ``zb`` of shape ``(T,)`` in m."""
+
+    t: np.ndarray
+    z: np.ndarray
+    zb: np.ndarray
+    dofs: tuple[str, ...]
+
+    def dof(self, name: str) -> np.ndarray:
+        """Displacement of one DOF in m, shape ``(T,)``."""
+        if name not in self.dofs:
+            raise HavmjError(f"unknown DOF {name!r} (has {', '.join(self.dofs)})")
+        return self.z[:, self.dofs.index(name)]
 
 
 def fit_harmonics(t: np.ndarray, y: np.ndarray, freq_hz: np.ndarray | float) -> np.ndarray:
