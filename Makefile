@@ -24,6 +24,9 @@ demo: install
 	$(HAVMJ) modes gloved --params paper-optimum
 	$(HAVMJ) transmissibility --params paper-optimum --format json -o out/transmissibility.json
 
+models: install
+	$(HAVMJ) mjcf --all models/mjcf
+
 bench: install
 	$(PY) -m benchmarks
 
