@@ -1,0 +1,203 @@
+"""The paper's figures (and havmj's own), computed and drawn separately.
+
+Each ``*_data`` function computes what a figure shows (arrays with documented shapes, SI units,
+frequencies in Hz); each ``plot_*`` function draws it with matplotlib and returns the ``Figure``.
+``save`` writes PNG and SVG. Figures are built with matplotlib's object API (no pyplot state, no
+backend to choose), so they render the same on a machine without a screen.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import matplotlib
+import numpy as np
+from matplotlib.figure import Figure
+
+from analytics.hbm import FINGER, PALM, frequency_grid, frequency_response, relative_transmissibility
+from havmj.hand_arm import BARE, GLOVE_LOWER, GLOVE_PARAMETERS, GLOVE_UPPER, GLOVED, TABLE1, model, unit
+
+#: Paper's parametric study: varying the first also varies the second in proportion (Results, Table 1).
+PROPORTIONAL = {"mg1": "mg2", "mg3": "mg4", "mg5": "mg6", "k6": "k7", "c6": "c7"}
+#: The nine independent glove parameters of Fig. 4, one panel each.
+STUDIED = ("mg1", "mg3", "mg5", "k4", "k5", "k6", "c4", "c5", "c6")
+
+LABELS = {
+    "mg1": "finger-side glove mass $m_{g1}$ (= $m_{g2}$)",
+    "mg3": "finger-tissue glove mass $m_{g3}$ (= $m_{g4}$)",
+    "mg5": "handle-side glove mass $m_{g5}$ (= $m_{g6}$)",
+    "k4": "palm–finger glove stiffness $k_4$",
+    "k5": "tissue–tissue glove stiffness $k_5$",
+    "k6": "glove–handle stiffness $k_6$ (= $k_7$)",
+    "c4": "palm–finger glove damping $c_4$",
+    "c5": "tissue–tissue glove damping $c_5$",
+    "c6": "glove–handle damping $c_6$ (= $c_7$)",
+}
+
+
+def save(fig: Figure, out_dir: str | Path, name: str, formats: Sequence[str] = ("png", "svg")) -> list[Path]:
+    """Write ``fig`` as ``out_dir/name.<fmt>`` for each format; returns the paths."""
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    paths = []
+    for fmt in formats:
+        path = out / f"{name}.{fmt}"
+        fig.savefig(path, dpi=110 if fmt == "png" else None, bbox_inches="tight")
+        paths.append(path)
+    return paths
+
+
+def _log_freq(ax, f, log: bool = True):
+    if log:
+        ax.set_xscale("log")
+    ax.set_xlim(f[0], f[-1])
+    ax.set_xlabel("frequency (Hz)")
+    ax.grid(True, which="both", alpha=0.3)
+
+
+# --- Fig. 3: palm transmissibility with and without the glove -----------------------------------
+@dataclass(frozen=True)
+class Curves:
+    """Named curves over one frequency grid: ``freq_hz`` (F,), ``curves`` name -> (F,)."""
+
+    freq_hz: np.ndarray
+    curves: dict[str, np.ndarray]
+    ylabel: str
+
+
+def palm_transmissibility_data(
+    gloves: Mapping[str, Mapping[str, float]] | None = None, freq_hz: np.ndarray | None = None
+) -> Curves:
+    """Fig. 3: ``|zp| / Z0`` of the bare hand and of the hand wearing each glove (parameter
+    overrides on Table 1)."""
+    f = frequency_grid(1.0, 500.0, 0.5) if freq_hz is None else freq_hz
+    gloves = gloves or default_gloves()
+    curves = {"bare hand": np.abs(frequency_response(model("bare"), f).dof(PALM))}
+    for label, overrides in gloves.items():
+        curves[label] = np.abs(frequency_response(model("gloved", {**TABLE1, **overrides}), f).dof(PALM))
+    return Curves(f, curves, "palm transmissibility $|z_p|/Z_0$ (m/m)")
+
+
+def default_gloves() -> dict[str, dict[str, float]]:
+    """Table 1's glove, a stiffer and a softer glove–handle interface, and a heavier glove."""
+    k6 = TABLE1["k6"]
+    return {
+        "Table 1 glove": {},
+        "k6 = k7 × 10": {"k6": 10 * k6, "k7": 10 * k6},
+        "k6 = k7 ÷ 10": {"k6": k6 / 10, "k7": k6 / 10},
+        "mg1..mg4 × 3": {p: 3 * TABLE1[p] for p in ("mg1", "mg2", "mg3", "mg4")},
+    }
+
+
+def plot_curves(data: Curves, title: str, *, logy: bool = True, logx: bool = True, ax=None) -> Figure:
+    if ax is None:
+        ax = Figure(figsize=(7, 4.2), layout="constrained").subplots()
+    fig = ax.figure
+    for label, y in data.curves.items():
+        ax.plot(data.freq_hz, y, label=label, lw=1.4)
+    _log_freq(ax, data.freq_hz, logx)
+    if logy:
+        ax.set_yscale("log")
+    ax.set_ylabel(data.ylabel)
+    ax.set_title(title)
+    ax.legend(fontsize=8)
+    return fig
+
+
+# --- Fig. 4: parametric study of the relative palm transmissibility -----------------------------
+@dataclass(frozen=True)
+class Sweep:
+    """One parameter varied: ``values`` (V,) in its SI unit, ``relative_palm`` and
+    ``relative_finger`` of shape (V, F) over ``freq_hz`` (F,)."""
+
+    name: str
+    values: np.ndarray
+    freq_hz: np.ndarray
+    relative_palm: np.ndarray
+    relative_finger: np.ndarray
+
+
+def parametric_study(
+    names: Sequence[str] = STUDIED, n_values: int = 5, freq_hz: np.ndarray | None = None
+) -> list[Sweep]:
+    """Fig. 4: each glove parameter varied over the paper's optimisation bounds (log-spaced where
+    the lower bound is > 0), the others at Table 1's glove; the proportionality rule keeps
+    ``mg2 = mg1, mg4 = mg3, mg6 = mg5, k7 = k6, c7 = c6``. One batched solve per parameter."""
+    f = frequency_grid(1.0, 500.0, 1.0) if freq_hz is None else freq_hz
+    bare = frequency_response(BARE.matrices(TABLE1), f)
+    sweeps = []
+    for name in names:
+        i = GLOVE_PARAMETERS.index(name)
+        lo, hi = GLOVE_LOWER[i], GLOVE_UPPER[i]
+        values = np.geomspace(lo, hi, n_values) if lo > 0 else np.linspace(lo, hi, n_values)
+        params = {**TABLE1, name: values}
+        if name in PROPORTIONAL:
+            partner = PROPORTIONAL[name]
+            params[partner] = values * (TABLE1[partner] / TABLE1[name])
+        g = frequency_response(GLOVED.matrices(params), f)
+        sweeps.append(
+            Sweep(
+                name,
+                values,
+                f,
+                np.abs(g.dof(PALM)) / np.abs(bare.dof(PALM)),
+                np.abs(g.dof(FINGER)) / np.abs(bare.dof(FINGER)),
+            )
+        )
+    return sweeps
+
+
+def plot_parametric_study(sweeps: Sequence[Sweep]) -> Figure:
+    ncol = 3
+    nrow = int(np.ceil(len(sweeps) / ncol))
+    fig = Figure(figsize=(13, 3.3 * nrow), layout="constrained")
+    axes = fig.subplots(nrow, ncol, sharex=True, squeeze=False)
+    cmap = matplotlib.colormaps["viridis"]
+    for ax, s in zip(axes.flat, sweeps, strict=False):
+        for j, v in enumerate(s.values):
+            ax.plot(
+                s.freq_hz,
+                s.relative_palm[j],
+                color=cmap(j / max(1, len(s.values) - 1)),
+                lw=1.2,
+                label=f"{v:.3g} {unit(s.name)}",
+            )
+        ax.axhline(1.0, color="k", lw=0.6, ls=":")
+        _log_freq(ax, s.freq_hz)
+        ax.set_title(LABELS.get(s.name, s.name), fontsize=9)
+        ax.set_ylabel("relative palm $T_p$ (-)", fontsize=8)
+        ax.legend(fontsize=6.5, loc="best")
+    for ax in axes.flat[len(sweeps) :]:
+        ax.set_visible(False)
+    fig.suptitle(
+        "Relative palm transmissibility (gloved / bare), one glove parameter varied at a time", fontsize=11
+    )
+    return fig
+
+
+# --- Fig. 5: relative transmissibility of chosen gloves -----------------------------------------
+def relative_data(
+    gloves: Mapping[str, Mapping[str, float]], freq_hz: np.ndarray | None = None
+) -> dict[str, Curves]:
+    """Fig. 5: relative finger and palm transmissibility for each glove (full glove parameter
+    mappings on Table 1's hand)."""
+    f = frequency_grid(1.0, 500.0, 0.5) if freq_hz is None else freq_hz
+    palm, finger = {}, {}
+    for label, glove in gloves.items():
+        t = relative_transmissibility(model("gloved", {**TABLE1, **glove}), model("bare"), f)
+        palm[label], finger[label] = t.relative_palm, t.relative_finger
+    return {
+        "finger": Curves(f, finger, "relative finger transmissibility $T_f$ (-)"),
+        "palm": Curves(f, palm, "relative palm transmissibility $T_p$ (-)"),
+    }
+
+
+def plot_relative(data: Mapping[str, Curves]) -> Figure:
+    fig = Figure(figsize=(12, 4.2), layout="constrained")
+    axes = fig.subplots(1, 2)
+    for ax, letter, (key, curves) in zip(axes, "ab", data.items(), strict=False):
+        plot_curves(curves, f"({letter}) relative {key} transmissibility", logy=False, logx=False, ax=ax)
+        ax.axhline(1.0, color="k", lw=0.6, ls=":")
+    return fig
