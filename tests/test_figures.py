@@ -1,0 +1,56 @@
+"""Figures: the data behind them against the solver, and the rendered files are real pictures."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from matplotlib.image import imread
+
+from analytics.hbm import frequency_response, relative_transmissibility
+from havmj import figures
+from havmj.hand_arm import GLOVE_PARAMETERS, TABLE1, model
+
+
+def assert_real_png(path):
+    assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    img = imread(path)
+    assert img.shape[0] > 200 and img.shape[1] > 300
+    assert img[..., :3].std() > 0.05  # not blank
+
+
+def test_parametric_study_follows_the_proportionality_rule():
+    f = np.array([10.0, 100.0, 400.0])
+    (sweep,) = figures.parametric_study(["k6"], n_values=3, freq_hz=f)
+    np.testing.assert_allclose(sweep.values, [1e5, np.sqrt(1e5 * 1e6), 1e6])
+    for v, palm in zip(sweep.values, sweep.relative_palm, strict=True):
+        g = model("gloved", {**TABLE1, "k6": v, "k7": v})
+        want = np.abs(frequency_response(g, f).dof("zp")) / np.abs(
+            frequency_response(model("bare"), f).dof("zp")
+        )
+        np.testing.assert_allclose(palm, want, rtol=1e-12)
+
+
+def test_relative_data_matches_the_solver():
+    glove = {p: TABLE1[p] for p in GLOVE_PARAMETERS}
+    data = figures.relative_data({"t1": glove}, np.array([5.0, 50.0]))
+    t = relative_transmissibility(model("gloved"), model("bare"), [5.0, 50.0])
+    np.testing.assert_allclose(data["palm"].curves["t1"], t.relative_palm)
+    np.testing.assert_allclose(data["finger"].curves["t1"], t.relative_finger)
+
+
+@pytest.mark.parametrize(
+    "make",
+    [
+        lambda: figures.plot_curves(
+            figures.palm_transmissibility_data(freq_hz=np.geomspace(1, 500, 60)), "Fig. 3"
+        ),
+        lambda: figures.plot_parametric_study(
+            figures.parametric_study(n_values=3, freq_hz=np.geomspace(1, 500, 60))
+        ),
+        lambda: figures.plot_relative(figures.relative_data({"Table 1": {}}, np.linspace(1, 500, 60))),
+    ],
+)
+def test_figures_render_to_png_and_svg(tmp_path, make):
+    png, svg = figures.save(make(), tmp_path, "fig")
+    assert_real_png(png)
+    assert svg.read_text().lstrip().startswith("<?xml") and "<svg" in svg.read_text()
