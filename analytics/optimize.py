@@ -1,0 +1,428 @@
+"""Bi-objective Pareto optimisation of the 14 glove parameters (paper Eqs. 22-24).
+
+Objectives (ERRATA point 8), both minimised: the areas, in Hz, under the palm (``zp``) and finger
+(``zf``) relative transmissibility curves ``|Z_gloved| / |Z_bare|`` over ``fmin..fmax`` (trapezoid
+rule on the grid). Decision vector: ``GLOVE_PARAMETERS`` ``{mg1..mg6 [kg], k4..k7 [N/m],
+c4..c7 [N s/m]}`` within the paper's bounds (or a bounds file). The paper used Matlab's
+``gamultiobj``; here a pymoo algorithm (NSGA-II by default) drives :class:`GloveProblem`, whose
+``_evaluate`` takes the whole population at once: one batched assembly, one batched
+eigendecomposition and a closed-form pole-residue evaluation (``analytics.fast_response``). The
+bare hand does not depend on the glove, so its response is solved once, exactly.
+
+The paper's reported optimum and Table 1's glove are comparison points (ERRATA points 6 and 9):
+Table 1's glove lies outside the bounds, and :func:`optimize` counts how many front designs
+dominate the paper's optimum.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from pymoo.core.callback import Callback
+from pymoo.core.problem import Problem
+from pymoo.operators.crossover.sbx import SBX
+from pymoo.operators.mutation.pm import PM
+from pymoo.optimize import minimize
+
+from analytics.fast_response import output_magnitude
+from analytics.hbm import FINGER, PALM, frequency_grid, frequency_response, relative_transmissibility
+from analytics.modes import modes
+from havmj.errors import HavmjError
+from havmj.hand_arm import (
+    BARE,
+    GLOVE_LOWER,
+    GLOVE_PARAMETERS,
+    GLOVE_UPPER,
+    GLOVED,
+    PAPER_OPTIMUM,
+    TABLE1,
+    glove_parameters,
+    unit,
+)
+from havmj.mechanism import read_toml
+
+#: Objective names, in the order of the columns of ``F``.
+OBJECTIVES = ("area_palm", "area_finger")
+
+#: Table 1's glove as a vector in ``GLOVE_PARAMETERS`` order (outside the bounds, ERRATA point 6).
+TABLE1_GLOVE = np.array([TABLE1[p] for p in GLOVE_PARAMETERS], float)
+
+#: Algorithms ``optimize`` knows, by CLI name.
+ALGORITHMS = ("nsga2", "smsemoa", "spea2", "agemoea")
+
+BOUNDS_HELP = """\
+Bounds file (TOML): one entry per glove parameter to change, 'name = [lower, upper]' in SI units
+(masses mg1..mg6 in kg, stiffnesses k4..k7 in N/m, dampings c4..c7 in N s/m); parameters not listed
+keep the paper's bounds. Values must be finite and >= 0 with lower <= upper (lower == upper fixes
+the parameter). Example:
+    mg5 = [0.0, 0.0]        # no glove mass on the handle side
+    k4 = [1e5, 5e5]         # N/m
+"""
+
+
+# --- bounds -------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Bounds:
+    """Box bounds on the 14 glove parameters, ``lower`` and ``upper`` ``(14,)`` in SI units."""
+
+    lower: np.ndarray
+    upper: np.ndarray
+    source: str = "paper Eq. (24)"
+
+    def to_dict(self) -> dict[str, list[float]]:
+        """``{name: [lower, upper]}`` in ``GLOVE_PARAMETERS`` order (SI units)."""
+        return {
+            p: [float(lo), float(hi)]
+            for p, lo, hi in zip(GLOVE_PARAMETERS, self.lower, self.upper, strict=True)
+        }
+
+    def contains(self, x: np.ndarray) -> np.ndarray:
+        """Whether each design of ``x`` ``(..., 14)`` lies within the bounds, shape ``(...)``."""
+        x = np.asarray(x, float)
+        return np.all((x >= self.lower) & (x <= self.upper), axis=-1)
+
+
+def paper_bounds() -> Bounds:
+    """The paper's bounds ``{lb}, {ub}`` (Eq. 24)."""
+    return Bounds(GLOVE_LOWER.copy(), GLOVE_UPPER.copy())
+
+
+def bounds_from_dict(data: Mapping[str, Any], where: str = "bounds") -> Bounds:
+    """Bounds from ``{name: [lower, upper]}`` (SI units) over the paper's; see ``BOUNDS_HELP``."""
+    lower, upper = GLOVE_LOWER.copy(), GLOVE_UPPER.copy()
+    for name, value in data.items():
+        if name not in GLOVE_PARAMETERS:
+            raise HavmjError(
+                f"{where}: unknown glove parameter {name!r} (expected one of {', '.join(GLOVE_PARAMETERS)})"
+            )
+        u = unit(name)
+        if not isinstance(value, list) or len(value) != 2:
+            raise HavmjError(f"{where}: {name} must be [lower, upper] in {u}, got {value!r}")
+        pair = []
+        for label, v in zip(("lower", "upper"), value, strict=True):
+            if isinstance(v, bool) or not isinstance(v, (int, float)):
+                raise HavmjError(f"{where}: {name} {label} must be a number in {u}, got {v!r}")
+            x = float(v)
+            if not math.isfinite(x) or x < 0:
+                raise HavmjError(f"{where}: {name} {label} must be a finite number >= 0 {u}, got {v!r}")
+            pair.append(x)
+        if pair[0] > pair[1]:
+            raise HavmjError(f"{where}: {name} lower {pair[0]!r} {u} > upper {pair[1]!r} {u}")
+        i = GLOVE_PARAMETERS.index(name)
+        lower[i], upper[i] = pair
+    return Bounds(lower, upper, source=where)
+
+
+def load_bounds(path: str | Path) -> Bounds:
+    """Read a bounds TOML file (format in ``BOUNDS_HELP``); any problem is a one-line ``HavmjError``."""
+    return bounds_from_dict(read_toml(path), where=str(path))
+
+
+# --- the problem --------------------------------------------------------------------------------
+def trapezoid_weights(freq_hz: np.ndarray) -> np.ndarray:
+    """Weights ``w`` ``(F,)`` in Hz such that ``curve @ w`` is the trapezoid-rule area over ``freq_hz``."""
+    f = np.asarray(freq_hz, float)
+    d = np.diff(f)
+    w = np.zeros_like(f)
+    w[:-1] += d / 2
+    w[1:] += d / 2
+    return w
+
+
+class GloveProblem(Problem):
+    """pymoo problem: 14 glove parameters -> (area under relative palm curve, same for fingers), Hz.
+
+    Parameters
+    ----------
+    freq_hz : frequency grid in Hz, ``(F,)``; default 0-500 Hz every 1 Hz.
+    bounds : box bounds (default: the paper's).
+    hand : the 18 hand parameters and anything else of ``TABLE1`` (default: Table 1's).
+
+    ``_evaluate`` receives the population ``x`` ``(N, 14)`` and fills ``out["F"]`` ``(N, 2)``.
+    ``n_evals`` counts designs evaluated, ``n_fallback`` those that needed the plain solve.
+    """
+
+    def __init__(
+        self,
+        freq_hz: np.ndarray | None = None,
+        bounds: Bounds | None = None,
+        hand: Mapping[str, float] | None = None,
+    ) -> None:
+        self.glove_bounds = bounds or paper_bounds()
+        self.freq_hz = frequency_grid() if freq_hz is None else np.asarray(freq_hz, float)
+        self.hand = dict(TABLE1 if hand is None else hand)
+        self.weights = trapezoid_weights(self.freq_hz)
+        bare = frequency_response(BARE.matrices(self.hand), self.freq_hz)
+        #: |Z_bare| / Z0 of palm and fingers, (2, F): solved once, exactly.
+        self.bare_magnitude = np.abs(np.stack([bare.dof(PALM), bare.dof(FINGER)]))
+        self.n_evals = 0
+        self.n_fallback = 0
+        super().__init__(
+            n_var=len(GLOVE_PARAMETERS), n_obj=2, xl=self.glove_bounds.lower, xu=self.glove_bounds.upper
+        )
+
+    def relative(self, x: np.ndarray) -> np.ndarray:
+        """Relative transmissibility of palm and fingers, ``(N, 2, F)``, for designs ``x`` ``(N, 14)``."""
+        system = GLOVED.matrices(glove_parameters(np.atleast_2d(x), self.hand))
+        mag, n_fallback = output_magnitude(system, self.freq_hz, (PALM, FINGER))
+        self.n_fallback += n_fallback
+        return mag / self.bare_magnitude
+
+    def areas(self, x: np.ndarray) -> np.ndarray:
+        """Objectives ``(N, 2)`` in Hz (area palm, area finger) for designs ``x`` ``(N, 14)``."""
+        return self.relative(x) @ self.weights
+
+    def _evaluate(self, x, out, *args, **kwargs):
+        out["F"] = self.areas(x)
+        self.n_evals += len(x)
+
+
+# --- front analysis -----------------------------------------------------------------------------
+def dominates(F: np.ndarray, point: np.ndarray) -> np.ndarray:
+    """Whether each row of ``F`` ``(N, 2)`` Pareto-dominates ``point`` ``(2,)`` (minimisation)."""
+    F, point = np.asarray(F, float), np.asarray(point, float)
+    return np.all(F <= point, axis=-1) & np.any(F < point, axis=-1)
+
+
+def non_dominated(F: np.ndarray) -> np.ndarray:
+    """Indices of the non-dominated rows of ``F`` ``(N, 2)`` (duplicates kept once), by ascending
+    ``F[:, 0]``: after sorting by ``(F0, F1)`` a row survives iff its ``F1`` is below every earlier one."""
+    F = np.asarray(F, float)
+    order = np.lexsort((F[:, 1], F[:, 0]))
+    f1 = F[order, 1]
+    earlier = np.concatenate([[np.inf], np.minimum.accumulate(f1)[:-1]])
+    return order[f1 < earlier]
+
+
+def hypervolume(F: np.ndarray, ref: np.ndarray) -> float:
+    """Area (Hz^2) dominated by ``F`` ``(N, 2)`` and bounded by the reference point ``ref`` ``(2,)``."""
+    from moocore import hypervolume as _hv
+
+    F = np.asarray(F, float)
+    F = F[np.all(F < ref, axis=1)]
+    return float(_hv(F, ref=np.asarray(ref, float))) if len(F) else 0.0
+
+
+def knee_index(F: np.ndarray) -> int:
+    """Index of the knee of a 2-objective front ``F`` ``(N, 2)``: with each objective scaled to
+    ``[0, 1]`` over the front, the point farthest from the straight line joining the two extremes
+    (the design whose trade-off is most favourable)."""
+    F = np.asarray(F, float)
+    lo, hi = F.min(axis=0), F.max(axis=0)
+    G = (F - lo) / np.where(hi > lo, hi - lo, 1.0)
+    a, b = G[np.argmin(G[:, 0])], G[np.argmin(G[:, 1])]
+    d = b - a
+    if not np.any(d):
+        return int(np.argmin(G.sum(axis=1)))
+    dist = np.abs(d[0] * (G[:, 1] - a[1]) - d[1] * (G[:, 0] - a[0])) / np.hypot(*d)
+    return int(np.argmax(dist))
+
+
+# --- the run ------------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class Progress:
+    """What a progress callback receives after each generation."""
+
+    generation: int
+    generations: int
+    n_evals: int
+    best: np.ndarray  # (2,) lowest area_palm and area_finger so far on the front, Hz
+    hypervolume: float  # Hz^2, w.r.t. the run's reference point
+
+
+@dataclass(frozen=True)
+class OptimizeResult:
+    """A Pareto front and how it was found.
+
+    ``X`` ``(P, 14)`` glove designs (SI units, ``GLOVE_PARAMETERS`` order) and ``F`` ``(P, 2)``
+    their areas in Hz (``OBJECTIVES``), sorted by ascending ``area_palm``. ``ref_point`` (Hz) is
+    the area of a glove with relative transmissibility 1 at every frequency, ``fmax - fmin`` for
+    both objectives; ``hypervolume`` (Hz^2) is measured from it.
+    """
+
+    X: np.ndarray
+    F: np.ndarray
+    algorithm: str
+    pop: int
+    gens: int
+    seed: int
+    freq_hz: np.ndarray
+    bounds: Bounds
+    n_evals: int
+    n_fallback: int
+    wall_time_s: float
+    ref_point: np.ndarray
+    hypervolume: float
+    paper_optimum_F: np.ndarray
+    table1_F: np.ndarray
+    hypervolume_history: np.ndarray = field(repr=False)
+
+    @property
+    def dominating(self) -> np.ndarray:
+        """Boolean mask ``(P,)`` of front designs that dominate the paper's reported optimum."""
+        return dominates(self.F, self.paper_optimum_F)
+
+    @property
+    def n_dominating(self) -> int:
+        return int(self.dominating.sum())
+
+    @property
+    def knee(self) -> int:
+        """Row of the knee design (see :func:`knee_index`)."""
+        return knee_index(self.F)
+
+    @property
+    def extremes(self) -> dict[str, int]:
+        """Rows of the designs with the lowest palm and the lowest finger area."""
+        return {"best_palm": int(np.argmin(self.F[:, 0])), "best_finger": int(np.argmin(self.F[:, 1]))}
+
+    def design(self, row: int) -> dict[str, float]:
+        """Glove parameters of front row ``row`` as ``{name: value}`` (SI units)."""
+        return dict(zip(GLOVE_PARAMETERS, self.X[row].tolist(), strict=True))
+
+
+def _algorithm(name: str, pop: int):
+    if name == "nsga2":
+        from pymoo.algorithms.moo.nsga2 import NSGA2
+
+        return NSGA2(pop_size=pop, crossover=SBX(eta=5, prob=0.9), mutation=PM(eta=5))
+    if name == "smsemoa":
+        from pymoo.algorithms.moo.sms import SMSEMOA
+
+        return SMSEMOA(pop_size=pop)
+    if name == "spea2":
+        from pymoo.algorithms.moo.spea2 import SPEA2
+
+        return SPEA2(pop_size=pop)
+    if name == "agemoea":
+        from pymoo.algorithms.moo.age import AGEMOEA
+
+        return AGEMOEA(pop_size=pop)
+    raise HavmjError(f"--algorithm: unknown algorithm {name!r} (choose from {', '.join(ALGORITHMS)})")
+
+
+class _Monitor(Callback):
+    def __init__(self, problem: GloveProblem, gens: int, ref: np.ndarray, report) -> None:
+        super().__init__()
+        self.problem, self.gens, self.ref, self.report = problem, gens, ref, report
+        self.history: list[float] = []
+
+    def notify(self, algorithm) -> None:
+        F = algorithm.opt.get("F")
+        hv = hypervolume(F, self.ref)
+        self.history.append(hv)
+        if self.report is not None:
+            self.report(Progress(algorithm.n_gen, self.gens, self.problem.n_evals, F.min(axis=0), hv))
+
+
+def optimize(
+    pop: int = 100,
+    gens: int = 200,
+    seed: int = 1,
+    fmin: float = 0.0,
+    fmax: float = 500.0,
+    df: float = 1.0,
+    bounds: Bounds | None = None,
+    algorithm: str = "nsga2",
+    progress: Callable[[Progress], None] | None = None,
+) -> OptimizeResult:
+    """Run the glove optimisation and return the Pareto front.
+
+    Parameters
+    ----------
+    pop, gens : population size and number of generations (``pop * gens`` evaluations at most).
+    seed : random seed; the same seed gives the same front.
+    fmin, fmax, df : frequency grid in Hz for the areas.
+    bounds : box bounds (default: the paper's).
+    algorithm : one of ``ALGORITHMS``.
+    progress : called with a :class:`Progress` after every generation.
+    """
+    if isinstance(pop, bool) or not isinstance(pop, (int, np.integer)) or pop < 4:
+        raise HavmjError(f"--pop: must be an integer >= 4, got {pop!r}")
+    if isinstance(gens, bool) or not isinstance(gens, (int, np.integer)) or gens < 1:
+        raise HavmjError(f"--gens: must be an integer >= 1, got {gens!r}")
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise HavmjError(f"--seed: must be an integer >= 0, got {seed!r}")
+    algo = _algorithm(algorithm, int(pop))
+    t0 = time.perf_counter()
+    f = frequency_grid(fmin, fmax, df)
+    problem = GloveProblem(f, bounds)
+    ref = np.full(2, f[-1] - f[0])
+    monitor = _Monitor(problem, int(gens), ref, progress)
+    res = minimize(problem, algo, ("n_gen", int(gens)), seed=int(seed), callback=monitor, verbose=False)
+    wall = time.perf_counter() - t0
+    F_all, X_all = np.atleast_2d(res.F), np.atleast_2d(res.X)
+    keep = non_dominated(F_all)
+    X, F = X_all[keep], F_all[keep]
+    n_evals, n_fallback = problem.n_evals, problem.n_fallback
+    return OptimizeResult(
+        X=X,
+        F=F,
+        algorithm=algorithm,
+        pop=int(pop),
+        gens=int(gens),
+        seed=int(seed),
+        freq_hz=f,
+        bounds=problem.glove_bounds,
+        n_evals=n_evals,
+        n_fallback=n_fallback,
+        wall_time_s=wall,
+        ref_point=ref,
+        hypervolume=hypervolume(F, ref),
+        paper_optimum_F=problem.areas(PAPER_OPTIMUM)[0],
+        table1_F=problem.areas(TABLE1_GLOVE)[0],
+        hypervolume_history=np.array(monitor.history),
+    )
+
+
+# --- re-checking the front ----------------------------------------------------------------------
+def plain_areas(X: np.ndarray, freq_hz: np.ndarray, hand: Mapping[str, float] | None = None) -> np.ndarray:
+    """Areas ``(N, 2)`` (Hz) of designs ``X`` ``(N, 14)`` by the plain solver ``analytics.hbm``
+    (one batched ``np.linalg.solve`` per frequency), independent of ``analytics.fast_response``."""
+    params = glove_parameters(np.atleast_2d(X), hand)
+    t = relative_transmissibility(GLOVED.matrices(params), BARE.matrices(params), freq_hz)
+    return np.stack([t.area_palm, t.area_finger], axis=-1)
+
+
+def recheck(result: OptimizeResult) -> dict[str, Any]:
+    """Re-check a front with independent computations.
+
+    - ``max_rel_area_error``: largest relative difference between the front's areas and the plain
+      solver's, over every front design;
+    - ``knee``: the knee design's natural frequencies (Hz) and damping ratios from the state-space
+      eigenvalues, the peak relative transmissibility of palm and fingers and the grid frequency
+      (Hz) of each peak, and the relative change of its areas when the grid step is halved
+      (ERRATA point 8).
+    """
+    f = result.freq_hz
+    plain = plain_areas(result.X, f)
+    err = float(np.max(np.abs(plain - result.F) / np.abs(plain)))
+    k = result.knee
+    design = result.design(k)
+    gloved = GLOVED.mechanism({**TABLE1, **design})
+    m = modes(gloved)
+    params = glove_parameters(result.X[k])
+    t = relative_transmissibility(GLOVED.matrices(params), BARE.matrices(params), f)
+    df = f[1] - f[0]
+    fine = frequency_grid(f[0], f[-1], df / 2)
+    half = plain_areas(result.X[k], fine)[0]
+    peaks = {}
+    for label, curve in (("palm", t.relative_palm), ("finger", t.relative_finger)):
+        j = int(np.argmax(curve))
+        peaks[label] = {"peak_relative_transmissibility": float(curve[j]), "peak_freq_hz": float(f[j])}
+    return {
+        "max_rel_area_error": err,
+        "knee": {
+            "row": k,
+            "natural_freq_hz": m.freq_hz,
+            "damping_ratio": m.damping_ratio,
+            **{f"{lab}_{key}": v for lab, d in peaks.items() for key, v in d.items()},
+            "area_rel_change_half_step": np.abs(half - result.F[k]) / result.F[k],
+        },
+    }
