@@ -1,0 +1,395 @@
+"""MJCF generation: a ``Mechanism`` as a MuJoCo model, built with the ``mujoco.MjSpec`` API.
+
+Construction (SI units: kg, m, s, N/m, N s/m):
+
+- every body is a MuJoCo body with one slide joint along z (named after the DOF) and an explicit
+  ``<inertial>`` carrying its mass (``ipos`` is set, otherwise ``to_xml`` silently drops it);
+- a body-body link is a fixed tendon ``z_a - z_b`` (coefficients +1/-1) with the link's stiffness
+  and damping, so its force on the two joints is exactly ``-(k (z_a - z_b) + c (z_a' - z_b'))``;
+- a body-ground link adds its stiffness and damping to the body's joint (a joint spring with
+  reference 0 and a joint damper are exactly a spring and damper to the fixed ground);
+- a body-base link adds its stiffness and damping to the joint too, and the base motion ``z_b(t)``
+  enters as the force ``k z_b(t) + c z_b'(t)`` on that joint (ERRATA point 1), through two motor
+  actuators named ``<link>_spring`` (gain ``k``, ctrl ``z_b`` in m) and ``<link>_damper`` (gain
+  ``c``, ctrl ``z_b'`` in m/s). The link force ``-k (z - z_b) - c (z' - z_b')`` is split into a
+  passive part on the joint and an actuated part: that is an identity, not an approximation, so
+  the only error left is how accurately the actuators see ``z_b(t)`` inside a step.
+
+That accuracy comes from the actuators' control-history buffer: ``nsample`` samples with cubic
+(Catmull-Rom) interpolation and a delay of ``HISTORY_DELAY_STEPS`` time steps. ``havmj.simulate``
+writes ``ctrl = z_b(t + delay)`` at each step, so every RK4 stage reads the base motion interpolated
+at its own time (error O(dt^4)) instead of a value held over the step (a lag of ``w dt / 2``).
+
+Gravity and contacts are off; every geom is visual only (class ``visual``, group 2) and carries no
+mass. Bodies are laid out with ``Body.position`` when the mechanism gives one, else along x.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import mujoco
+import numpy as np
+
+from analytics.modes import modes
+from havmj.errors import HavmjError
+from havmj.hand_arm import PARAMETER_SOURCES, model
+from havmj.mechanism import BASE, GROUND, Mechanism
+
+#: Highest frequency (Hz) the generated files' time step is chosen for: the paper's band.
+F_MAX_HZ = 500.0
+#: Time steps per period of the highest excitation frequency.
+STEPS_PER_PERIOD = 40
+#: Largest ``|lambda| dt`` allowed for the fastest mode (RK4 is stable up to about 2.8).
+MODE_STEP = 0.25
+#: Control-history samples per actuator and the delay in steps (cubic interpolation needs the
+#: sample after the read time, so the delay is 3 steps; 2 steps gave 1e-2 errors at 500 Hz).
+HISTORY_SAMPLES = 8
+HISTORY_DELAY_STEPS = 3
+
+#: The built-in files of ``models/mjcf`` and ``havmj mjcf --all``: file stem -> (model, parameter set).
+BUILTIN_FILES: dict[str, tuple[str, str]] = {
+    "bare": ("bare", "table1"),
+    "gloved": ("gloved", "table1"),
+    "gloved-paper-optimum": ("gloved", "paper-optimum"),
+}
+#: Scene file name per built-in model file; ``scene.xml`` shows the gloved hand.
+SCENES = {
+    "gloved": "scene.xml",
+    "bare": "scene_bare.xml",
+    "gloved-paper-optimum": "scene_gloved-paper-optimum.xml",
+}
+
+_NICE = (1.0, 2.0, 2.5, 4.0, 5.0, 8.0)
+
+# Visual roles of the paper's DOFs (the clamp-like hand of Fig. 1): geoms relative to the body, m.
+_ROLES = {
+    "z0": "arm",
+    "zp": "palm",
+    "zf": "fingers",
+    "ztp": "palm_tissue",
+    "ztf": "finger_tissue",
+    "zH": "handle",
+}
+_MATERIALS = {
+    "skin": (0.87, 0.69, 0.58, 1.0),
+    "tissue": (0.90, 0.45, 0.45, 1.0),
+    "metal": (0.55, 0.57, 0.60, 1.0),
+    "base": (0.25, 0.27, 0.30, 1.0),
+    "body": (0.35, 0.55, 0.80, 1.0),
+}
+
+
+def nice_step(dt: float) -> float:
+    """Largest number ``{1, 2, 2.5, 4, 5, 8} x 10^k`` that is <= ``dt`` (s), so file time steps read well."""
+    if not (math.isfinite(dt) and dt > 0):
+        raise HavmjError(f"timestep: must be a finite number > 0 s, got {dt!r}")
+    exp = math.floor(math.log10(dt))
+    for m in reversed(_NICE):
+        if m * 10.0**exp <= dt * (1 + 1e-12):
+            return m * 10.0**exp
+    return _NICE[-1] * 10.0 ** (exp - 1)
+
+
+def default_timestep(mech: Mechanism, f_max_hz: float = F_MAX_HZ) -> float:
+    """RK4 time step in s for excitation up to ``f_max_hz``: ``STEPS_PER_PERIOD`` steps per period of
+    ``f_max_hz`` and ``|lambda| dt <= MODE_STEP`` for the fastest mode, rounded down by ``nice_step``.
+
+    Measured on the paper's models (multisine 5-500 Hz, RK4, cubic control history): the worst
+    relative error of any DOF at 500 Hz is 2.3e-5 at dt = 5e-5 s, 2.3e-4 at 1e-4 s (O(dt^4)).
+    """
+    if not (math.isfinite(f_max_hz) and f_max_hz > 0):
+        raise HavmjError(f"f_max: must be a finite number > 0 Hz, got {f_max_hz!r}")
+    fastest = float(np.max(np.abs(modes(mech).eigenvalues)))
+    dt = 1.0 / (STEPS_PER_PERIOD * f_max_hz)
+    if fastest > 0:
+        dt = min(dt, MODE_STEP / fastest)
+    return nice_step(dt)
+
+
+@dataclass
+class MjcfModel:
+    """An ``MjSpec`` built from a mechanism, with handles to the elements created for it.
+
+    ``joints`` and ``bodies`` are keyed by DOF name; ``tendons`` by body-body link name;
+    ``actuators`` by body-base link name, each a list of ``(actuator, kind)`` with ``kind``
+    ``"spring"`` (ctrl = base displacement, m) or ``"damper"`` (ctrl = base velocity, m/s).
+    """
+
+    mechanism: Mechanism
+    spec: mujoco.MjSpec
+    bodies: dict[str, mujoco.MjsBody] = field(default_factory=dict)
+    joints: dict[str, mujoco.MjsJoint] = field(default_factory=dict)
+    tendons: dict[str, mujoco.MjsTendon] = field(default_factory=dict)
+    actuators: dict[str, list[tuple[mujoco.MjsActuator, str]]] = field(default_factory=dict)
+    main_class: mujoco.MjsDefault | None = None
+
+    @property
+    def timestep(self) -> float:
+        return float(self.spec.option.timestep)
+
+    def set_timestep(self, dt: float) -> None:
+        """Change the time step (s) and the control-history delay with it; recompile afterwards."""
+        if not (math.isfinite(dt) and dt > 0):
+            raise HavmjError(f"timestep: must be a finite number > 0 s, got {dt!r}")
+        self.spec.option.timestep = dt
+        assert self.main_class is not None
+        self.main_class.actuator.delay = HISTORY_DELAY_STEPS * dt
+        for acts in self.actuators.values():
+            for act, _ in acts:
+                act.delay = HISTORY_DELAY_STEPS * dt
+
+    def compile(self) -> mujoco.MjModel:
+        return self.spec.compile()
+
+    def to_xml(self) -> str:
+        return self.spec.to_xml()
+
+    def base_gains(self) -> np.ndarray:
+        """Per actuator (in creation = model order), ``(a_z, a_v)`` with ctrl ``= a_z z_b + a_v z_b'``:
+        ``(1, 0)`` for a spring actuator, ``(0, 1)`` for a damper actuator. Shape ``(nu, 2)``."""
+        rows = [
+            (1.0, 0.0) if kind == "spring" else (0.0, 1.0)
+            for acts in self.actuators.values()
+            for _, kind in acts
+        ]
+        return np.array(rows, dtype=float).reshape(-1, 2)
+
+
+def _layout(mech: Mechanism) -> dict[str, tuple[float, float, float]]:
+    """Body positions in m: the mechanism's own, else evenly along x (0.1 m apart, centred)."""
+    n = mech.n_dof
+    out = {}
+    for i, b in enumerate(mech.bodies):
+        if b.position is not None:
+            out[b.name] = tuple(float(v) for v in b.position)
+        else:
+            out[b.name] = (round(0.1 * (i - (n - 1) / 2), 6), 0.0, 0.0)
+    return out
+
+
+def _header(mech: Mechanism, provenance: str | None, dt: float) -> str:
+    lines = [
+        f"{mech.name}: lumped hand-arm vibration model generated by havmj from a mechanism description.",
+        f"Source: {mech.source or 'mechanism ' + repr(mech.name)}.",
+    ]
+    if provenance:
+        lines.append(f"Numbers: {provenance}.")
+    lines += [
+        f"DOFs ({mech.n_dof}, slide joints along z, m): {', '.join(mech.dofs)}.",
+        "Links (spring N/m and damper N s/m in parallel, elongation z_a - z_b):",
+    ]
+    for link in mech.links:
+        ends = (link.a, link.b)
+        if GROUND in ends:
+            how = "joint stiffness/damping"
+        elif BASE in ends:
+            how = "joint stiffness/damping + base actuators"
+        else:
+            how = "fixed tendon"
+        lines.append(
+            f"  {link.name}: {link.a} - {link.b}, k = {link.stiffness:g}, c = {link.damping:g} ({how})"
+        )
+    lines += [
+        "Base excitation: actuators <link>_spring (gain k, ctrl = base displacement z_b, m) and",
+        "<link>_damper (gain c, ctrl = base velocity z_b', m/s) apply k z_b + c z_b' to the body; with",
+        "the joint spring/damper this is exactly the link force -k (z - z_b) - c (z' - z_b').",
+        f"Control history: {HISTORY_SAMPLES} samples, cubic, delay {HISTORY_DELAY_STEPS} steps; "
+        "havmj.simulate writes ctrl(t) = u(t + delay).",
+        f"Integrator RK4, timestep {dt:g} s; gravity and contacts off; geoms are visual only.",
+        "Units: SI (kg, m, s, N/m, N s/m). Do not edit: regenerate with `make models`.",
+    ]
+    return "\n".join(" " + line for line in lines) + "\n"
+
+
+def _add_visuals(
+    mjm: MjcfModel, body: mujoco.MjsBody, name: str, mass: float, vis: mujoco.MjsDefault
+) -> None:
+    role = _ROLES.get(name)
+    geom = mujoco.mjtGeom
+
+    count = [0]
+
+    def add(kind, material, **kw):
+        label = f"{name}_{role or 'body'}" + (f"_{count[0]}" if count[0] else "")
+        count[0] += 1
+        return body.add_geom(vis, name=label, type=kind, material=material, **kw)
+
+    if role == "arm":
+        add(geom.mjGEOM_CAPSULE, "skin", fromto=[-0.15, 0, 0, 0.14, 0, 0], size=[0.035, 0, 0])
+    elif role == "palm":
+        add(geom.mjGEOM_BOX, "skin", size=[0.03, 0.045, 0.04])
+    elif role == "fingers":
+        add(geom.mjGEOM_BOX, "skin", size=[0.02, 0.042, 0.025])
+        add(geom.mjGEOM_CAPSULE, "skin", fromto=[0, 0, 0.025, -0.09, 0, 0.055], size=[0.015, 0, 0])
+    elif role in ("palm_tissue", "finger_tissue"):
+        add(geom.mjGEOM_ELLIPSOID, "tissue", size=[0.008, 0.04, 0.03])
+    elif role == "handle":
+        add(geom.mjGEOM_CYLINDER, "metal", size=[0.018, 0.07, 0], quat=[math.sqrt(0.5), math.sqrt(0.5), 0, 0])
+    else:
+        r = float(np.clip((3 * mass / (4 * np.pi * 1000.0)) ** (1 / 3), 0.01, 0.05))
+        add(geom.mjGEOM_SPHERE, "body", size=[r, 0, 0])
+
+
+def build(mech: Mechanism, *, timestep: float | None = None, provenance: str | None = None) -> MjcfModel:
+    """Build the MuJoCo model of a mechanism as an ``MjSpec`` (see the module docstring).
+
+    Parameters
+    ----------
+    mech : the mechanism; names of bodies and links become MuJoCo names.
+    timestep : RK4 time step in s (default ``default_timestep(mech)``, for excitation to 500 Hz).
+    provenance : where the numbers come from, for the header comment.
+    """
+    dt = default_timestep(mech) if timestep is None else float(timestep)
+    if not (math.isfinite(dt) and dt > 0):
+        raise HavmjError(f"timestep: must be a finite number > 0 s, got {timestep!r}")
+    spec = mujoco.MjSpec()
+    spec.modelname = mech.name
+    spec.comment = _header(mech, provenance, dt)
+    spec.compiler.degree = False
+    opt = spec.option
+    opt.timestep = dt
+    opt.integrator = mujoco.mjtIntegrator.mjINT_RK4
+    opt.gravity = [0.0, 0.0, 0.0]
+    opt.disableflags |= mujoco.mjtDisableBit.mjDSBL_CONTACT
+
+    main = spec.add_default(mech.name, spec.default)
+    main.joint.type = mujoco.mjtJoint.mjJNT_SLIDE
+    main.joint.axis = [0.0, 0.0, 1.0]
+    main.actuator.nsample = HISTORY_SAMPLES
+    main.actuator.interp = 2  # cubic (Catmull-Rom)
+    main.actuator.delay = HISTORY_DELAY_STEPS * dt
+    vis = spec.add_default("visual", main)
+    vis.geom.contype = 0
+    vis.geom.conaffinity = 0
+    vis.geom.group = 2
+    vis.geom.density = 0.0
+    for mat, rgba in _MATERIALS.items():
+        spec.add_material(name=mat, rgba=list(rgba))
+
+    mjm = MjcfModel(mech, spec, main_class=main)
+    positions = _layout(mech)
+    for b in mech.bodies:
+        body = spec.worldbody.add_body(name=b.name, pos=list(positions[b.name]), childclass=mech.name)
+        body.explicitinertial = True
+        body.mass = b.mass
+        body.ipos = [0.0, 0.0, 0.0]
+        # Rotational inertia is irrelevant for a slide joint; a solid sphere of 1 cm keeps it positive.
+        body.inertia = [0.4 * b.mass * 0.01**2] * 3
+        mjm.bodies[b.name] = body
+        mjm.joints[b.name] = body.add_joint(main, name=b.name)
+        _add_visuals(mjm, body, b.name, b.mass, vis)
+    _add_base_geoms(spec, mech, positions, vis)
+
+    for link in mech.links:
+        ends = [e for e in (link.a, link.b) if e not in (GROUND, BASE)]
+        if len(ends) == 2:
+            tendon = spec.add_tendon(name=link.name)
+            tendon.stiffness[0] = link.stiffness
+            tendon.damping[0] = link.damping
+            tendon.springlength[0] = tendon.springlength[1] = 0.0
+            tendon.wrap_joint(link.a, 1.0)
+            tendon.wrap_joint(link.b, -1.0)
+            mjm.tendons[link.name] = tendon
+            continue
+        joint = mjm.joints[ends[0]]
+        joint.stiffness[0] += link.stiffness
+        joint.damping[0] += link.damping
+        if BASE in (link.a, link.b):
+            acts = []
+            for kind, gain in (("spring", link.stiffness), ("damper", link.damping)):
+                if gain == 0:
+                    continue
+                act = spec.add_actuator(main, name=f"{link.name}_{kind}", target=ends[0])
+                act.trntype = mujoco.mjtTrn.mjTRN_JOINT
+                act.gainprm[0] = gain
+                acts.append((act, kind))
+            mjm.actuators[link.name] = acts
+
+    spec.add_key(name="home", qpos=[0.0] * mech.n_dof, ctrl=[0.0] * len(mjm.base_gains()))
+    return mjm
+
+
+def _add_base_geoms(spec: mujoco.MjSpec, mech: Mechanism, positions, vis: mujoco.MjsDefault) -> None:
+    """The vibrating base: a plate under every body linked to it, and a post up to the body."""
+    bodies = {e for link in mech.links if BASE in (link.a, link.b) for e in (link.a, link.b)} - {BASE}
+    for name in sorted(bodies, key=mech.dofs.index):
+        x, y, z = positions[name]
+        spec.worldbody.add_geom(
+            vis, name=f"base_{name}", type=mujoco.mjtGeom.mjGEOM_BOX, material="base",
+            pos=[x, y, z - 0.12], size=[0.06, 0.06, 0.01],
+        )  # fmt: skip
+        spec.worldbody.add_geom(
+            vis, name=f"column_{name}", type=mujoco.mjtGeom.mjGEOM_CYLINDER, material="base",
+            fromto=[x, y, z - 0.11, x, y, z - 0.03], size=[0.006, 0, 0],
+        )  # fmt: skip
+
+
+def to_xml(mech: Mechanism, *, timestep: float | None = None, provenance: str | None = None) -> str:
+    """The MJCF text of a mechanism (see ``build``)."""
+    return build(mech, timestep=timestep, provenance=provenance).to_xml()
+
+
+def scene_xml(model_file: str, name: str) -> str:
+    """A Menagerie-style ``scene.xml`` that includes ``model_file`` and adds floor, light, camera."""
+    return f"""<mujoco model="{name} scene">
+  <!-- Scene for {model_file}: the model file holds only the mechanism. View with
+       python -m mujoco.viewer --mjcf models/mjcf/<this file> -->
+  <include file="{model_file}"/>
+
+  <statistic center="-0.1 0 0" extent="0.5"/>
+
+  <visual>
+    <headlight diffuse="0.6 0.6 0.6" ambient="0.3 0.3 0.3" specular="0 0 0"/>
+    <rgba haze="0.15 0.25 0.35 1"/>
+    <global azimuth="90" elevation="-15"/>
+  </visual>
+
+  <asset>
+    <texture type="skybox" builtin="gradient" rgb1="0.3 0.5 0.7" rgb2="0 0 0" width="512" height="3072"/>
+    <texture type="2d" name="groundplane" builtin="checker" mark="edge" rgb1="0.2 0.3 0.4" rgb2="0.1 0.2 0.3"
+      markrgb="0.8 0.8 0.8" width="300" height="300"/>
+    <material name="groundplane" texture="groundplane" texuniform="true" texrepeat="5 5" reflectance="0.2"/>
+  </asset>
+
+  <worldbody>
+    <light pos="0 0 1.5" dir="0 0 -1" directional="true"/>
+    <geom name="floor" pos="0 0 -0.2" size="0 0 0.05" type="plane" material="groundplane" contype="0"
+      conaffinity="0"/>
+    <camera name="side" pos="-0.1 -0.8 0.1" xyaxes="1 0 0 0 0.1 1"/>
+  </worldbody>
+</mujoco>
+"""
+
+
+def builtin(stem: str) -> tuple[Mechanism, str]:
+    """The mechanism of a built-in file stem (``bare``, ``gloved``, ``gloved-paper-optimum``) and
+    its provenance line."""
+    model_name, params = BUILTIN_FILES[stem]
+    return model(model_name, params), f"{params}: {PARAMETER_SOURCES[params]}"
+
+
+def write_all(directory: str | Path) -> list[Path]:
+    """Write every built-in model file and its scene into ``directory``; returns the paths."""
+    out = Path(directory)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise HavmjError(f"--all {str(out)!r}: cannot create folder: {exc.strerror or exc}") from None
+    written = []
+    for stem in BUILTIN_FILES:
+        mech, provenance = builtin(stem)
+        files = {
+            f"{stem}.xml": to_xml(mech, provenance=provenance),
+            SCENES[stem]: scene_xml(f"{stem}.xml", stem),
+        }
+        for fname, text in files.items():
+            path = out / fname
+            try:
+                path.write_text(text)
+            except OSError as exc:
+                raise HavmjError(f"--all: cannot write {str(path)!r}: {exc.strerror or exc}") from None
+            written.append(path)
+    return written

@@ -1,0 +1,369 @@
+"""MuJoCo time simulation of a mechanism under base excitation, and its steady-state amplitudes.
+
+The model is the generated MJCF (``havmj.mjcf``): RK4, and the base motion ``z_b(t)`` entering as
+actuator forces ``k z_b + c z_b'`` read from the actuators' cubic control-history buffer, so every
+RK4 stage sees the base motion at its own time. The simulation starts from rest (all DOFs at 0 with
+0 velocity) at ``t = 0``, when the base motion starts.
+
+Steady state (``steady_state``): because the model is linear and starts from rest, the response is
+the steady state plus a transient decaying at least as fast as ``exp(-sigma t)``, with ``sigma`` the
+slowest decay rate of the state-space eigenvalues (``analytics.modes``). After the settling time
+``ln(1 / tolerance) / sigma`` (1.78 s for the paper's models with the default ``tolerance = 1e-10``:
+``sigma`` = 12.9 1/s) the complex amplitudes are fitted by least squares (``havmj.signals``) over a
+window of whole periods: of the one frequency (``method="sine"``), or of the common period of a
+multisine whose frequencies lie on a grid of step ``r`` (window ``1/r``, ``method="multisine"``).
+A multisine excites all frequencies in one run with Schroeder phases and is fitted jointly; it is
+exact for a linear model and as many times cheaper as there are frequencies.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from fractions import Fraction
+
+import mujoco
+import numpy as np
+from mujoco import rollout
+
+from analytics.modes import modes
+from havmj.errors import HavmjError
+from havmj.mechanism import Mechanism
+from havmj.mjcf import HISTORY_DELAY_STEPS, MjcfModel, build, default_timestep
+from havmj.signals import TimeResponse, fit_harmonics, settling_time
+
+#: Remaining fraction of the slowest transient when the fit window starts (see module docstring).
+SETTLE_TOLERANCE = 1e-10
+#: Longest fit window of one multisine run, s; denser frequency sets are split into several runs.
+MAX_WINDOW = 2.0
+#: Fit samples per period of the highest frequency (the fit decimates the steps to this rate).
+FIT_SAMPLES_PER_PERIOD = 4
+#: Steps per ``rollout`` call, bounding memory on long runs.
+CHUNK_STEPS = 200_000
+
+_STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
+
+
+def _positive(value: float, label: str, unit: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):
+        raise HavmjError(f"{label}: expected a number in {unit}, got {value!r}")
+    x = float(value)
+    if not (math.isfinite(x) and x > 0):
+        raise HavmjError(f"{label}: must be a finite number > 0 {unit}, got {value!r}")
+    return x
+
+
+@dataclass(frozen=True)
+class Multisine:
+    """Base motion ``z_b(t) = sum_j amplitude_j cos(2 pi freq_hz_j t + phase_j)`` in m.
+
+    ``freq_hz`` (Hz), ``amplitude`` (m) and ``phase`` (rad) have shape ``(F,)``.
+    """
+
+    freq_hz: np.ndarray
+    amplitude: np.ndarray
+    phase: np.ndarray
+
+    @classmethod
+    def sine(cls, freq_hz: float, amplitude: float = 1.0) -> Multisine:
+        """Single sine ``amplitude cos(2 pi f t)``."""
+        return cls(np.array([freq_hz], float), np.array([amplitude], float), np.zeros(1))
+
+    @classmethod
+    def schroeder(cls, freq_hz: np.ndarray, amplitude: float = 1.0) -> Multisine:
+        """Equal amplitudes with Schroeder phases ``-pi j (j - 1) / F`` (a low crest factor)."""
+        f = np.array(freq_hz, dtype=float, ndmin=1)
+        j = np.arange(1, f.size + 1)
+        return cls(f, np.full(f.size, float(amplitude)), -np.pi * j * (j - 1) / f.size)
+
+    def _terms(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        w = 2 * np.pi * self.freq_hz
+        arg = np.multiply.outer(np.asarray(t, float), w) + self.phase
+        return np.cos(arg) @ self.amplitude, -np.sin(arg) @ (self.amplitude * w)
+
+    def displacement(self, t: np.ndarray) -> np.ndarray:
+        """``z_b(t)`` in m, shape of ``t``."""
+        return self._terms(t)[0]
+
+    def velocity(self, t: np.ndarray) -> np.ndarray:
+        """``z_b'(t)`` in m/s, shape of ``t``."""
+        return self._terms(t)[1]
+
+
+class Simulator:
+    """A mechanism's MuJoCo model, recompiled from its ``MjSpec`` when the time step changes."""
+
+    def __init__(self, mech: Mechanism, timestep: float | None = None) -> None:
+        self.mechanism = mech
+        self.mjcf: MjcfModel = build(mech, timestep=timestep)
+        self.gains = self.mjcf.base_gains()
+        self._compiled: dict[float, mujoco.MjModel] = {}
+        self.steps = 0  # total simulated steps, for benchmarks
+
+    def model(self, timestep: float | None = None) -> mujoco.MjModel:
+        """The compiled model with time step ``timestep`` s (default: the spec's)."""
+        dt = self.mjcf.timestep if timestep is None else _positive(timestep, "timestep", "s")
+        if dt not in self._compiled:
+            self.mjcf.set_timestep(dt)
+            self._compiled[dt] = self.mjcf.compile()
+        return self._compiled[dt]
+
+    def run(
+        self,
+        excitation: Multisine,
+        n_steps: int,
+        *,
+        timestep: float | None = None,
+        record: Callable[[np.ndarray], np.ndarray] | None = None,
+        period_steps: int | None = None,
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """Simulate ``n_steps`` steps from rest; returns times ``(T,)`` in s and DOF positions
+        ``(T, n)`` in m at ``t = 0`` and after every step (``T = n_steps + 1``), or only at the step
+        indices ``record(np.arange(T))`` selects. ``period_steps``: the excitation repeats every so
+        many steps (a multisine on a grid), so its samples are computed for one period only."""
+        m = self.model(timestep)
+        dt = m.opt.timestep
+        d = mujoco.MjData(m)
+        delay = HISTORY_DELAY_STEPS * dt
+
+        def ctrl(t: np.ndarray) -> np.ndarray:
+            z, v = excitation._terms(t + delay)
+            return np.stack([z, v], axis=-1) @ self.gains.T
+
+        # Prefill the history with the (smooth) signal before t = 0 so that the cubic interpolation
+        # at t in [0, dt] is as accurate as later on; forces before t = 0 never act.
+        for i in range(m.nu):
+            ns = int(m.actuator_history[i, 0])
+            th = -dt * np.arange(ns)[::-1]
+            mujoco.mj_initCtrlHistory(m, d, i, th.copy(), np.ascontiguousarray(ctrl(th)[:, [i]]))
+        x = np.empty(mujoco.mj_stateSize(m, _STATE))
+        mujoco.mj_getState(m, d, x, _STATE)
+        keep = np.arange(n_steps + 1) if record is None else np.asarray(record(np.arange(n_steps + 1)))
+        t_out = [np.zeros(0)]
+        q_out = [np.zeros((0, m.nq))]
+        if keep.size and keep[0] == 0:
+            t_out.append(np.zeros(1))
+            q_out.append(np.zeros((1, m.nq)))
+        one_period = None if period_steps is None else ctrl(dt * np.arange(period_steps))
+        done = 0
+        while done < n_steps:
+            n = min(CHUNK_STEPS, n_steps - done)
+            if one_period is None:
+                u = ctrl(dt * np.arange(done, done + n))
+            else:
+                u = one_period[np.arange(done, done + n) % period_steps]
+            states, _ = rollout.rollout(m, d, x[None], u[None])
+            states = states[0]
+            rows = keep[(keep > done) & (keep <= done + n)] - done - 1
+            t_out.append(states[rows, 0])
+            q_out.append(states[rows, 1 : 1 + m.nq])
+            x = states[-1].copy()
+            done += n
+        self.steps += n_steps
+        if d.warning[mujoco.mjtWarning.mjWARN_BADQACC].number or not np.all(np.isfinite(x)):
+            raise HavmjError(
+                f"MuJoCo simulation of {self.mechanism.name!r} became unstable (bad qacc) at "
+                f"timestep {dt!r} s; use a smaller timestep"
+            )
+        return np.concatenate(t_out), np.concatenate(q_out)
+
+
+def simulate(
+    mech: Mechanism,
+    freq_hz: float,
+    duration: float,
+    *,
+    amplitude: float = 1.0,
+    sample_rate: float | None = None,
+) -> TimeResponse:
+    """MuJoCo simulation from rest under the base motion ``amplitude cos(2 pi freq_hz t)`` (m).
+
+    Parameters
+    ----------
+    mech : the mechanism.
+    freq_hz : excitation frequency in Hz, > 0.
+    duration : simulated time in s, > 0.
+    amplitude : base amplitude in m.
+    sample_rate : samples per s (the time step is shortened so that samples fall on steps);
+        ``None`` records every step.
+
+    Returns
+    -------
+    TimeResponse with ``t`` (T,) s from 0, ``z`` (T, n) m, ``zb`` (T,) m.
+    """
+    f = _positive(freq_hz, "frequency", "Hz")
+    T = _positive(duration, "duration", "s")
+    if isinstance(amplitude, bool) or not math.isfinite(float(amplitude)):
+        raise HavmjError(f"amplitude: must be a finite number of m, got {amplitude!r}")
+    dt = default_timestep(mech, f)
+    stride = 1
+    if sample_rate is not None:
+        ts = 1.0 / _positive(sample_rate, "sample_rate", "Hz")
+        stride = max(1, math.ceil(ts / dt - 1e-9))
+        dt = ts / stride
+    n_steps = max(1, math.floor(T / dt + 1e-9))
+    sim = Simulator(mech, dt)
+    t, q = sim.run(Multisine.sine(f, amplitude), n_steps, record=lambda k: k[::stride])
+    return TimeResponse(t, q, amplitude * np.cos(2 * np.pi * f * t), mech.dofs)
+
+
+@dataclass(frozen=True)
+class SteadyState:
+    """Steady-state complex amplitudes per unit base amplitude (m/m) from MuJoCo.
+
+    ``response`` has shape ``(F, n)`` with ``z_i(t) = Re(response[j, i] e^{i 2 pi f_j t})`` for a
+    base motion ``cos(2 pi f_j t)``. ``settling_time`` (s) is when the fits start, ``steps`` the
+    simulated steps over ``runs`` runs, ``wall_time`` in s.
+    """
+
+    freq_hz: np.ndarray
+    response: np.ndarray
+    dofs: tuple[str, ...]
+    method: str
+    timestep: float
+    settling_time: float
+    steps: int
+    runs: int
+    wall_time: float
+
+    def __iter__(self):
+        return iter((self.freq_hz, self.response))
+
+
+def grid_step(freq_hz: np.ndarray, max_denominator: int = 1000) -> float | None:
+    """Largest ``r`` (Hz) of which every frequency is an integer multiple, if the frequencies are
+    rationals with denominators <= ``max_denominator`` (to 1e-9 relative); else ``None``."""
+    fracs = []
+    for f in np.asarray(freq_hz, float):
+        q = Fraction(float(f)).limit_denominator(max_denominator)
+        if abs(float(q) - f) > 1e-9 * max(1.0, f):
+            return None
+        fracs.append(q)
+    den = math.lcm(*(q.denominator for q in fracs))
+    num = math.gcd(*(int(q * den) for q in fracs))
+    return num / den
+
+
+def plan(freq_hz: np.ndarray, max_window: float = MAX_WINDOW) -> list[tuple[np.ndarray, float]]:
+    """Split sorted unique frequencies into multisine runs: ``(indices, window s)`` each.
+
+    One run when the frequencies lie on a grid of step ``r >= 1 / max_window`` (window ``1/r``,
+    whole periods of every frequency); otherwise interleaved runs, each with a window of whole
+    periods of its lowest frequency and at least 4 / (its smallest spacing), within ``max_window``
+    where the lowest period allows.
+    """
+    f = np.asarray(freq_hz, float)
+    r = grid_step(f)
+    if r is not None and 1.0 / r <= max_window * (1 + 1e-12):
+        return [(np.arange(f.size), 1.0 / r)]
+    for groups in range(1, f.size + 1):
+        runs = []
+        for g in range(groups):
+            idx = np.arange(g, f.size, groups)
+            fg = f[idx]
+            need = 4.0 / np.min(np.diff(fg)) if fg.size > 1 else 0.0
+            window = math.ceil(max(need, 1.0 / fg[0]) * fg[0] - 1e-9) / fg[0]
+            runs.append((idx, window))
+        if max(w for _, w in runs) <= max(max_window, 1.0 / f[0] + 1e-12) or groups == f.size:
+            return runs
+    raise AssertionError("unreachable")
+
+
+def fit_periodic(t: np.ndarray, y: np.ndarray, freq_hz: np.ndarray, window: float) -> np.ndarray:
+    """``fit_harmonics`` for the case where it has a closed form: ``N`` samples ``t`` (s) evenly
+    spaced over exactly ``window`` s, with every frequency a whole number of cycles per window
+    below ``N / (2 window)``. The cosine/sine basis is then orthogonal, and the least-squares
+    amplitudes are the DFT bins ``Z_j = 2 Y[m_j] e^{-i w_j t_0} / N``, ``m_j = f_j window``.
+    ``y`` has shape ``(N, ...)``; returns ``(F, ...)`` complex, in ``fit_harmonics``' convention."""
+    t = np.asarray(t, float)
+    y = np.asarray(y, float)
+    n = t.size
+    f = np.asarray(freq_hz, float)
+    m = np.round(f * window).astype(int)
+    if np.any(m <= 0) or np.any(2 * m >= n) or abs((t[-1] - t[0]) * n / (n - 1) - window) > 1e-9 * window:
+        raise HavmjError("fit: samples do not cover whole periods below the Nyquist frequency")
+    Y = np.fft.rfft(y, axis=0)[m]
+    return 2 * Y / n * np.exp(-2j * np.pi * f * t[0]).reshape(-1, *([1] * (y.ndim - 1)))
+
+
+def steady_state(
+    mech: Mechanism,
+    freq_hz: np.ndarray | list[float] | float,
+    *,
+    method: str = "multisine",
+    timestep: float | None = None,
+    tolerance: float = SETTLE_TOLERANCE,
+    max_window: float = MAX_WINDOW,
+    simulator: Simulator | None = None,
+    progress: Callable[[int, int], None] | None = None,
+) -> SteadyState:
+    """Steady-state complex amplitudes per unit base amplitude from MuJoCo, shape ``(F, n)``.
+
+    Parameters
+    ----------
+    mech : the mechanism.
+    freq_hz : frequencies in Hz, shape ``(F,)``, each > 0 (duplicates allowed).
+    method : ``"multisine"`` (few runs, all frequencies at once) or ``"sine"`` (one run each).
+    timestep : RK4 step in s; default ``havmj.mjcf.default_timestep`` for the highest frequency
+        of a run (then shortened so that the fit window is a whole number of steps).
+    tolerance : remaining fraction of the slowest transient at the start of the fit.
+    max_window : longest multisine fit window in s.
+    progress : called as ``progress(done_runs, total_runs)``.
+    """
+    f_in = np.array(freq_hz, dtype=float, ndmin=1)
+    if f_in.ndim != 1 or f_in.size == 0:
+        raise HavmjError(f"frequencies: expected a non-empty list of Hz, got shape {f_in.shape}")
+    bad = ~np.isfinite(f_in) | (f_in <= 0)
+    if bad.any():
+        raise HavmjError(f"frequencies: each must be a finite number > 0 Hz, got {float(f_in[bad][0])!r}")
+    if method not in ("multisine", "sine"):
+        raise HavmjError(f"method: expected 'multisine' or 'sine', got {method!r}")
+    if not (0 < tolerance < 1):
+        raise HavmjError(f"tolerance: the remaining transient fraction must be in (0, 1), got {tolerance!r}")
+    _positive(max_window, "max_window", "s")
+    if timestep is not None:
+        _positive(timestep, "timestep", "s")
+    f, inverse = np.unique(f_in, return_inverse=True)
+    sim = simulator or Simulator(mech)
+    sigma = modes(mech).slowest_decay_rate
+    t_settle = settling_time(sigma, tolerance)
+    runs = [(np.array([i]), 1.0 / f[i]) for i in range(f.size)] if method == "sine" else plan(f, max_window)
+    Z = np.empty((f.size, mech.n_dof), complex)
+    start_steps = sim.steps
+    t0 = time.perf_counter()
+    dts = []
+    for done, (idx, window) in enumerate(runs):
+        fr = f[idx]
+        dt0 = timestep or default_timestep(mech, float(fr.max()))
+        dt = window / math.ceil(window / dt0 - 1e-9)
+        dts.append(dt)
+        n_win = round(window / dt)
+        n_start = math.ceil(t_settle / window - 1e-9) * n_win
+        excitation = Multisine.schroeder(fr) if fr.size > 1 else Multisine.sine(float(fr[0]))
+        cycles = fr * window
+        periodic = bool(np.all(np.abs(cycles - np.round(cycles)) < 1e-9 * np.maximum(1, cycles)))
+        stride = 1 if periodic else max(1, int(1.0 / (FIT_SAMPLES_PER_PERIOD * fr.max() * dt)))
+
+        def record(k, n_start=n_start, n_win=n_win, stride=stride):
+            return k[n_start : n_start + n_win : stride]
+
+        t, q = sim.run(
+            excitation, n_start + n_win, timestep=dt, record=record, period_steps=n_win if periodic else None
+        )
+        amp = fit_periodic(t, q, fr, window) if periodic else fit_harmonics(t, q, fr)
+        Z[idx] = amp * (np.exp(-1j * excitation.phase) / excitation.amplitude)[:, None]
+        if progress is not None:
+            progress(done + 1, len(runs))
+    return SteadyState(
+        f_in,
+        Z[inverse],
+        mech.dofs,
+        method,
+        float(min(dts)),
+        float(t_settle),
+        sim.steps - start_steps,
+        len(runs),
+        time.perf_counter() - t0,
+    )
