@@ -1,0 +1,290 @@
+"""``havmj optimize``: Pareto optimisation of the 14 glove parameters (paper Eqs. 22-24)."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from analytics.optimize import (
+    ALGORITHMS,
+    BOUNDS_HELP,
+    OBJECTIVES,
+    TABLE1_GLOVE,
+    OptimizeResult,
+    Progress,
+    load_bounds,
+    optimize,
+    paper_bounds,
+    recheck,
+)
+from havmj.cli import common
+from havmj.errors import HavmjError
+from havmj.hand_arm import GLOVE_PARAMETERS, GLOVED, PAPER_OPTIMUM, TABLE1, unit
+
+DESCRIPTION = (
+    """\
+Find the Pareto front of the 14 glove parameters {mg1..mg6 (kg), k4..k7 (N/m), c4..c7 (N s/m)}
+minimising the areas (Hz) under the palm (zp) and finger (zf) relative transmissibility curves
+over FMIN..FMAX Hz, on Table 1's hand, with pymoo. Writes into --out:
+  pareto.csv    one row per non-dominated design: the 14 parameters (SI units in the header),
+                area_palm and area_finger (Hz)
+  summary.json  settings, seed, wall time, evaluations, hypervolume and its reference point (Hz),
+                the areas of the paper's optimum and of Table 1's glove, how many front designs
+                dominate the paper's optimum, the extreme and knee designs, and a re-check of the
+                front (plain-solver areas, the knee's natural frequencies and peaks)
+  pareto.png    the front with the paper's optimum, Table 1's glove and the knee marked
+Same seed, same front. Progress goes to stderr.
+
+"""
+    + BOUNDS_HELP
+)
+
+#: Column header of each glove parameter in ``pareto.csv``.
+UNIT_TAGS = {"kg": "kg", "N/m": "N_per_m", "N s/m": "N_s_per_m"}
+
+
+def column(name: str) -> str:
+    """``pareto.csv`` header of a glove parameter, e.g. ``k4_N_per_m``."""
+    return f"{name}_{UNIT_TAGS[unit(name)]}"
+
+
+def register(sub) -> None:
+    p = sub.add_parser(
+        "optimize",
+        help="Pareto optimisation of the glove (areas under the relative palm and finger curves, Hz)",
+        description=DESCRIPTION,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    p.set_defaults(run=run_optimize)
+    p.add_argument("--algorithm", choices=ALGORITHMS, default="nsga2", help="pymoo algorithm (default nsga2)")
+    p.add_argument("--pop", type=int, default=100, help="population size (default 100)")
+    p.add_argument("--gens", type=int, default=200, help="number of generations (default 200)")
+    p.add_argument("--seed", type=int, default=1, help="random seed (default 1)")
+    p.add_argument("--fmin", type=float, default=0.0, help="first frequency of the grid, Hz (default 0)")
+    p.add_argument("--fmax", type=float, default=500.0, help="last frequency of the grid, Hz (default 500)")
+    p.add_argument("--df", type=float, default=1.0, help="grid step, Hz (default 1)")
+    p.add_argument(
+        "--bounds", metavar="FILE", default=None, help="TOML bounds file (format below; default: the paper's)"
+    )
+    p.add_argument(
+        "--out", metavar="DIR", default="out/optimize", help="output folder (default out/optimize)"
+    )
+    p.add_argument(
+        "--validate-knee",
+        action="store_true",
+        help="also simulate the knee design in MuJoCo (havmj.validate) at its peak frequencies and at "
+        "100 Hz and FMAX, and record the errors against the exact solution in summary.json",
+    )
+    p.add_argument("-q", "--quiet", action="store_true", help="no progress display")
+
+
+def run_optimize(args: argparse.Namespace) -> int:
+    bounds = load_bounds(args.bounds) if args.bounds is not None else paper_bounds()
+    out = Path(args.out)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise HavmjError(f"--out {args.out!r}: cannot create: {exc.strerror or exc}") from None
+    result = _run_with_progress(args, bounds)
+    check = recheck(result)
+    validation = _validate_knee(result, check) if args.validate_knee else None
+    summary = summarize(result, check, validation)
+    _write(out / "pareto.csv", pareto_csv(result))
+    _write(out / "summary.json", common.to_json(summary))
+    plot_front(result, out / "pareto.png")
+    if not args.quiet:
+        print(
+            f"{len(result.F)} designs on the front, {result.n_dominating} dominate the paper's optimum "
+            f"({result.paper_optimum_F[0]:.2f}, {result.paper_optimum_F[1]:.2f}) Hz; hypervolume "
+            f"{result.hypervolume:.1f} Hz^2; {result.n_evals} evaluations in {result.wall_time_s:.2f} s",
+            file=sys.stderr,
+        )
+        print(f"wrote {out / 'pareto.csv'}, {out / 'summary.json'}, {out / 'pareto.png'}", file=sys.stderr)
+    return 0
+
+
+def _run_with_progress(args: argparse.Namespace, bounds) -> OptimizeResult:
+    kwargs = dict(
+        pop=args.pop,
+        gens=args.gens,
+        seed=args.seed,
+        fmin=args.fmin,
+        fmax=args.fmax,
+        df=args.df,
+        bounds=bounds,
+        algorithm=args.algorithm,
+    )
+    if args.quiet:
+        return optimize(**kwargs)
+    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeElapsedColumn
+    from rich.progress import Progress as Bar
+
+    columns = (
+        TextColumn("{task.description}"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TimeElapsedColumn(),
+        TextColumn("{task.fields[status]}"),
+    )
+    with Bar(*columns, console=Console(stderr=True), transient=False) as bar:
+        task = bar.add_task(f"optimize ({args.algorithm})", total=args.gens, status="")
+
+        def report(p: Progress) -> None:
+            status = (
+                f"evals {p.n_evals}  best palm {p.best[0]:.1f} Hz  best finger {p.best[1]:.1f} Hz  "
+                f"HV {p.hypervolume:.0f} Hz^2"
+            )
+            bar.update(task, completed=p.generation, status=status)
+
+        return optimize(**kwargs, progress=report)
+
+
+def _design(result: OptimizeResult, row: int) -> dict[str, Any]:
+    return {
+        "row": row,
+        "params": result.design(row),
+        "area_palm": result.F[row, 0],
+        "area_finger": result.F[row, 1],
+    }
+
+
+def summarize(
+    result: OptimizeResult, check: dict[str, Any], validation: dict[str, Any] | None = None
+) -> dict[str, Any]:
+    """The ``summary.json`` content (areas in Hz, hypervolume in Hz^2, parameters in SI units)."""
+    f = result.freq_hz
+    knee = {**_design(result, result.knee), **{k: v for k, v in check["knee"].items() if k != "row"}}
+    return {
+        "units": {
+            "area": "Hz (integral of relative transmissibility over frequency)",
+            "hypervolume": "Hz^2",
+            "params": {p: unit(p) for p in GLOVE_PARAMETERS},
+        },
+        "settings": {
+            "algorithm": result.algorithm,
+            "pop": result.pop,
+            "gens": result.gens,
+            "seed": result.seed,
+            "fmin_hz": f[0],
+            "fmax_hz": f[-1],
+            "df_hz": f[1] - f[0],
+            "n_freq": f.size,
+            "bounds_source": result.bounds.source,
+            "bounds": result.bounds.to_dict(),
+            "hand": "Table 1",
+        },
+        "seed": result.seed,
+        "wall_time_s": result.wall_time_s,
+        "n_evals": result.n_evals,
+        "n_fallback_plain_solve": result.n_fallback,
+        "objectives": list(OBJECTIVES),
+        "hypervolume": {
+            "value": result.hypervolume,
+            "ref_point": result.ref_point,
+            "ref_point_meaning": "areas of a glove with relative transmissibility 1 at every frequency",
+        },
+        "n_front": len(result.F),
+        "paper_optimum": {
+            "area_palm": result.paper_optimum_F[0],
+            "area_finger": result.paper_optimum_F[1],
+            "params": dict(zip(GLOVE_PARAMETERS, PAPER_OPTIMUM.tolist(), strict=True)),
+        },
+        "table1_glove": {
+            "area_palm": result.table1_F[0],
+            "area_finger": result.table1_F[1],
+            "params": dict(zip(GLOVE_PARAMETERS, TABLE1_GLOVE.tolist(), strict=True)),
+            "note": "outside the optimisation bounds (ERRATA point 6)",
+        },
+        "n_dominating_paper_optimum": result.n_dominating,
+        "dominating_rows": np.flatnonzero(result.dominating),
+        "extremes": {name: _design(result, row) for name, row in result.extremes.items()},
+        "knee": knee,
+        "recheck": {"max_rel_area_error_vs_plain_solve": check["max_rel_area_error"]},
+        "knee_validation": validation,
+    }
+
+
+def pareto_csv(result: OptimizeResult) -> str:
+    """``pareto.csv``: the 14 parameters (SI units in the header) and the two areas (Hz) per design."""
+    header = [column(p) for p in GLOVE_PARAMETERS] + list(OBJECTIVES)
+    cols = [result.X[:, i] for i in range(len(GLOVE_PARAMETERS))] + [result.F[:, 0], result.F[:, 1]]
+    f = result.freq_hz
+    comments = [
+        f"havmj optimize: Pareto front ({result.algorithm}, pop {result.pop}, gens {result.gens}, "
+        f"seed {result.seed}), sorted by area_palm",
+        f"area_palm, area_finger in Hz: area under the relative transmissibility of zp, zf over "
+        f"{f[0]:g}-{f[-1]:g} Hz (step {f[1] - f[0]:g} Hz)",
+    ]
+    return common.to_csv(header, cols, comments)
+
+
+def plot_front(result: OptimizeResult, path: Path) -> None:
+    """Draw the front with the paper's optimum, Table 1's glove and the knee marked; save ``path``."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(7, 5), dpi=120)
+    F = result.F
+    dom = result.dominating
+    ax.plot(F[:, 0], F[:, 1], "-", color="0.7", lw=1, zorder=1)
+    ax.scatter(F[~dom, 0], F[~dom, 1], s=14, color="tab:blue", label="Pareto front", zorder=2)
+    ax.scatter(
+        F[dom, 0],
+        F[dom, 1],
+        s=14,
+        color="tab:green",
+        label="front designs dominating the paper's optimum",
+        zorder=2,
+    )
+    po, t1 = result.paper_optimum_F, result.table1_F
+    ax.scatter(
+        *po, marker="X", s=90, color="tab:red", label=f"paper's optimum ({po[0]:.1f}, {po[1]:.1f})", zorder=3
+    )
+    ax.scatter(
+        *t1, marker="s", s=60, color="tab:orange", label=f"Table 1 glove ({t1[0]:.1f}, {t1[1]:.1f})", zorder=3
+    )
+    k = F[result.knee]
+    ax.scatter(*k, marker="*", s=160, color="black", label=f"knee ({k[0]:.1f}, {k[1]:.1f})", zorder=4)
+    f = result.freq_hz
+    ax.set_xlabel(f"area under relative palm transmissibility, {f[0]:g}-{f[-1]:g} Hz (Hz)")
+    ax.set_ylabel(f"area under relative finger transmissibility, {f[0]:g}-{f[-1]:g} Hz (Hz)")
+    ax.set_title(
+        f"havmj optimize: {result.algorithm}, pop {result.pop}, {result.gens} generations, seed {result.seed}"
+    )
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    try:
+        fig.savefig(path)
+    except OSError as exc:
+        raise HavmjError(f"--out: cannot write {str(path)!r}: {exc.strerror or exc}") from None
+    finally:
+        plt.close(fig)
+
+
+def _validate_knee(result: OptimizeResult, check: dict[str, Any]) -> dict[str, Any]:
+    """MuJoCo validation of the knee design (``havmj.validate``) at its peak frequencies, 100 Hz, FMAX."""
+    try:
+        from havmj.validate import validate
+    except ImportError as exc:
+        raise HavmjError(f"--validate-knee: havmj.validate is not available ({exc})") from None
+    knee = check["knee"]
+    f = result.freq_hz
+    freqs = {knee["palm_peak_freq_hz"], knee["finger_peak_freq_hz"], 100.0, float(f[-1])}
+    freqs = sorted(x for x in freqs if 0 < x <= f[-1])
+    mech = GLOVED.mechanism({**TABLE1, **result.design(result.knee)}, name="gloved-knee")
+    return validate(mech, freqs).to_dict()
+
+
+def _write(path: Path, text: str) -> None:
+    try:
+        path.write_text(text)
+    except OSError as exc:
+        raise HavmjError(f"--out: cannot write {str(path)!r}: {exc.strerror or exc}") from None
