@@ -54,7 +54,7 @@ OBJECTIVES = ("area_palm", "area_finger")
 TABLE1_GLOVE = np.array([TABLE1[p] for p in GLOVE_PARAMETERS], float)
 
 #: Algorithms ``optimize`` knows, by CLI name.
-ALGORITHMS = ("nsga2", "smsemoa", "spea2", "agemoea")
+ALGORITHMS = ("nsga2", "nsga3", "smsemoa", "spea2")
 
 BOUNDS_HELP = """\
 Bounds file (TOML): one entry per glove parameter to change, 'name = [lower, upper]' in SI units
@@ -295,15 +295,17 @@ def _algorithm(name: str, pop: int):
     if name == "smsemoa":
         from pymoo.algorithms.moo.sms import SMSEMOA
 
-        return SMSEMOA(pop_size=pop)
+        return SMSEMOA(pop_size=pop, crossover=SBX(eta=5, prob=0.9), mutation=PM(eta=5))
     if name == "spea2":
         from pymoo.algorithms.moo.spea2 import SPEA2
 
-        return SPEA2(pop_size=pop)
-    if name == "agemoea":
-        from pymoo.algorithms.moo.age import AGEMOEA
+        return SPEA2(pop_size=pop, crossover=SBX(eta=5, prob=0.9), mutation=PM(eta=5))
+    if name == "nsga3":
+        from pymoo.algorithms.moo.nsga3 import NSGA3
+        from pymoo.util.ref_dirs import get_reference_directions
 
-        return AGEMOEA(pop_size=pop)
+        ref_dirs = get_reference_directions("das-dennis", 2, n_partitions=pop - 1)
+        return NSGA3(ref_dirs, pop_size=pop, crossover=SBX(eta=5, prob=0.9), mutation=PM(eta=5))
     raise HavmjError(f"--algorithm: unknown algorithm {name!r} (choose from {', '.join(ALGORITHMS)})")
 
 
