@@ -52,8 +52,8 @@ _ROLES = {
     "z0": ("arm", (214, 170, 130)),
     "zp": ("palm", (235, 190, 150)),
     "zf": ("fingers", (235, 190, 150)),
-    "ztp": ("palm tissue", (240, 130, 140)),
-    "ztf": ("finger tissue", (240, 130, 140)),
+    "ztp": ("tissue", (240, 130, 140)),
+    "ztf": ("tissue", (240, 130, 140)),
     "zH": ("handle", (150, 160, 175)),
 }
 _PALETTE = [(31, 119, 180), (255, 127, 14), (44, 160, 44), (214, 39, 40), (148, 103, 189), (140, 86, 75)]
@@ -73,9 +73,12 @@ def color(dof: str, index: int) -> tuple[int, int, int]:
     return _ROLES[dof][1] if dof in _ROLES else _PALETTE[index % len(_PALETTE)]
 
 
+_SERIES = {"z0": 0, "zf": 1, "zp": 2, "zH": 3, "ztp": 4, "ztf": 5}
+
+
 def series_color(dof: str, index: int) -> tuple[int, int, int]:
-    """Colour of a body's curves; distinct per DOF, unlike the skin-coloured boxes."""
-    return _PALETTE[index % len(_PALETTE)]
+    """Colour of a body's curves: distinct per DOF, the same for a DOF in every model."""
+    return _PALETTE[_SERIES.get(dof, index) % len(_PALETTE)]
 
 
 def layout(mech: Mechanism) -> dict[str, np.ndarray]:
@@ -277,11 +280,15 @@ def log_scene(
     for kind, points in anchors.items():
         for body, point in points:
             track[(kind, body)] = point + scale * moving[kind][:, None] * up
+    pos = np.stack([rest[d] for d in mech.dofs])
+    gap = np.linalg.norm(pos[:, None] - pos[None], axis=-1) + np.diag(np.full(len(pos), np.inf))
     for i, d in enumerate(mech.dofs):
         path = f"{prefix}scene/bodies/{d}"
+        # the role only where there is room for it; the time series legend always has it
+        text = label(d) if gap[i].min() >= 0.08 else d
         rec.log(
             path,
-            rr.Boxes3D(half_sizes=[sizes[i]], colors=[color(d, i)], labels=[label(d)], fill_mode="solid"),
+            rr.Boxes3D(half_sizes=[sizes[i]], colors=[color(d, i)], labels=[text], fill_mode="solid"),
             static=True,
         )
         rec.send_columns(path, indexes=index, columns=rr.Boxes3D.columns(centers=track[d]))
@@ -319,7 +326,7 @@ def log_scene(
             strips = spring(a, b, perp, offset=0.007 if both else 0.0)
             rec.log(
                 f"{prefix}scene/links/{link.name}/spring",
-                rr.LineStrips3D.from_fields(colors=[_SPRING_COLOR], radii=[0.0012], labels=[link.name]),
+                rr.LineStrips3D.from_fields(colors=[_SPRING_COLOR], radii=[0.0012]),
                 static=True,
             )
             rec.send_columns(
@@ -439,6 +446,20 @@ def describe(
     return "\n".join(lines) + "\n"
 
 
+def _eye(mech: Mechanism, compare: Mechanism | None) -> rrb.EyeControls3D:
+    """A camera in front (-y) of the scene, looking at the middle of the laid-out bodies."""
+    rest = np.stack([p for m in (mech, compare) if m is not None for p in layout(m).values()])
+    low, high = rest.min(axis=0), rest.max(axis=0)
+    low[2] -= ANCHOR_DROP + (-COMPARE_OFFSET[2] if compare is not None else 0.0)
+    centre = (low + high) / 2
+    size = max(high[0] - low[0], 1.6 * (high[2] - low[2])) + 0.1
+    return rrb.EyeControls3D(
+        position=[centre[0], centre[1] - 1.1 * size, centre[2] + 0.1 * size],
+        look_target=centre.tolist(),
+        eye_up=[0.0, 0.0, 1.0],
+    )
+
+
 def blueprint(mech: Mechanism, compare: Mechanism | None, freq_hz: float, scale: float) -> rrb.Blueprint:
     """Layout: 3D scene and info on the left; time series and FRF tabs on the right."""
     period = 1.0 / freq_hz
@@ -451,11 +472,7 @@ def blueprint(mech: Mechanism, compare: Mechanism | None, freq_hz: float, scale:
         origin="/",
         contents=contents,
         name=f"3D scene (displacement x {scale:g})",
-        eye_controls=rrb.EyeControls3D(
-            position=[0.0, -0.9, 0.05],
-            look_target=[0.0, 0.0, -0.05 if compare else 0.0],
-            eye_up=[0.0, 0.0, 1.0],
-        ),
+        eye_controls=_eye(mech, compare),
     )
     series = [
         rrb.TimeSeriesView(
@@ -496,6 +513,7 @@ def blueprint(mech: Mechanism, compare: Mechanism | None, freq_hz: float, scale:
             rrb.Vertical(*series, rrb.Tabs(*tabs), row_shares=[1] * len(series) + [len(series)]),
             column_shares=[1, 1],
         ),
-        rrb.TimePanel(state="expanded"),
-        collapse_panels=False,
+        rrb.BlueprintPanel(state="collapsed"),
+        rrb.SelectionPanel(state="collapsed"),
+        rrb.TimePanel(state="collapsed"),
     )
