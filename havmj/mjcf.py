@@ -33,7 +33,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from analytics.modes import modes
+from analytics.modes import state_matrix
 from havmj.errors import HavmjError
 from havmj.hand_arm import PARAMETER_SOURCES, model
 from havmj.mechanism import BASE, GROUND, Mechanism
@@ -102,7 +102,7 @@ def default_timestep(mech: Mechanism, f_max_hz: float = F_MAX_HZ) -> float:
     """
     if not (math.isfinite(f_max_hz) and f_max_hz > 0):
         raise HavmjError(f"f_max: must be a finite number > 0 Hz, got {f_max_hz!r}")
-    fastest = float(np.max(np.abs(modes(mech).eigenvalues)))
+    fastest = float(np.max(np.abs(np.linalg.eigvals(state_matrix(mech)))))
     dt = 1.0 / (STEPS_PER_PERIOD * f_max_hz)
     if fastest > 0:
         dt = min(dt, MODE_STEP / fastest)

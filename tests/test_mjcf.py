@@ -1,0 +1,284 @@
+"""Generated MJCF: checked-in files up to date, read back against the mechanism, MuJoCo's
+linearisation against the analytic modes, Menagerie conventions, and the ``havmj mjcf`` command."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import mujoco
+import numpy as np
+import pytest
+
+from analytics.modes import modes
+from havmj import mjcf
+from havmj.cli import main
+from havmj.mechanism import BASE, GROUND, Body, Link, Mechanism
+
+ROOT = Path(__file__).resolve().parents[1]
+MJCF_DIR = ROOT / "models" / "mjcf"
+DATA = Path(__file__).parent / "data"
+STEMS = list(mjcf.BUILTIN_FILES)
+
+
+def expected_files() -> dict[str, str]:
+    out = {}
+    for stem in STEMS:
+        mech, provenance = mjcf.builtin(stem)
+        out[f"{stem}.xml"] = mjcf.to_xml(mech, provenance=provenance)
+        out[mjcf.SCENES[stem]] = mjcf.scene_xml(f"{stem}.xml", stem)
+    return out
+
+
+def test_checked_in_files_match_the_generator():
+    expected = expected_files()
+    on_disk = {p.name for p in MJCF_DIR.glob("*.xml")}
+    assert on_disk == set(expected), "models/mjcf has stale or missing files: run `make models`"
+    for name, text in expected.items():
+        assert (MJCF_DIR / name).read_text() == text, f"models/mjcf/{name} is stale: run `make models`"
+
+
+def _id(m, kind, name):
+    i = mujoco.mj_name2id(m, kind, name)
+    assert i >= 0, f"no {kind} named {name!r}"
+    return i
+
+
+def check_read_back(m: mujoco.MjModel, mech: Mechanism) -> None:
+    """Joint count and type, masses, tendons, joint springs/dampers and base actuators vs ``mech``."""
+    obj = mujoco.mjtObj
+    assert m.njnt == m.nq == m.nv == mech.n_dof
+    assert np.all(m.jnt_type == mujoco.mjtJoint.mjJNT_SLIDE)
+    np.testing.assert_array_equal(m.jnt_axis, np.tile([0.0, 0.0, 1.0], (mech.n_dof, 1)))
+    np.testing.assert_array_equal(m.opt.gravity, 0.0)
+    assert m.opt.integrator == mujoco.mjtIntegrator.mjINT_RK4
+    k_joint = dict.fromkeys(mech.dofs, 0.0)
+    c_joint = dict.fromkeys(mech.dofs, 0.0)
+    base_gain: dict[str, float] = {}
+    for body in mech.bodies:
+        b = _id(m, obj.mjOBJ_BODY, body.name)
+        j = _id(m, obj.mjOBJ_JOINT, body.name)
+        assert m.jnt_bodyid[j] == b and m.body_parentid[b] == 0
+        assert m.body_mass[b] == pytest.approx(body.mass, rel=1e-14)
+        np.testing.assert_array_equal(m.body_ipos[b], 0.0)
+    assert np.isclose(m.body_mass.sum(), sum(b.mass for b in mech.bodies), rtol=1e-14)
+    n_tendons = 0
+    for link in mech.links:
+        if GROUND in (link.a, link.b) or BASE in (link.a, link.b):
+            body = link.b if link.a in (GROUND, BASE) else link.a
+            k_joint[body] += link.stiffness
+            c_joint[body] += link.damping
+            if BASE in (link.a, link.b):
+                for kind, gain in (("spring", link.stiffness), ("damper", link.damping)):
+                    name = f"{link.name}_{kind}"
+                    if gain == 0:
+                        assert mujoco.mj_name2id(m, obj.mjOBJ_ACTUATOR, name) == -1
+                        continue
+                    a = _id(m, obj.mjOBJ_ACTUATOR, name)
+                    assert m.actuator_trnid[a, 0] == _id(m, obj.mjOBJ_JOINT, body)
+                    assert m.actuator_gear[a, 0] == 1.0
+                    base_gain[name] = m.actuator_gainprm[a, 0]
+                    assert base_gain[name] == pytest.approx(gain, rel=1e-14)
+            continue
+        n_tendons += 1
+        t = _id(m, obj.mjOBJ_TENDON, link.name)
+        assert m.tendon_stiffness[t] == pytest.approx(link.stiffness, rel=1e-14)
+        assert m.tendon_damping[t] == pytest.approx(link.damping, rel=1e-14)
+        np.testing.assert_array_equal(m.tendon_lengthspring[t], 0.0)
+        adr, num = m.tendon_adr[t], m.tendon_num[t]
+        assert num == 2
+        wraps = {int(m.wrap_objid[adr + i]): float(m.wrap_prm[adr + i]) for i in range(num)}
+        assert wraps == {_id(m, obj.mjOBJ_JOINT, link.a): 1.0, _id(m, obj.mjOBJ_JOINT, link.b): -1.0}
+    assert m.ntendon == n_tendons
+    assert m.nu == len(base_gain)
+    for dof in mech.dofs:
+        j = _id(m, obj.mjOBJ_JOINT, dof)
+        assert m.jnt_stiffness[j] == pytest.approx(k_joint[dof], rel=1e-15)
+        assert m.dof_damping[m.jnt_dofadr[j]] == pytest.approx(c_joint[dof], rel=1e-15)
+        assert m.qpos_spring[m.jnt_qposadr[j]] == 0.0
+
+
+@pytest.mark.parametrize("stem", STEMS)
+def test_file_loads_and_reads_back_the_mechanism(stem):
+    m = mujoco.MjModel.from_xml_path(str(MJCF_DIR / f"{stem}.xml"))
+    mech, _ = mjcf.builtin(stem)
+    check_read_back(m, mech)
+    assert m.nkey == 1 and mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_KEY, "home") == 0
+
+
+def test_non_chain_mechanism_reads_back():
+    mech = Mechanism.load(DATA / "nonchain.toml")
+    model = mjcf.build(mech)
+    m = model.compile()
+    check_read_back(m, mech)
+    # Handles were kept for every element created.
+    assert set(model.joints) == set(mech.dofs)
+    assert set(model.tendons) == {"kab", "kbc", "kca", "cd", "bd"}
+    assert [kind for _, kind in model.actuators["ka2"]] == ["spring"]
+
+
+def rk4_polynomial(z: np.ndarray) -> np.ndarray:
+    """Amplification factor of one classical RK4 step on ``x' = lambda x``, ``z = lambda dt``."""
+    return 1 + z + z**2 / 2 + z**3 / 6 + z**4 / 24
+
+
+def continuous_state_matrix(m: mujoco.MjModel) -> np.ndarray:
+    """``A`` of ``x' = A x``, ``x = [q, v]``, by central differences of MuJoCo's forward dynamics
+    (``qacc`` from ``mj_forward``) at rest with zero controls; exact up to rounding for a linear model."""
+    d = mujoco.MjData(m)
+    nv = m.nv
+    A = np.zeros((2 * nv, 2 * nv))
+    A[:nv, nv:] = np.eye(nv)
+    eps = 1e-6
+    for col in range(2 * nv):
+        acc = []
+        for sign in (1.0, -1.0):
+            mujoco.mj_resetData(m, d)
+            (d.qpos if col < nv else d.qvel)[col % nv] = sign * eps
+            mujoco.mj_forward(m, d)
+            acc.append(d.qacc.copy())
+        A[nv:, col] = (acc[0] - acc[1]) / (2 * eps)
+    return A
+
+
+def rk4_step_matrix(m: mujoco.MjModel) -> np.ndarray:
+    """The one-step map ``x_{k+1} = Phi x_k`` of MuJoCo's RK4 ``mj_step``, column by column."""
+    d = mujoco.MjData(m)
+    nv = m.nv
+    Phi = np.zeros((2 * nv, 2 * nv))
+    for col in range(2 * nv):
+        mujoco.mj_resetData(m, d)
+        (d.qpos if col < nv else d.qvel)[col % nv] = 1.0
+        mujoco.mj_step(m, d)
+        Phi[:, col] = np.concatenate([d.qpos, d.qvel])
+    return Phi
+
+
+def match(found: np.ndarray, expected: np.ndarray) -> np.ndarray:
+    """``found`` reordered so that each entry is the nearest to the corresponding expected one."""
+    order = [int(np.argmin(np.abs(found - e))) for e in expected]
+    assert sorted(order) == list(range(found.size))
+    return found[order]
+
+
+@pytest.mark.parametrize("stem", STEMS)
+def test_linearised_model_has_the_analytic_eigenvalues(stem):
+    """MuJoCo's linearisation of each generated file has the eigenvalues of ``analytics.modes``:
+    continuous time (finite differences of ``mj_forward``) to 1e-8, and one RK4 ``mj_step`` has
+    the eigenvalues ``R(lambda dt)`` of classical RK4 (``mjd_transitionFD`` does not support RK4)."""
+    m = mujoco.MjModel.from_xml_path(str(MJCF_DIR / f"{stem}.xml"))
+    lam = modes(mjcf.builtin(stem)[0]).eigenvalues
+    lam = np.concatenate([lam, lam.conj()[lam.imag > 0]])
+    assert lam.size == 2 * m.nv
+    found = match(np.linalg.eigvals(continuous_state_matrix(m)), lam)
+    np.testing.assert_allclose(found, lam, rtol=1e-8)
+    dt = m.opt.timestep
+    mu = match(np.linalg.eigvals(rk4_step_matrix(m)), rk4_polynomial(lam * dt))
+    np.testing.assert_allclose(mu, rk4_polynomial(lam * dt), rtol=0, atol=1e-12)
+    # ... so MuJoCo's discrete modes are the true ones to O((lambda dt)^5) per step.
+    np.testing.assert_allclose(np.log(mu) / dt, lam, rtol=1e-4)
+
+
+@pytest.mark.parametrize("stem", STEMS)
+def test_scene_loads_and_steps_without_warnings(stem):
+    m = mujoco.MjModel.from_xml_path(str(MJCF_DIR / mjcf.SCENES[stem]))
+    d = mujoco.MjData(m)
+    mujoco.mj_resetDataKeyframe(m, d, 0)
+    d.ctrl[:] = 0.01
+    for _ in range(200):
+        mujoco.mj_step(m, d)
+    assert all(w.number == 0 for w in d.warning)
+    assert np.all(np.isfinite(d.qpos)) and np.any(d.qpos != 0)
+    assert mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, "floor") >= 0
+
+
+@pytest.mark.parametrize("stem", STEMS)
+def test_menagerie_conventions(stem):
+    text = (MJCF_DIR / f"{stem}.xml").read_text()
+    blocks = [
+        "<compiler",
+        "<option",
+        "<default>",
+        "<asset>",
+        "<worldbody>",
+        "<tendon>",
+        "<actuator>",
+        "<keyframe>",
+    ]
+    positions = [text.index(b) for b in blocks]
+    assert positions == sorted(positions)
+    assert text.index("<!--") < positions[0]
+    mech, provenance = mjcf.builtin(stem)
+    header = text[text.index("<!--") : text.index("-->")]
+    assert f"DOFs ({mech.n_dof}" in header and ", ".join(mech.dofs) in header
+    assert provenance in header and "SI" in header
+    assert f'<default class="{mech.name}">' in text and '<default class="visual">' in text
+    # Every body has an explicit inertial, and every geom is in the visual class.
+    assert text.count("<inertial") == text.count("<body ") == mech.n_dof
+    world = text[text.index("<worldbody>") :]
+    assert len(re.findall(r"<geom ", world)) == len(re.findall(r'<geom name="[^"]+" class="visual"', world))
+    scene = (MJCF_DIR / mjcf.SCENES[stem]).read_text()
+    assert f'<include file="{stem}.xml"/>' in scene
+
+
+def test_visual_layout_without_positions():
+    mech = Mechanism(
+        "free-layout",
+        (Body("p", 1.0), Body("q", 0.5), Body("r", 0.2, (0.3, 0.1, 0.0))),
+        (
+            Link("a", "p", GROUND, 100.0, 1.0),
+            Link("b", "q", "p", 50.0, 0.0),
+            Link("c", "r", BASE, 0.0, 2.0),
+            Link("d", "r", "q", 30.0, 0.5),
+        ),
+    )
+    m = mjcf.build(mech).compile()
+    pos = {name: m.body(name).pos.copy() for name in mech.dofs}
+    assert len({tuple(p) for p in pos.values()}) == 3
+    np.testing.assert_array_equal(pos["r"], [0.3, 0.1, 0.0])
+    assert m.nu == 1 and m.actuator("c_damper").gainprm[0] == 2.0
+
+
+def test_timestep_choice():
+    mech, _ = mjcf.builtin("gloved-paper-optimum")
+    fastest = np.max(np.abs(modes(mech).eigenvalues))
+    dt = mjcf.default_timestep(mech)
+    assert dt <= 1 / (mjcf.STEPS_PER_PERIOD * mjcf.F_MAX_HZ) and fastest * dt <= mjcf.MODE_STEP
+    assert dt > 0.5 * min(1 / (mjcf.STEPS_PER_PERIOD * mjcf.F_MAX_HZ), mjcf.MODE_STEP / fastest)
+    assert [mjcf.nice_step(x) for x in (9.9e-5, 5e-5, 3.1e-5, 2.2e-4)] == [8e-5, 5e-5, 2.5e-5, 2e-4]
+
+
+def run(capsys, *argv):
+    code = main(list(argv))
+    out = capsys.readouterr()
+    return code, out.out, out.err
+
+
+def test_cli_writes_one_file_and_all(capsys, tmp_path):
+    target = tmp_path / "g.xml"
+    code, _, _ = run(capsys, "mjcf", "gloved", "--params", "paper-optimum", "-o", str(target))
+    assert code == 0
+    assert target.read_text() == (MJCF_DIR / "gloved-paper-optimum.xml").read_text()
+    code, out, _ = run(capsys, "mjcf", str(DATA / "nonchain.toml"))
+    assert code == 0 and out.startswith('<mujoco model="nonchain">')
+    code, _, err = run(capsys, "mjcf", "--all", str(tmp_path / "all"))
+    assert code == 0 and err.count("wrote") == 6
+    for name, text in expected_files().items():
+        assert (tmp_path / "all" / name).read_text() == text
+
+
+@pytest.mark.parametrize(
+    ("argv", "needle"),
+    [
+        (["mjcf"], "MODEL"),
+        (["mjcf", "gloved", "--all", "x"], "--all"),
+        (["mjcf", "nosuch"], "nosuch"),
+        (["mjcf", "gloved", "--params", "nosuch"], "nosuch"),
+        (["mjcf", "gloved", "--timestep", "-1"], "timestep"),
+        (["mjcf", str(DATA / "nonchain.toml"), "--params", "table1"], "--params"),
+    ],
+)
+def test_cli_bad_input(capsys, argv, needle):
+    code, out, err = run(capsys, *argv)
+    assert code == 2 and out == ""
+    assert err.count("\n") == 1 and err.startswith("havmj mjcf: error:") and needle in err

@@ -1,0 +1,113 @@
+"""Cross-validation of MuJoCo against the exact HBM solution: the paper's models at 1-500 Hz,
+a mechanism that is not a chain, the JSON contract and exit codes of ``havmj validate``."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from analytics.hbm import frequency_response
+from havmj.cli import main
+from havmj.hand_arm import model
+from havmj.mechanism import Mechanism
+from havmj.validate import TOLERANCE, validate
+
+DATA = Path(__file__).parent / "data"
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.mark.parametrize("name", ["bare", "gloved"])
+@pytest.mark.parametrize("params", ["table1", "paper-optimum"])
+def test_mujoco_agrees_with_hbm_from_1_to_500_hz(name, params):
+    """Every DOF, every integer frequency 1-500 Hz, default settings: relative error of the complex
+    amplitude (magnitude and phase) below 1e-4."""
+    mech = model(name, params)
+    f = np.arange(1.0, 501.0)
+    v = validate(mech, f)
+    assert v.tolerance == TOLERANCE == 1e-4
+    assert v.passed and v.max_rel_error < 1e-4
+    # The comparison is against the independent exact solution, and the error is a real one.
+    np.testing.assert_array_equal(v.hbm, frequency_response(mech, f).response)
+    assert 1e-6 < v.max_rel_error and np.all(v.mujoco_error[:50] < 1e-7)
+    phase = np.abs(np.angle(v.mujoco / v.hbm))
+    magnitude = np.abs(np.abs(v.mujoco) / np.abs(v.hbm) - 1)
+    assert phase.max() < 1e-4 and magnitude.max() < 1e-4
+
+
+def test_non_chain_mechanism_passes_validation():
+    """Two links to base (one written base -> body), one to ground, a loop of three bodies, a
+    damper-only and a spring-only link; MuJoCo and solve_ivp both agree with HBM."""
+    mech = Mechanism.load(DATA / "nonchain.toml")
+    f = np.array([0.5, 5.6, 42.86, 75.0, 200.0, 500.0])
+    v = validate(mech, f, solve_ivp=True)
+    assert v.passed and v.max_rel_error < 1e-4
+    assert np.max(v.solve_ivp_error) < 1e-6
+
+
+def run(capsys, *argv):
+    code = main(list(argv))
+    out = capsys.readouterr()
+    return code, out.out, out.err
+
+
+def test_cli_json_contract(capsys):
+    code, out, _ = run(capsys, "validate", "gloved", "--freqs", "1,50.8,500", "--format", "json")
+    assert code == 0
+    data = json.loads(out)
+    assert {"model", "freq_hz", "dofs", "max_rel_error", "per_dof", "tolerance", "passed"} <= set(data)
+    assert data["model"] == "gloved" and data["freq_hz"] == [1.0, 50.8, 500.0] and data["passed"] is True
+    assert data["dofs"] == list(model("gloved").dofs) and data["tolerance"] == 1e-4
+    per_dof = np.array([data["per_dof"][d] for d in data["dofs"]])
+    assert per_dof.shape == (6, 3) and data["max_rel_error"] == per_dof.max() < 1e-4
+    v = validate(model("gloved"), [1.0, 50.8, 500.0])
+    np.testing.assert_allclose(per_dof.T, v.mujoco_error, rtol=1e-9)
+
+
+def test_cli_table_solve_ivp_and_any_mechanism_file(capsys):
+    code, out, _ = run(capsys, "validate", str(DATA / "nonchain.toml"), "--freqs", "3,300", "--solve-ivp")
+    assert code == 0
+    lines = out.splitlines()
+    assert lines[1].split() == ["freq_hz", "a", "b", "c", "d", "max", "ivp_max"]
+    assert len(lines) == 2 + 2 + 2 and "PASSED" in lines[-2]
+
+
+def test_cli_exits_1_when_tolerance_exceeded(capsys):
+    code, out, _ = run(
+        capsys, "validate", "bare", "--freqs", "500", "--tolerance", "1e-7", "--format", "json"
+    )
+    assert code == 1
+    data = json.loads(out)
+    assert data["passed"] is False and data["max_rel_error"] > 1e-7
+
+
+@pytest.mark.parametrize(
+    ("argv", "needle"),
+    [
+        (["validate", "nosuch"], "nosuch"),
+        (["validate", "gloved", "--freqs", "0,10"], "0.0"),
+        (["validate", "gloved", "--freqs", "ten"], "--freqs"),
+        (["validate", "gloved", "--tolerance", "-1"], "tolerance"),
+        (["validate", "gloved", "--fmin", "10", "--fmax", "5"], "--fmax"),
+        (["validate", str(DATA / "nonchain.toml"), "--params", "paper-optimum"], "--params"),
+        (["validate", "gloved", "--params", str(DATA / "missing.toml")], "missing.toml"),
+    ],
+)
+def test_cli_bad_input(capsys, argv, needle):
+    code, out, err = run(capsys, *argv)
+    assert code == 2 and out == ""
+    assert err.count("\n") == 1 and err.startswith("havmj validate: error:") and needle in err
+
+
+def test_cli_bad_input_has_no_traceback(tmp_path):
+    bad = tmp_path / "bad.toml"
+    bad.write_text('name = "x"\n[[body]]\nname = "a"\nmass = -1\n')
+    proc = subprocess.run(
+        [sys.executable, "-m", "havmj", "validate", str(bad)], capture_output=True, text=True, cwd=ROOT
+    )
+    assert proc.returncode == 2 and proc.stdout == ""
+    assert proc.stderr.count("\n") == 1 and "Traceback" not in proc.stderr and "mass" in proc.stderr
