@@ -143,13 +143,11 @@ def sample_rate(freq_hz: float, rate_hz: float | None = None) -> float:
 def simulate(
     mech: Mechanism, freq_hz: float, duration: float, amplitude: float, rate_hz: float
 ) -> TimeResponse:
-    """The motion from rest under the base motion ``amplitude cos(2 pi f t)`` (m), sampled at
-    ``rate_hz`` over ``[0, duration]`` s. This is havmj's one call into a time-domain solver."""
-    from analytics.time_domain import simulate as solve
+    """The MuJoCo motion from rest under the base motion ``amplitude cos(2 pi f t)`` (m), sampled at
+    ``rate_hz`` over ``[0, duration]`` s (``havmj.simulate``). The one call into a solver here."""
+    from havmj.simulate import simulate as mujoco_simulate
 
-    n = math.floor(duration * rate_hz + 1e-9) + 1
-    t = np.arange(n) / rate_hz
-    return solve(mech, freq_hz, float(t[-1]), z0=amplitude, t_eval=t)
+    return mujoco_simulate(mech, freq_hz, duration, amplitude=amplitude, sample_rate=rate_hz)
 
 
 def check_inputs(

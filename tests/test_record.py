@@ -13,6 +13,7 @@ import rerun as rr
 from rerun.chunk import RrdReader
 
 from analytics.hbm import frequency_response, relative_transmissibility
+from analytics.time_domain import simulate as reference_simulate
 from havmj import record as R
 from havmj.cli import main
 from havmj.mechanism import Body, Link, Mechanism
@@ -106,10 +107,15 @@ def test_time_points_and_values_equal_the_simulation(compared, gloved):
         np.testing.assert_array_equal(z, r.dof(d))
     t, zb = rb.scalars("/motion/base")
     np.testing.assert_allclose(
-        zb, 2e-5 * np.cos(2 * np.pi * 60.0 * np.arange(len(t)) / 1200.0), rtol=0, atol=1e-18
+        zb, 2e-5 * np.cos(2 * np.pi * 60.0 * np.arange(len(t)) / 1200.0), rtol=0, atol=1e-15
     )
+    # and the logged motion is the hand's: an independent solver (solve_ivp) at the logged times
+    ref = reference_simulate(gloved, 60.0, float(r.t[-1]), z0=2e-5, t_eval=r.t)
+    for d in ("zp", "zf", "zH"):
+        z = rb.scalars(f"/motion/{d}")[1]
+        assert np.abs(z - ref.dof(d)).max() < 1e-5 * np.abs(ref.dof(d)).max()
     bare_t, _ = rb.scalars("/bare/motion/zp")
-    np.testing.assert_array_equal(bare_t, t)
+    np.testing.assert_allclose(bare_t, t, atol=2e-9)  # the two MuJoCo models step differently
     np.testing.assert_array_equal(rb.scalars("/bare/motion/zp")[1], done.compare.dof("zp"))
 
 
