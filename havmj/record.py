@@ -61,6 +61,7 @@ _SPRING_COLOR = (90, 140, 230)
 _DAMPER_COLOR = (230, 140, 40)
 _ANCHOR_COLORS = {GROUND: (60, 60, 60), BASE: (200, 40, 40)}
 _DRIVE_COLOR = (220, 30, 30)
+_BASE_SERIES_COLOR = (200, 200, 200)
 
 
 def label(dof: str) -> str:
@@ -241,7 +242,10 @@ def _time(t: np.ndarray) -> list[rr.TimeColumn]:
 def log_motion(rec: rr.RecordingStream, mech: Mechanism, r: TimeResponse, *, prefix: str = "") -> None:
     """Every DOF and the base motion as ``rr.Scalars`` in m, one ``send_columns`` call each."""
     index = _time(r.t)
-    series = [*((d, r.dof(d), series_color(d, i)) for i, d in enumerate(r.dofs)), (BASE, r.zb, (0, 0, 0))]
+    series = [
+        *((d, r.dof(d), series_color(d, i)) for i, d in enumerate(r.dofs)),
+        (BASE, r.zb, _BASE_SERIES_COLOR),
+    ]
     for name, values, rgb in series:
         path = f"{prefix}motion/{name}"
         title = f"{label(name) if name != BASE else 'base'} (m)"
@@ -471,6 +475,7 @@ def blueprint(mech: Mechanism, compare: Mechanism | None, freq_hz: float, scale:
         contents=contents,
         name=f"3D scene (displacement x {scale:g})",
         eye_controls=_eye(mech, compare),
+        line_grid=rrb.LineGrid3D(visible=False),
     )
     series = [
         rrb.TimeSeriesView(
