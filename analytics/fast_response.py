@@ -92,6 +92,18 @@ def sections(system: SystemMatrices, outputs: tuple[int, ...]) -> Sections:
     return Sections(p, q, a, b, ok)
 
 
+def _section_sums(sec: Sections, omega: np.ndarray) -> np.ndarray:
+    """``m`` ``(..., 4K, F)``: the sums over sections of ``[b q, a p - b, a q - b p, a] / g``."""
+    w2 = omega * omega
+    g = (sec.p * sec.p - 2 * sec.q)[..., :, None] + w2  # (..., J, F), Horner in w2
+    g *= w2
+    g += (sec.q * sec.q)[..., :, None]
+    np.reciprocal(g, out=g)
+    p, q = sec.p[..., None, :], sec.q[..., None, :]
+    coef = np.concatenate([sec.b * q, sec.a * p - sec.b, sec.a * q - sec.b * p, sec.a], axis=-2)
+    return coef @ g
+
+
 def evaluate_sections(sec: Sections, omega: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Real and imaginary parts of ``Z_i / Z0`` at angular frequencies ``omega`` (rad/s, ``(F,)``).
 
@@ -102,17 +114,30 @@ def evaluate_sections(sec: Sections, omega: np.ndarray) -> tuple[np.ndarray, np.
     """
     omega = np.asarray(omega, dtype=float)
     w2 = omega * omega
-    g = (sec.p * sec.p - 2 * sec.q)[..., :, None] * w2  # (..., J, F)
-    g += w2 * w2
-    g += (sec.q * sec.q)[..., :, None]
-    np.divide(1.0, g, out=g)
-    p, q = sec.p[..., None, :], sec.q[..., None, :]
-    coef = np.concatenate([sec.b * q, sec.a * p - sec.b, sec.a * q - sec.b * p, sec.a], axis=-2)
-    m = coef @ g  # (..., 4K, F)
+    m = _section_sums(sec, omega)
     k = sec.a.shape[-2]
     re = m[..., :k, :] + w2 * m[..., k : 2 * k, :]
     im = omega * (m[..., 2 * k : 3 * k, :] - w2 * m[..., 3 * k :, :])
     return re, im
+
+
+def evaluate_magnitude(sec: Sections, omega: np.ndarray) -> np.ndarray:
+    """``|Z_i| / Z0`` at ``omega`` (rad/s, ``(F,)``), shape ``(..., K, F)``; the in-place form of
+    ``np.abs(re + 1j im)`` from :func:`evaluate_sections`."""
+    omega = np.asarray(omega, dtype=float)
+    w2 = omega * omega
+    m = _section_sums(sec, omega)
+    k = sec.a.shape[-2]
+    re, c2, c3, c4 = (m[..., i * k : (i + 1) * k, :] for i in range(4))
+    c2 *= w2
+    re += c2  # b q + w2 (a p - b)
+    c4 *= w2
+    c3 -= c4  # (a q - b p) - w2 a, times w below
+    re *= re
+    c3 *= c3
+    c3 *= w2
+    re += c3
+    return np.sqrt(re, out=re)
 
 
 def _check_points(f: np.ndarray) -> np.ndarray:
@@ -188,11 +213,11 @@ def output_magnitude(
 ) -> tuple[np.ndarray, int]:
     """Transmissibility ``|Z_i| / Z0`` (m/m) of ``dofs``, shape ``(..., K, F)`` (outputs before
     frequencies, ready to integrate over the last axis), and how many designs fell back to the plain
-    solve. The hot path of the glove optimisation."""
+    solve. The hot path of the glove optimisation (single-threaded: splitting a population of 100
+    over two threads was slower on the 2-core machine)."""
     f = check_frequencies(freq_hz)
     flat, idx, sec, bad = _modal(system, f, tuple(dofs))
-    re, im = evaluate_sections(sec, 2 * np.pi * f)
-    mag = np.hypot(re, im)
+    mag = evaluate_magnitude(sec, 2 * np.pi * f)
     if bad.any():
         mag[bad] = np.abs(_plain(flat, bad, f, idx))
     return mag.reshape(*system.M.shape[:-2], len(idx), len(f)), int(bad.sum())

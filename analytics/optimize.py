@@ -161,6 +161,7 @@ class GloveProblem(Problem):
         bare = frequency_response(BARE.matrices(self.hand), self.freq_hz)
         #: |Z_bare| / Z0 of palm and fingers, (2, F): solved once, exactly.
         self.bare_magnitude = np.abs(np.stack([bare.dof(PALM), bare.dof(FINGER)]))
+        self._weights_over_bare = self.weights / self.bare_magnitude
         self.n_evals = 0
         self.n_fallback = 0
         super().__init__(
@@ -175,8 +176,12 @@ class GloveProblem(Problem):
         return mag / self.bare_magnitude
 
     def areas(self, x: np.ndarray) -> np.ndarray:
-        """Objectives ``(N, 2)`` in Hz (area palm, area finger) for designs ``x`` ``(N, 14)``."""
-        return self.relative(x) @ self.weights
+        """Objectives ``(N, 2)`` in Hz (area palm, area finger) for designs ``x`` ``(N, 14)``:
+        ``sum_f |Z_gloved| * w_f / |Z_bare|`` with the trapezoid weights ``w_f`` (Hz)."""
+        system = GLOVED.matrices(glove_parameters(np.atleast_2d(x), self.hand))
+        mag, n_fallback = output_magnitude(system, self.freq_hz, (PALM, FINGER))
+        self.n_fallback += n_fallback
+        return np.einsum("nkf,kf->nk", mag, self._weights_over_bare)
 
     def _evaluate(self, x, out, *args, **kwargs):
         out["F"] = self.areas(x)

@@ -84,7 +84,8 @@ def test_fast_response_equals_batched_solve_for_many_designs():
         assert np.max(np.abs(r.response[..., k] - ref.dof(d)) / np.abs(ref.dof(d))) < 1e-9
     mag, n_fallback = output_magnitude(s, F_GRID, (PALM, FINGER))
     assert n_fallback == 0
-    assert np.allclose(mag[:, 0], np.abs(ref.dof(PALM)), rtol=1e-9, atol=0)
+    exact = np.abs(np.stack([ref.dof(PALM), ref.dof(FINGER)], axis=1))  # (N, 2, F)
+    assert mag.shape == exact.shape and np.max(np.abs(mag - exact) / exact) < 1e-9
 
 
 def test_fast_response_with_real_poles_and_batch_axes():
@@ -126,6 +127,8 @@ def test_problem_areas_equal_hbm_areas():
     assert np.allclose(out, plain_areas(X, F_GRID), rtol=1e-9, atol=0)
     t = relative_transmissibility(model("gloved", "paper-optimum"), model("bare"), F_GRID)
     assert out[0] == pytest.approx([t.area_palm, t.area_finger], rel=1e-9)
+    rel = problem.relative(PAPER_OPTIMUM)[0]
+    assert np.allclose(rel, [t.relative_palm, t.relative_finger], rtol=1e-9, atol=0)
     # the values measured for the paper (0-500 Hz, 1 Hz)
     assert out[0] == pytest.approx([453.75, 147.13], abs=0.01)
     assert out[1] == pytest.approx([436.72, 408.39], abs=0.01)
