@@ -204,9 +204,7 @@ def _header(mech: Mechanism, provenance: str | None, dt: float) -> str:
     return "\n".join(" " + line for line in lines) + "\n"
 
 
-def _add_visuals(
-    mjm: MjcfModel, body: mujoco.MjsBody, name: str, mass: float, vis: mujoco.MjsDefault
-) -> None:
+def _add_visuals(body: mujoco.MjsBody, name: str, mass: float, vis: mujoco.MjsDefault) -> None:
     role = _ROLES.get(name)
     geom = mujoco.mjtGeom
 
@@ -280,7 +278,7 @@ def build(mech: Mechanism, *, timestep: float | None = None, provenance: str | N
         body.inertia = [0.4 * b.mass * 0.01**2] * 3
         mjm.bodies[b.name] = body
         mjm.joints[b.name] = body.add_joint(main, name=b.name)
-        _add_visuals(mjm, body, b.name, b.mass, vis)
+        _add_visuals(body, b.name, b.mass, vis)
     _add_base_geoms(spec, mech, positions, vis)
 
     for link in mech.links:
