@@ -201,3 +201,100 @@ def plot_relative(data: Mapping[str, Curves]) -> Figure:
         plot_curves(curves, f"({letter}) relative {key} transmissibility", logy=False, logx=False, ax=ax)
         ax.axhline(1.0, color="k", lw=0.6, ls=":")
     return fig
+
+
+# --- Fig. 2: time responses, HBM against MuJoCo and solve_ivp ------------------------------------
+@dataclass(frozen=True)
+class TimeResponses:
+    """Palm and finger motion of one model from rest: ``t`` (T,) s; ``mujoco``, ``solve_ivp`` and
+    ``hbm`` (steady state) map ``"palm"``/``"finger"`` to (T,) arrays in m per unit base amplitude."""
+
+    model: str
+    freq_hz: float
+    t: np.ndarray
+    mujoco: dict[str, np.ndarray]
+    solve_ivp: dict[str, np.ndarray]
+    hbm: dict[str, np.ndarray]
+
+
+def time_response_data(
+    mechanisms: Sequence, freq_hz: float = 20.0, duration: float = 0.6, sample_rate: float = 2000.0
+) -> list[TimeResponses]:
+    """Fig. 2: each model started from rest under ``z(t) = cos(2 pi f t)`` (m), simulated by MuJoCo
+    and by solve_ivp, with the HBM steady state ``Re(Z e^{i w t})`` the transients converge to."""
+    from analytics.time_domain import simulate as ivp_simulate
+    from havmj.simulate import simulate as mj_simulate
+
+    out = []
+    for mech in mechanisms:
+        mj = mj_simulate(mech, freq_hz, duration, sample_rate=sample_rate)
+        ivp = ivp_simulate(mech, freq_hz, mj.t[-1], t_eval=mj.t)
+        Z = frequency_response(mech, freq_hz)
+        phase = np.exp(2j * np.pi * freq_hz * mj.t)
+        parts = {"palm": PALM, "finger": FINGER}
+        out.append(
+            TimeResponses(
+                mech.name,
+                freq_hz,
+                mj.t,
+                {k: mj.dof(d) for k, d in parts.items()},
+                {k: ivp.dof(d) for k, d in parts.items()},
+                {k: np.real(Z.dof(d)[0] * phase) for k, d in parts.items()},
+            )
+        )
+    return out
+
+
+def plot_time_responses(data: Sequence[TimeResponses]) -> Figure:
+    fig = Figure(figsize=(12, 3.2 * len(data)), layout="constrained")
+    axes = fig.subplots(len(data), 2, sharex=True, squeeze=False)
+    for row, d in zip(axes, data, strict=True):
+        for ax, part in zip(row, ("finger", "palm"), strict=True):
+            ax.plot(d.t, d.hbm[part], color="0.6", lw=3.0, label="HBM steady state")
+            ax.plot(d.t, d.mujoco[part], color="tab:blue", lw=1.2, label="MuJoCo (RK4) from rest")
+            ax.plot(
+                d.t,
+                d.solve_ivp[part],
+                color="tab:orange",
+                lw=1.0,
+                ls="--",
+                label="solve_ivp (DOP853) from rest",
+            )
+            ax.set_title(
+                f"{d.model}: {part} ({PALM if part == 'palm' else FINGER}) at {d.freq_hz:g} Hz", fontsize=10
+            )
+            ax.set_ylabel("displacement per unit $Z_0$ (m/m)")
+            ax.grid(True, alpha=0.3)
+    for ax in axes[-1]:
+        ax.set_xlabel("time (s)")
+    axes[0, 0].legend(fontsize=8, loc="upper right")
+    return fig
+
+
+# --- validation error over frequency ------------------------------------------------------------
+def plot_validation_errors(results: Sequence) -> Figure:
+    """Largest MuJoCo-vs-HBM relative error over the DOFs at each frequency, one curve a model
+    (``havmj.validate.Validation`` results), with each tolerance and solve_ivp's error if run."""
+    fig = Figure(figsize=(8, 4.5), layout="constrained")
+    ax = fig.subplots()
+    for i, r in enumerate(results):
+        color = f"C{i}"
+        ax.loglog(r.freq_hz, r.mujoco_error.max(axis=1), "-", color=color, lw=1.4, label=f"{r.model}: MuJoCo")
+        if r.solve_ivp_error is not None:
+            ax.loglog(
+                r.freq_hz,
+                r.solve_ivp_error.max(axis=1),
+                ":",
+                color=color,
+                lw=1.2,
+                label=f"{r.model}: solve_ivp",
+            )
+    tol = {float(r.tolerance) for r in results}
+    for t in tol:
+        ax.axhline(t, color="k", ls="--", lw=0.8, label=f"tolerance {t:g}")
+    ax.set_xlabel("frequency (Hz)")
+    ax.set_ylabel("max relative error of complex amplitude (-)")
+    ax.set_title("Cross-validation against the exact harmonic balance (worst DOF)")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend(fontsize=8)
+    return fig
