@@ -298,3 +298,40 @@ def plot_validation_errors(results: Sequence) -> Figure:
     ax.grid(True, which="both", alpha=0.3)
     ax.legend(fontsize=8)
     return fig
+
+
+# --- the Pareto front --------------------------------------------------------------------------
+def plot_pareto(result) -> Figure:
+    """The front of an ``analytics.optimize.OptimizeResult`` (areas in Hz), with the paper's optimum,
+    Table 1's glove, the knee and the designs dominating the paper's optimum marked."""
+    fig = Figure(figsize=(7, 5), layout="constrained")
+    ax = fig.subplots()
+    F = result.F
+    dom = result.dominating
+    ax.plot(F[:, 0], F[:, 1], "-", color="0.7", lw=1, zorder=1)
+    ax.scatter(F[~dom, 0], F[~dom, 1], s=14, color="tab:blue", label="Pareto front", zorder=2)
+    ax.scatter(
+        F[dom, 0],
+        F[dom, 1],
+        s=14,
+        color="tab:green",
+        label="front designs dominating the paper's optimum",
+        zorder=2,
+    )
+    po, t1, k = result.paper_optimum_F, result.table1_F, F[result.knee]
+    ax.scatter(
+        *po, marker="X", s=90, color="tab:red", label=f"paper's optimum ({po[0]:.1f}, {po[1]:.1f})", zorder=3
+    )
+    ax.scatter(
+        *t1, marker="s", s=60, color="tab:orange", label=f"Table 1 glove ({t1[0]:.1f}, {t1[1]:.1f})", zorder=3
+    )
+    ax.scatter(*k, marker="*", s=160, color="black", label=f"knee ({k[0]:.1f}, {k[1]:.1f})", zorder=4)
+    f = result.freq_hz
+    ax.set_xlabel(f"area under relative palm transmissibility, {f[0]:g}-{f[-1]:g} Hz (Hz)")
+    ax.set_ylabel(f"area under relative finger transmissibility, {f[0]:g}-{f[-1]:g} Hz (Hz)")
+    ax.set_title(
+        f"Pareto front: {result.algorithm}, pop {result.pop}, {result.gens} generations, seed {result.seed}"
+    )
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    return fig

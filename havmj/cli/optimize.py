@@ -23,6 +23,7 @@ from analytics.optimize import (
 )
 from havmj.cli import common
 from havmj.errors import HavmjError
+from havmj.figures import plot_pareto
 from havmj.hand_arm import GLOVE_PARAMETERS, GLOVED, PAPER_OPTIMUM, TABLE1, unit
 
 DESCRIPTION = (
@@ -89,13 +90,18 @@ def run_optimize(args: argparse.Namespace) -> int:
         out.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
         raise HavmjError(f"--out {args.out!r}: cannot create: {exc.strerror or exc}") from None
-    result = _run_with_progress(args, bounds)
-    check = recheck(result)
-    validation = _validate_knee(result, check) if args.validate_knee else None
-    summary = summarize(result, check, validation)
-    _write(out / "pareto.csv", pareto_csv(result))
-    _write(out / "summary.json", common.to_json(summary))
-    plot_front(result, out / "pareto.png")
+    result = run_with_progress(
+        quiet=args.quiet,
+        pop=args.pop,
+        gens=args.gens,
+        seed=args.seed,
+        fmin=args.fmin,
+        fmax=args.fmax,
+        df=args.df,
+        bounds=bounds,
+        algorithm=args.algorithm,
+    )
+    write_outputs(result, out, validate_knee=args.validate_knee)
     if not args.quiet:
         print(
             f"{len(result.F)} designs on the front, {result.n_dominating} dominate the paper's optimum "
@@ -107,18 +113,23 @@ def run_optimize(args: argparse.Namespace) -> int:
     return 0
 
 
-def _run_with_progress(args: argparse.Namespace, bounds) -> OptimizeResult:
-    kwargs = dict(
-        pop=args.pop,
-        gens=args.gens,
-        seed=args.seed,
-        fmin=args.fmin,
-        fmax=args.fmax,
-        df=args.df,
-        bounds=bounds,
-        algorithm=args.algorithm,
-    )
-    if args.quiet:
+def write_outputs(result: OptimizeResult, out: Path, *, validate_knee: bool = False) -> dict[str, Any]:
+    """Write ``pareto.csv``, ``summary.json`` and ``pareto.png`` into ``out``; returns the summary."""
+    check = recheck(result)
+    validation = _validate_knee(result, check) if validate_knee else None
+    summary = summarize(result, check, validation)
+    _write(out / "pareto.csv", pareto_csv(result))
+    _write(out / "summary.json", common.to_json(summary))
+    try:
+        plot_pareto(result).savefig(out / "pareto.png", dpi=120)
+    except OSError as exc:
+        raise HavmjError(f"--out: cannot write {str(out / 'pareto.png')!r}: {exc.strerror or exc}") from None
+    return summary
+
+
+def run_with_progress(quiet: bool = False, **kwargs: Any) -> OptimizeResult:
+    """``analytics.optimize.optimize(**kwargs)`` with a rich progress bar on stderr."""
+    if quiet:
         return optimize(**kwargs)
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, TextColumn, TimeElapsedColumn
@@ -132,7 +143,9 @@ def _run_with_progress(args: argparse.Namespace, bounds) -> OptimizeResult:
         TextColumn("{task.fields[status]}"),
     )
     with Bar(*columns, console=Console(stderr=True), transient=False) as bar:
-        task = bar.add_task(f"optimize ({args.algorithm})", total=args.gens, status="")
+        task = bar.add_task(
+            f"optimize ({kwargs.get('algorithm', 'nsga2')})", total=kwargs.get("gens", 200), status=""
+        )
 
         def report(p: Progress) -> None:
             status = (
@@ -221,52 +234,6 @@ def pareto_csv(result: OptimizeResult) -> str:
         f"{f[0]:g}-{f[-1]:g} Hz (step {f[1] - f[0]:g} Hz)",
     ]
     return common.to_csv(header, cols, comments)
-
-
-def plot_front(result: OptimizeResult, path: Path) -> None:
-    """Draw the front with the paper's optimum, Table 1's glove and the knee marked; save ``path``."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    fig, ax = plt.subplots(figsize=(7, 5), dpi=120)
-    F = result.F
-    dom = result.dominating
-    ax.plot(F[:, 0], F[:, 1], "-", color="0.7", lw=1, zorder=1)
-    ax.scatter(F[~dom, 0], F[~dom, 1], s=14, color="tab:blue", label="Pareto front", zorder=2)
-    ax.scatter(
-        F[dom, 0],
-        F[dom, 1],
-        s=14,
-        color="tab:green",
-        label="front designs dominating the paper's optimum",
-        zorder=2,
-    )
-    po, t1 = result.paper_optimum_F, result.table1_F
-    ax.scatter(
-        *po, marker="X", s=90, color="tab:red", label=f"paper's optimum ({po[0]:.1f}, {po[1]:.1f})", zorder=3
-    )
-    ax.scatter(
-        *t1, marker="s", s=60, color="tab:orange", label=f"Table 1 glove ({t1[0]:.1f}, {t1[1]:.1f})", zorder=3
-    )
-    k = F[result.knee]
-    ax.scatter(*k, marker="*", s=160, color="black", label=f"knee ({k[0]:.1f}, {k[1]:.1f})", zorder=4)
-    f = result.freq_hz
-    ax.set_xlabel(f"area under relative palm transmissibility, {f[0]:g}-{f[-1]:g} Hz (Hz)")
-    ax.set_ylabel(f"area under relative finger transmissibility, {f[0]:g}-{f[-1]:g} Hz (Hz)")
-    ax.set_title(
-        f"havmj optimize: {result.algorithm}, pop {result.pop}, {result.gens} generations, seed {result.seed}"
-    )
-    ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    try:
-        fig.savefig(path)
-    except OSError as exc:
-        raise HavmjError(f"--out: cannot write {str(path)!r}: {exc.strerror or exc}") from None
-    finally:
-        plt.close(fig)
 
 
 def _validate_knee(result: OptimizeResult, check: dict[str, Any]) -> dict[str, Any]:
