@@ -298,3 +298,12 @@ def test_cli_usage_errors(capsys, args):
 def test_cli_out_must_be_rrd(tmp_path, capsys):
     code = main(["record", "bare", "--freq", "10", "--out", str(tmp_path / "x.txt")])
     assert code == 2 and "--out: expected a .rrd file name" in capsys.readouterr().err
+
+
+def test_cli_spawn_without_a_display_is_a_one_line_error(monkeypatch, capsys):
+    monkeypatch.setattr("sys.platform", "linux")
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    code = main(["record", "bare", "--freq", "10", "--spawn"])
+    err = capsys.readouterr().err
+    assert code == 2 and err.count("\n") == 1 and "--spawn: no display" in err

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import argparse
+import os
+import shutil
 import sys
 import time
 from pathlib import Path
@@ -69,6 +71,15 @@ def register(sub) -> None:
     sink.add_argument("--spawn", action="store_true", help="open the rerun viewer and stream to it")
 
 
+def viewer_executable() -> str | None:
+    """The ``rerun`` viewer: on PATH, else next to this Python (an unactivated virtualenv)."""
+    found = shutil.which("rerun")
+    if found is None:
+        candidate = Path(sys.executable).parent / "rerun"
+        found = str(candidate) if candidate.exists() else None
+    return found
+
+
 def _check(args: argparse.Namespace) -> None:
     from havmj.record import check_inputs
 
@@ -96,7 +107,17 @@ def run_record(args: argparse.Namespace) -> int:
         except (OSError, RuntimeError) as exc:
             raise HavmjError(f"--out {args.out!r}: cannot write: {exc}") from None
     else:
-        rec.spawn()
+        if sys.platform.startswith("linux") and not (
+            os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")
+        ):
+            raise HavmjError(
+                "--spawn: no display (DISPLAY and WAYLAND_DISPLAY unset); write --out FILE.rrd instead"
+            )
+        try:
+            rr.spawn(recording=rec, executable_path=viewer_executable())
+        except RuntimeError as exc:
+            raise HavmjError(f"--spawn: cannot start the rerun viewer: {str(exc).splitlines()[0]}") from None
+    sink = "--out" if args.out is not None else "--spawn"
     start = time.perf_counter()
     done = record(
         rec,
@@ -108,8 +129,12 @@ def run_record(args: argparse.Namespace) -> int:
         scale=args.scale,
         compare=compare,
     )
-    rec.flush()
-    rec.disconnect()
+    try:
+        rec.flush()
+    except RuntimeError as exc:
+        raise HavmjError(f"{sink}: the recording was not delivered: {str(exc).splitlines()[0]}") from None
+    finally:
+        rec.disconnect()
     where = f"wrote {args.out}" if args.out is not None else "sent to the rerun viewer"
     print(
         f"{where}: {mech.name}{' vs ' + compare.name if compare else ''} at {args.freq:g} Hz, "
