@@ -47,15 +47,15 @@ def register(sub) -> None:
         type=_number,
         default=None,
         metavar="HZ",
-        help="logging (sample) rate, Hz (default: 1000, at least 20 per period)",
+        help="logging (sample) rate, Hz; None: 1000 Hz, or 20 samples per period if that is more",
     )
     p.add_argument(
         "--scale",
         type=_number,
         default=None,
         metavar="X",
-        help="displacement magnification in the 3D scene (default: a 1-2-5 value drawing the "
-        "largest motion as about 15 mm)",
+        help="displacement magnification in the 3D scene; None: the 1-2-5 value drawing the "
+        "largest motion as 6-15 mm",
     )
     p.add_argument(
         "--compare",
