@@ -14,6 +14,8 @@ from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from analytics.modes import modes
 from havmj import __version__
 from havmj.errata import ERRATA
@@ -116,15 +118,13 @@ def validation_table(results: Sequence[Mapping[str, Any]]) -> str:
     rows = []
     for r in results:
         ok = bool(r.get("passed"))
-        f = r.get("freq_hz") or [float("nan")]
+        f = np.asarray(r.get("freq_hz", [np.nan]), dtype=float)
         rows.append(
             [
                 _e(r.get("model", "?")),
-                f"{len(f)} ({_num(min(f), 'g')}-{_num(max(f), 'g')} Hz)",
+                f"{f.size} ({_num(f.min(), 'g')}-{_num(f.max(), 'g')} Hz)",
                 _num(r.get("max_rel_error"), ".2e"),
-                _num(r["solve_ivp_max_rel_error"], ".2e")
-                if r.get("solve_ivp_max_rel_error") is not None
-                else "-",
+                _num(r["solve_ivp"]["max_rel_error"], ".2e") if r.get("solve_ivp") else "-",
                 _num(r.get("tolerance"), ".0e"),
                 f"<span class={'pass' if ok else 'fail'}>{'pass' if ok else 'FAIL'}</span>",
             ]
@@ -137,38 +137,38 @@ def validation_table(results: Sequence[Mapping[str, Any]]) -> str:
 
 
 def optimisation_section(summary: Mapping[str, Any]) -> str:
+    """``havmj optimize``'s ``summary.json``: settings, the front's facts and the designs compared."""
     parts = []
-    settings = summary.get("settings", {})
+    settings = {k: v for k, v in summary.get("settings", {}).items() if k != "bounds"}
     if settings:
         parts.append(
             "<p>Settings: "
             + ", ".join(f"{_e(k)} = <code>{_e(v)}</code>" for k, v in settings.items())
             + "</p>"
         )
+    hv = summary.get("hypervolume") or {}
     facts = [
         ("wall time (s)", summary.get("wall_time_s")),
-        ("evaluations", summary.get("n_evaluations")),
+        ("evaluations", summary.get("n_evals")),
         ("designs on the front", summary.get("n_front")),
-        ("hypervolume", summary.get("hypervolume")),
+        (f"hypervolume (Hz^2, reference point {hv.get('ref_point')} Hz)", hv.get("value")),
         ("front designs dominating the paper's optimum", summary.get("n_dominating_paper_optimum")),
     ]
     parts.append(table(["quantity", "value"], [[_e(k), _num(v, ".6g")] for k, v in facts if v is not None]))
+    extremes = summary.get("extremes") or {}
     designs = []
-    for label, key in (
-        ("paper's reported optimum", "paper_optimum"),
-        ("Table 1 glove", "table1_glove"),
-        ("knee of our front", "knee"),
-        ("best palm (front extreme)", "best_palm"),
-        ("best finger (front extreme)", "best_finger"),
+    for label, d in (
+        ("paper's reported optimum", summary.get("paper_optimum")),
+        ("Table 1 glove (outside the bounds)", summary.get("table1_glove")),
+        ("knee of havmj's front", summary.get("knee")),
+        ("front extreme: best palm", extremes.get("best_palm")),
+        ("front extreme: best finger", extremes.get("best_finger")),
     ):
-        d = summary.get(key)
         if isinstance(d, Mapping):
+            x = d.get("params") or {}
             designs.append(
                 [_e(label), _num(d.get("area_palm"), ".2f"), _num(d.get("area_finger"), ".2f")]
-                + [
-                    _num(d.get("x", {}).get(p), ".4g") if isinstance(d.get("x"), Mapping) else ""
-                    for p in GLOVE_PARAMETERS
-                ]
+                + [_num(x.get(p), ".4g") for p in GLOVE_PARAMETERS]
             )
     if designs:
         parts.append(
@@ -177,6 +177,20 @@ def optimisation_section(summary: Mapping[str, Any]) -> str:
                 + [f"{p} ({unit(p)})" for p in GLOVE_PARAMETERS],
                 designs,
             )
+        )
+    knee = summary.get("knee") or {}
+    if "natural_freq_hz" in knee:
+        peaks = [
+            f"{part} {_num(knee.get(f'{key}_peak_relative_transmissibility'), '.3f')} at "
+            f"{_num(knee.get(f'{key}_peak_freq_hz'), 'g')} Hz"
+            for part, key in (("palm", "palm"), ("fingers", "finger"))
+        ]
+        parts.append(
+            "<p>Knee design re-checked: natural frequencies "
+            + ", ".join(_num(f, ".1f") for f in knee["natural_freq_hz"])
+            + " Hz; peak relative transmissibility "
+            + ", ".join(peaks)
+            + ".</p>"
         )
     return "".join(parts)
 

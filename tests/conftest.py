@@ -25,3 +25,18 @@ def gloved():
 @pytest.fixture(scope="session")
 def gloved_optimum():
     return model("gloved", "paper-optimum")
+
+
+def _assert_real_png(path) -> None:
+    """A PNG file, of a useful size, that is not blank."""
+    from matplotlib.image import imread
+
+    assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    img = imread(path)
+    assert img.shape[0] > 200 and img.shape[1] > 300
+    assert img[..., :3].std() > 0.05
+
+
+@pytest.fixture(scope="session")
+def assert_real_png():
+    return _assert_real_png

@@ -4,18 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from matplotlib.image import imread
 
 from analytics.hbm import frequency_response, relative_transmissibility
 from havmj import figures
 from havmj.hand_arm import GLOVE_PARAMETERS, TABLE1, model
-
-
-def assert_real_png(path):
-    assert path.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    img = imread(path)
-    assert img.shape[0] > 200 and img.shape[1] > 300
-    assert img[..., :3].std() > 0.05  # not blank
 
 
 def test_parametric_study_follows_the_proportionality_rule():
@@ -50,7 +42,7 @@ def test_relative_data_matches_the_solver():
         lambda: figures.plot_relative(figures.relative_data({"Table 1": {}}, np.linspace(1, 500, 60))),
     ],
 )
-def test_figures_render_to_png_and_svg(tmp_path, make):
+def test_figures_render_to_png_and_svg(tmp_path, make, assert_real_png):
     png, svg = figures.save(make(), tmp_path, "fig")
     assert_real_png(png)
     assert svg.read_text().lstrip().startswith("<?xml") and "<svg" in svg.read_text()

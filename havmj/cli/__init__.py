@@ -11,7 +11,13 @@ import sys
 from havmj.errors import HavmjError
 
 #: Command modules, in the order ``havmj --help`` lists them.
-COMMAND_MODULES = ("havmj.cli.analytic", "havmj.cli.record", "havmj.cli.mujoco", "havmj.cli.optimize")
+COMMAND_MODULES = (
+    "havmj.cli.analytic",
+    "havmj.cli.mujoco",
+    "havmj.cli.optimize",
+    "havmj.cli.record",
+    "havmj.cli.report",
+)
 
 DESCRIPTION = """\
 havmj: hand-arm vibration models with and without an anti-vibration glove, solved exactly by
