@@ -94,9 +94,7 @@ def test_bad_input_exits_non_zero_with_one_line(capsys, argv, needle):
 def test_console_script_reports_errors_without_traceback(tmp_path):
     bad = tmp_path / "bad.toml"
     bad.write_text("name = 'x'\n[[body]]\nname = 'a'\nmass = -2\n")
-    proc = subprocess.run(
-        [sys.executable, "-m", "havmj", "frf", str(bad)], capture_output=True, text=True
-    )
+    proc = subprocess.run([sys.executable, "-m", "havmj", "frf", str(bad)], capture_output=True, text=True)
     assert proc.returncode == 2
     assert "mass" in proc.stderr and "-2" in proc.stderr and "Traceback" not in proc.stderr
 
