@@ -42,6 +42,10 @@ th { background: #f3f3f3; } td.l, th.l { text-align: left; }
 .pass { color: #176f2c; font-weight: bold; } .fail { color: #b00020; font-weight: bold; }
 figure { margin: 1.2em 0; } figure img { max-width: 100%; border: 1px solid #eee; }
 figcaption { font-size: .9em; color: #555; }
+.row { display: flex; gap: 1.5em; align-items: flex-start; flex-wrap: wrap; }
+.wide { overflow-x: auto; }
+td code { overflow-wrap: anywhere; }
+.summary li { margin: .2em 0; }
 """
 
 
@@ -78,7 +82,8 @@ def model_section(mech: Mechanism) -> str:
         ],
         left=3,
     )
-    return f"<h3>{_e(mech.name)}: {mech.n_dof} DOF</h3><p>{_e(mech.source)}</p>{bodies}{links}"
+    head = f"<h3>{_e(mech.name)}: {mech.n_dof} DOF</h3><p>{_e(mech.source)}</p>"
+    return f"{head}<div class=row>{bodies}{links}</div>"
 
 
 def parameter_table() -> str:
@@ -156,28 +161,30 @@ def optimisation_section(summary: Mapping[str, Any]) -> str:
     ]
     parts.append(table(["quantity", "value"], [[_e(k), _num(v, ".6g")] for k, v in facts if v is not None]))
     extremes = summary.get("extremes") or {}
-    designs = []
-    for label, d in (
-        ("paper's reported optimum", summary.get("paper_optimum")),
-        ("Table 1 glove (outside the bounds)", summary.get("table1_glove")),
-        ("knee of havmj's front", summary.get("knee")),
-        ("front extreme: best palm", extremes.get("best_palm")),
-        ("front extreme: best finger", extremes.get("best_finger")),
-    ):
-        if isinstance(d, Mapping):
-            x = d.get("params") or {}
-            designs.append(
-                [_e(label), _num(d.get("area_palm"), ".2f"), _num(d.get("area_finger"), ".2f")]
-                + [_num(x.get(p), ".4g") for p in GLOVE_PARAMETERS]
-            )
-    if designs:
-        parts.append(
-            table(
-                ["design", "area palm (Hz)", "area finger (Hz)"]
-                + [f"{p} ({unit(p)})" for p in GLOVE_PARAMETERS],
-                designs,
-            )
+    designs = {
+        label: d
+        for label, d in (
+            ("paper's reported optimum", summary.get("paper_optimum")),
+            ("Table 1 glove (outside the bounds)", summary.get("table1_glove")),
+            ("knee of havmj's front", summary.get("knee")),
+            ("front extreme: best palm", extremes.get("best_palm")),
+            ("front extreme: best finger", extremes.get("best_finger")),
         )
+        if isinstance(d, Mapping)
+    }
+    if designs:
+        rows = [
+            [_e(name), *(_num(d.get(key), ".2f") for d in designs.values())]
+            for name, key in (("area palm (Hz)", "area_palm"), ("area finger (Hz)", "area_finger"))
+        ]
+        rows += [
+            [
+                f"<code>{p}</code> ({_e(unit(p))})",
+                *(_num((d.get("params") or {}).get(p), ".4g") for d in designs.values()),
+            ]
+            for p in GLOVE_PARAMETERS
+        ]
+        parts.append(f"<div class=wide>{table(['', *map(_e, designs)], rows)}</div>")
     knee = summary.get("knee") or {}
     if "natural_freq_hz" in knee:
         peaks = [
@@ -193,6 +200,39 @@ def optimisation_section(summary: Mapping[str, Any]) -> str:
             + ".</p>"
         )
     return "".join(parts)
+
+
+def summary_list(
+    validation: Sequence[Mapping[str, Any]] | None, optimisation: Mapping[str, Any] | None
+) -> str:
+    """The headline numbers, each with the section that backs it."""
+    items = []
+    if validation:
+        worst = max(float(r["max_rel_error"]) for r in validation)
+        ivp = [float(r["solve_ivp"]["max_rel_error"]) for r in validation if r.get("solve_ivp")]
+        ok = all(r.get("passed") for r in validation)
+        items.append(
+            f"MuJoCo agrees with the exact harmonic balance to <b>{worst:.1e}</b> relative error of the "
+            "complex amplitude (every DOF, every model, 1-500 Hz)"
+            + (f"; solve_ivp to <b>{max(ivp):.1e}</b>" if ivp else "")
+            + f": <span class={'pass' if ok else 'fail'}>{'all pass' if ok else 'FAILURES'}</span>."
+        )
+    if optimisation:
+        po = optimisation.get("paper_optimum") or {}
+        items.append(
+            f"The Pareto front holds {_e(optimisation.get('n_front'))} gloves, "
+            f"<b>{_e(optimisation.get('n_dominating_paper_optimum'))}</b> of which dominate the paper's "
+            f"reported optimum (areas {_num(po.get('area_palm'), '.2f')} Hz palm, "
+            f"{_num(po.get('area_finger'), '.2f')} Hz fingers); found in "
+            f"{_num(optimisation.get('wall_time_s'), '.1f')} s."
+        )
+    f = modes(model("gloved", "paper-optimum")).freq_hz
+    near = f[np.argmin(np.abs(f - 50.8))]
+    items.append(
+        f"The paper's optimum glove has a natural frequency at <b>{near:.2f} Hz</b> "
+        "(the paper: 50.80 Hz, where its relative transmissibility peaks)."
+    )
+    return "<ul class=summary>" + "".join(f"<li>{i}</li>" for i in items) + "</ul>"
 
 
 def figure_html(path: Path, caption: str) -> str:
@@ -229,6 +269,8 @@ def write_report(
         f"<p>havmj {_e(__version__)}, generated {dt.datetime.now().isoformat(timespec='seconds')}. "
         f"Implements <em>{_e(PAPER)}</em>. SI units throughout: kg, N/m, N s/m, m, s; frequencies "
         "in Hz.</p>",
+        "<h2>Summary</h2>",
+        summary_list(validation, optimisation),
         "<h2>Models</h2>",
         "<p>Lumped hand-arm models, one slide DOF along z per body; links are springs and dampers in "
         "parallel. The base moves as z(t) = Z0 cos(2 pi f t) and drives the handle through ks, cs.</p>",
