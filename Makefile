@@ -4,7 +4,7 @@ PY     := $(VENV)/bin/python
 HAVMJ  := $(VENV)/bin/havmj
 STAMP  := $(VENV)/.installed-stamp
 
-.PHONY: install test demo models bench lint clean
+.PHONY: install test demo docs models bench lint clean
 
 $(STAMP): pyproject.toml
 	python3 -m venv $(VENV)
@@ -21,8 +21,11 @@ test: install lint
 	$(PY) -m pytest -q
 
 demo: install
-	$(HAVMJ) modes gloved --params paper-optimum
-	$(HAVMJ) transmissibility --params paper-optimum --format json -o out/transmissibility.json
+	$(HAVMJ) demo --out out
+
+# The small PNGs the README shows (committed under docs/figures).
+docs: install
+	$(HAVMJ) figures --out docs/figures --dpi 72 --no-svg
 
 models: install
 	$(HAVMJ) mjcf --all models/mjcf

@@ -37,14 +37,16 @@ LABELS = {
 }
 
 
-def save(fig: Figure, out_dir: str | Path, name: str, formats: Sequence[str] = ("png", "svg")) -> list[Path]:
-    """Write ``fig`` as ``out_dir/name.<fmt>`` for each format; returns the paths."""
+def save(
+    fig: Figure, out_dir: str | Path, name: str, formats: Sequence[str] = ("png", "svg"), dpi: float = 110
+) -> list[Path]:
+    """Write ``fig`` as ``out_dir/name.<fmt>`` for each format (PNG at ``dpi``); returns the paths."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     paths = []
     for fmt in formats:
         path = out / f"{name}.{fmt}"
-        fig.savefig(path, dpi=110 if fmt == "png" else None, bbox_inches="tight")
+        fig.savefig(path, dpi=dpi if fmt == "png" else None, bbox_inches="tight")
         paths.append(path)
     return paths
 

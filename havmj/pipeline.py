@@ -86,12 +86,14 @@ def _jsonable(x: Any) -> Any:
     raise TypeError(type(x))
 
 
-def render_figures(out: Path, results: Results, step: Step) -> dict[str, tuple[Path, str]]:
-    """Every figure as PNG and SVG in ``out``; returns ``{key: (png path, caption)}``."""
+def render_figures(
+    out: Path, results: Results, step: Step, *, dpi: float = 110, svg: bool = True
+) -> dict[str, tuple[Path, str]]:
+    """Every figure as PNG (and SVG) in ``out``; returns ``{key: (png path, caption)}``."""
     made: dict[str, tuple[Path, str]] = {}
 
     def put(key: str, figure, caption: str) -> None:
-        png, _ = fig.save(figure, out, key)
+        png, *_ = fig.save(figure, out, key, ("png", "svg") if svg else ("png",), dpi=dpi)
         made[key] = (png, caption)
 
     step("figure 2: time responses from rest (MuJoCo, solve_ivp, HBM)")

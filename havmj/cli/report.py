@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -19,6 +20,8 @@ def register(sub) -> None:
         run_figures,
     )
     p.add_argument("--out", metavar="DIR", default="out/figures", help="output folder")
+    p.add_argument("--dpi", type=float, default=110, help="resolution of the PNG files, dots per inch")
+    p.add_argument("--no-svg", action="store_true", help="write PNG files only")
     p = common.add_command(
         sub,
         "report",
@@ -66,7 +69,7 @@ def _folder(path: str) -> Path:
     return out
 
 
-def _analyse(out: Path, step, *, optimise_into: Path):
+def _analyse(step, *, optimise_into: Path):
     from havmj import pipeline
 
     results = pipeline.Results()
@@ -78,11 +81,14 @@ def _analyse(out: Path, step, *, optimise_into: Path):
 def run_figures(args: argparse.Namespace) -> int:
     from havmj import pipeline
 
+    if not 0 < args.dpi <= 1000:
+        raise HavmjError(f"--dpi: must be in (0, 1000] dots per inch, got {args.dpi!r}")
     out = _folder(args.out)
     step = _Steps()
-    results = _analyse(out, step, optimise_into=out / "optimize")
-    made = pipeline.render_figures(out, results, step)
-    print(f"wrote {len(made)} figures (PNG and SVG) into {out}", file=sys.stderr)
+    with tempfile.TemporaryDirectory() as scratch:
+        results = _analyse(step, optimise_into=Path(scratch))
+    made = pipeline.render_figures(out, results, step, dpi=args.dpi, svg=not args.no_svg)
+    print(f"wrote {len(made)} figures into {out}", file=sys.stderr)
     return 0
 
 
@@ -91,7 +97,7 @@ def run_report(args: argparse.Namespace) -> int:
 
     out = _folder(args.out)
     step = _Steps()
-    results = _analyse(out, step, optimise_into=out / "optimize")
+    results = _analyse(step, optimise_into=out / "optimize")
     made = pipeline.render_figures(out / "figures", results, step)
     path = pipeline.write_report(out, results, made)
     print(f"wrote {path}", file=sys.stderr)
