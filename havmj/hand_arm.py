@@ -20,7 +20,17 @@ from pathlib import Path
 import numpy as np
 
 from havmj.errors import HavmjError
-from havmj.mechanism import BASE, GROUND, Body, Link, Mechanism, SystemMatrices, assemble, read_toml
+from havmj.mechanism import (
+    BASE,
+    GROUND,
+    Body,
+    Link,
+    Mechanism,
+    SystemMatrices,
+    assemble,
+    incidence,
+    read_toml,
+)
 
 #: Units of every named parameter, by its first letter.
 UNITS = {"m": "kg", "k": "N/m", "c": "N s/m"}
@@ -92,18 +102,6 @@ class Template:
         names += [p for *_, k, c in self.links for p in (k, c)]
         return tuple(dict.fromkeys(names))
 
-    def _incidence(self) -> tuple[np.ndarray, np.ndarray]:
-        index = {d: i for i, d in enumerate(self.dofs)}
-        G = np.zeros((len(self.links), len(self.bodies)))
-        beta = np.zeros(len(self.links))
-        for row, (_, a, b, _, _) in enumerate(self.links):
-            for end, sign in ((a, 1.0), (b, -1.0)):
-                if end == BASE:
-                    beta[row] = sign
-                elif end != GROUND:
-                    G[row, index[end]] = sign
-        return G, beta
-
     def matrices(self, params: Mapping[str, float | np.ndarray]) -> SystemMatrices:
         """System matrices for a batch of designs.
 
@@ -117,7 +115,7 @@ class Template:
         )
         k = np.stack([np.broadcast_to(vals[kp], shape) for *_, kp, _ in self.links], -1)
         c = np.stack([np.broadcast_to(vals[cp], shape) for *_, cp in self.links], -1)
-        G, beta = self._incidence()
+        G, beta = incidence([(a, b) for _, a, b, _, _ in self.links], self.dofs)
         return assemble(G, beta, masses, k, c, self.dofs)
 
     def mechanism(self, params: Mapping[str, float], name: str | None = None) -> Mechanism:

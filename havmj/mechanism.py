@@ -134,6 +134,22 @@ def assemble(
     return SystemMatrices(M, C, K, kb, cb, tuple(dofs))
 
 
+def incidence(ends: list[tuple[str, str]], dofs: tuple[str, ...]) -> tuple[np.ndarray, np.ndarray]:
+    """``(G, beta)`` for links with ends ``(a, b)`` over DOFs ``dofs``: ``G`` ``(L, n)`` has +1 at
+    ``a`` and -1 at ``b``; ``beta`` ``(L,)`` is +1 where ``a`` is ``base``, -1 where ``b`` is (see
+    ``assemble``). ``ground`` contributes nothing."""
+    index = {d: i for i, d in enumerate(dofs)}
+    G = np.zeros((len(ends), len(dofs)))
+    beta = np.zeros(len(ends))
+    for row, pair in enumerate(ends):
+        for end, sign in zip(pair, (1.0, -1.0), strict=True):
+            if end == BASE:
+                beta[row] = sign
+            elif end != GROUND:
+                G[row, index[end]] = sign
+    return G, beta
+
+
 def _number(value: Any, where: str, unit: str, *, positive: bool) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise HavmjError(f"{where}: expected a number in {unit}, got {value!r}")
@@ -261,15 +277,7 @@ class Mechanism:
 
     def incidence(self) -> tuple[np.ndarray, np.ndarray]:
         """``(G, beta)``: link-body incidence ``(L, n)`` and base coefficients ``(L,)``."""
-        G = np.zeros((len(self.links), self.n_dof))
-        beta = np.zeros(len(self.links))
-        for row, link in enumerate(self.links):
-            for end, sign in ((link.a, 1.0), (link.b, -1.0)):
-                if end == BASE:
-                    beta[row] = sign
-                elif end != GROUND:
-                    G[row, self.index(end)] = sign
-        return G, beta
+        return incidence([(link.a, link.b) for link in self.links], self.dofs)
 
     def matrices(self) -> SystemMatrices:
         """Mass, damping, stiffness matrices ``(n, n)`` and base-forcing vectors ``(n,)``."""

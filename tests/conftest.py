@@ -40,3 +40,16 @@ def _assert_real_png(path) -> None:
 @pytest.fixture(scope="session")
 def assert_real_png():
     return _assert_real_png
+
+
+@pytest.fixture
+def cli(capsys):
+    """Run ``havmj`` in-process: ``code, stdout, stderr = cli("frf", "bare", ...)``."""
+    from havmj.cli import main
+
+    def run(*argv: str):
+        code = main(list(argv))
+        out = capsys.readouterr()
+        return code, out.out, out.err
+
+    return run

@@ -11,18 +11,11 @@ import pytest
 
 from analytics.hbm import frequency_response, relative_transmissibility
 from analytics.modes import modes
-from havmj.cli import main
 from havmj.hand_arm import model
 
 
-def run(capsys, *argv):
-    code = main(list(argv))
-    out = capsys.readouterr()
-    return code, out.out, out.err
-
-
-def test_frf_json_matches_the_solver(capsys):
-    code, out, _ = run(capsys, "frf", "gloved", "--freqs", "1,50.8,500", "--format", "json")
+def test_frf_json_matches_the_solver(cli):
+    code, out, _ = cli("frf", "gloved", "--freqs", "1,50.8,500", "--format", "json")
     assert code == 0
     data = json.loads(out)
     assert data["model"] == "gloved" and data["dofs"] == ["z0", "zf", "zp", "ztp", "ztf", "zH"]
@@ -35,17 +28,17 @@ def test_frf_json_matches_the_solver(capsys):
         )
 
 
-def test_frf_csv_grid(capsys, tmp_path):
+def test_frf_csv_grid(cli, tmp_path):
     out = tmp_path / "frf.csv"
-    code, _, err = run(capsys, "frf", "bare", "--fmin", "0", "--fmax", "10", "--df", "0.5", "-o", str(out))
+    code, _, err = cli("frf", "bare", "--fmin", "0", "--fmax", "10", "--df", "0.5", "-o", str(out))
     assert code == 0 and "wrote" in err
     rows = np.loadtxt(out, delimiter=",", comments="#", skiprows=2)
     assert rows.shape == (21, 9)
     np.testing.assert_allclose(rows[:, 0], np.arange(21) * 0.5)
 
 
-def test_transmissibility_json(capsys):
-    code, out, _ = run(capsys, "transmissibility", "--params", "paper-optimum", "--format", "json")
+def test_transmissibility_json(cli):
+    code, out, _ = cli("transmissibility", "--params", "paper-optimum", "--format", "json")
     assert code == 0
     data = json.loads(out)
     t = relative_transmissibility(
@@ -57,15 +50,15 @@ def test_transmissibility_json(capsys):
     assert len(data["freq_hz"]) == 501 and set(data) == {"freq_hz", "bare", "gloved", "relative", "area"}
 
 
-def test_modes_json(capsys):
-    code, out, _ = run(capsys, "modes", "gloved", "--params", "paper-optimum", "--format", "json")
+def test_modes_json(cli):
+    code, out, _ = cli("modes", "gloved", "--params", "paper-optimum", "--format", "json")
     data = json.loads(out)
     np.testing.assert_allclose(data["freq_hz"], modes(model("gloved", "paper-optimum")).freq_hz, rtol=1e-12)
     assert code == 0 and len(data["damping_ratio"]) == 6
 
 
-def test_models_lists_everything(capsys):
-    code, out, _ = run(capsys, "models")
+def test_models_lists_everything(cli):
+    code, out, _ = cli("models")
     assert code == 0
     for word in ("bare", "gloved", "table1", "paper-optimum", "mg6", "N s/m", "N/m", "kg"):
         assert word in out
@@ -85,8 +78,8 @@ def test_models_lists_everything(capsys):
         (["modes", "bare", "--params", "nope"], "nope"),
     ],
 )
-def test_bad_input_exits_non_zero_with_one_line(capsys, argv, needle):
-    code, _, err = run(capsys, *argv)
+def test_bad_input_exits_non_zero_with_one_line(cli, argv, needle):
+    code, _, err = cli(*argv)
     assert code == 2
     assert needle in err and err.count("\n") == 1 and "Traceback" not in err
 

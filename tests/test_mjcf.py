@@ -12,7 +12,6 @@ import pytest
 
 from analytics.modes import modes
 from havmj import mjcf
-from havmj.cli import main
 from havmj.mechanism import BASE, GROUND, Body, Link, Mechanism
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -248,20 +247,14 @@ def test_timestep_choice():
     assert [mjcf.nice_step(x) for x in (9.9e-5, 5e-5, 3.1e-5, 2.2e-4)] == [8e-5, 5e-5, 2.5e-5, 2e-4]
 
 
-def run(capsys, *argv):
-    code = main(list(argv))
-    out = capsys.readouterr()
-    return code, out.out, out.err
-
-
-def test_cli_writes_one_file_and_all(capsys, tmp_path):
+def test_cli_writes_one_file_and_all(cli, tmp_path):
     target = tmp_path / "g.xml"
-    code, _, _ = run(capsys, "mjcf", "gloved", "--params", "paper-optimum", "-o", str(target))
+    code, _, _ = cli("mjcf", "gloved", "--params", "paper-optimum", "-o", str(target))
     assert code == 0
     assert target.read_text() == (MJCF_DIR / "gloved-paper-optimum.xml").read_text()
-    code, out, _ = run(capsys, "mjcf", str(DATA / "nonchain.toml"))
+    code, out, _ = cli("mjcf", str(DATA / "nonchain.toml"))
     assert code == 0 and out.startswith('<mujoco model="nonchain">')
-    code, _, err = run(capsys, "mjcf", "--all", str(tmp_path / "all"))
+    code, _, err = cli("mjcf", "--all", str(tmp_path / "all"))
     assert code == 0 and err.count("wrote") == 6
     for name, text in expected_files().items():
         assert (tmp_path / "all" / name).read_text() == text
@@ -278,7 +271,7 @@ def test_cli_writes_one_file_and_all(capsys, tmp_path):
         (["mjcf", str(DATA / "nonchain.toml"), "--params", "table1"], "--params"),
     ],
 )
-def test_cli_bad_input(capsys, argv, needle):
-    code, out, err = run(capsys, *argv)
+def test_cli_bad_input(cli, argv, needle):
+    code, out, err = cli(*argv)
     assert code == 2 and out == ""
     assert err.count("\n") == 1 and err.startswith("havmj mjcf: error:") and needle in err

@@ -12,7 +12,6 @@ import numpy as np
 import pytest
 
 from analytics.hbm import frequency_response
-from havmj.cli import main
 from havmj.hand_arm import model
 from havmj.mechanism import Mechanism
 from havmj.validate import TOLERANCE, validate
@@ -49,14 +48,8 @@ def test_non_chain_mechanism_passes_validation():
     assert np.max(v.solve_ivp_error) < 1e-6
 
 
-def run(capsys, *argv):
-    code = main(list(argv))
-    out = capsys.readouterr()
-    return code, out.out, out.err
-
-
-def test_cli_json_contract(capsys):
-    code, out, _ = run(capsys, "validate", "gloved", "--freqs", "1,50.8,500", "--format", "json")
+def test_cli_json_contract(cli):
+    code, out, _ = cli("validate", "gloved", "--freqs", "1,50.8,500", "--format", "json")
     assert code == 0
     data = json.loads(out)
     assert {"model", "freq_hz", "dofs", "max_rel_error", "per_dof", "tolerance", "passed"} <= set(data)
@@ -68,18 +61,16 @@ def test_cli_json_contract(capsys):
     np.testing.assert_allclose(per_dof.T, v.mujoco_error, rtol=1e-9)
 
 
-def test_cli_table_solve_ivp_and_any_mechanism_file(capsys):
-    code, out, _ = run(capsys, "validate", str(DATA / "nonchain.toml"), "--freqs", "3,300", "--solve-ivp")
+def test_cli_table_solve_ivp_and_any_mechanism_file(cli):
+    code, out, _ = cli("validate", str(DATA / "nonchain.toml"), "--freqs", "3,300", "--solve-ivp")
     assert code == 0
     lines = out.splitlines()
     assert lines[1].split() == ["freq_hz", "a", "b", "c", "d", "max", "ivp_max"]
     assert len(lines) == 2 + 2 + 2 and "PASSED" in lines[-2]
 
 
-def test_cli_exits_1_when_tolerance_exceeded(capsys):
-    code, out, _ = run(
-        capsys, "validate", "bare", "--freqs", "500", "--tolerance", "1e-7", "--format", "json"
-    )
+def test_cli_exits_1_when_tolerance_exceeded(cli):
+    code, out, _ = cli("validate", "bare", "--freqs", "500", "--tolerance", "1e-7", "--format", "json")
     assert code == 1
     data = json.loads(out)
     assert data["passed"] is False and data["max_rel_error"] > 1e-7
@@ -97,8 +88,8 @@ def test_cli_exits_1_when_tolerance_exceeded(capsys):
         (["validate", "gloved", "--params", str(DATA / "missing.toml")], "missing.toml"),
     ],
 )
-def test_cli_bad_input(capsys, argv, needle):
-    code, out, err = run(capsys, *argv)
+def test_cli_bad_input(cli, argv, needle):
+    code, out, err = cli(*argv)
     assert code == 2 and out == ""
     assert err.count("\n") == 1 and err.startswith("havmj validate: error:") and needle in err
 
