@@ -328,6 +328,19 @@ class _Monitor(Callback):
             self.report(Progress(algorithm.n_gen, self.gens, self.problem.n_evals, F.min(axis=0), hv))
 
 
+def check_settings(
+    pop: int, gens: int, seed: int, fmin: float, fmax: float, df: float, algorithm: str
+) -> None:
+    """One-line ``HavmjError`` for impossible settings, before any work starts."""
+    for name, value, low in (("pop", pop, 4), ("gens", gens, 1), ("seed", seed, 0)):
+        if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < low:
+            raise HavmjError(f"--{name}: must be an integer >= {low}, got {value!r}")
+    if algorithm not in ALGORITHMS:
+        choices = ", ".join(ALGORITHMS)
+        raise HavmjError(f"--algorithm: unknown algorithm {algorithm!r} (choose from {choices})")
+    frequency_grid(fmin, fmax, df)
+
+
 def optimize(
     pop: int = 100,
     gens: int = 200,
@@ -350,12 +363,7 @@ def optimize(
     algorithm : one of ``ALGORITHMS``.
     progress : called with a :class:`Progress` after every generation.
     """
-    if isinstance(pop, bool) or not isinstance(pop, (int, np.integer)) or pop < 4:
-        raise HavmjError(f"--pop: must be an integer >= 4, got {pop!r}")
-    if isinstance(gens, bool) or not isinstance(gens, (int, np.integer)) or gens < 1:
-        raise HavmjError(f"--gens: must be an integer >= 1, got {gens!r}")
-    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
-        raise HavmjError(f"--seed: must be an integer >= 0, got {seed!r}")
+    check_settings(pop, gens, seed, fmin, fmax, df, algorithm)
     algo = _algorithm(algorithm, int(pop))
     t0 = time.perf_counter()
     f = frequency_grid(fmin, fmax, df)

@@ -16,6 +16,7 @@ from analytics.optimize import (
     TABLE1_GLOVE,
     OptimizeResult,
     Progress,
+    check_settings,
     load_bounds,
     optimize,
     paper_bounds,
@@ -129,6 +130,11 @@ def write_outputs(result: OptimizeResult, out: Path, *, validate_knee: bool = Fa
 
 def run_with_progress(quiet: bool = False, **kwargs: Any) -> OptimizeResult:
     """``analytics.optimize.optimize(**kwargs)`` with a rich progress bar on stderr."""
+    check_settings(
+        *(kwargs.get(k, d) for k, d in (("pop", 100), ("gens", 200), ("seed", 1))),
+        *(kwargs.get(k, d) for k, d in (("fmin", 0.0), ("fmax", 500.0), ("df", 1.0))),
+        kwargs.get("algorithm", "nsga2"),
+    )
     if quiet:
         return optimize(**kwargs)
     from rich.console import Console
