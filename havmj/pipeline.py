@@ -66,15 +66,21 @@ def run_validations(models: dict[str, Mechanism], results: Results, step: Step) 
     results.timings["validation_s"] = time.perf_counter() - t0
 
 
-def run_optimisation(out: Path, results: Results, step: Step, quiet: bool = False) -> None:
-    """The default optimisation, written as ``out/pareto.csv``, ``summary.json``, ``pareto.png``."""
+def run_optimisation(
+    out: Path, results: Results, step: Step, quiet: bool = False, validate_front: bool = False
+) -> None:
+    """The default optimisation, written as ``out/pareto.csv``, ``summary.json``, ``pareto.png``;
+    with ``validate_front`` every front design is also checked in MuJoCo (two dask processes)."""
     from havmj.cli.optimize import run_with_progress, write_outputs
 
     step("optimise the glove (NSGA-II, pop 100, 200 generations, 1 Hz grid)")
     t0 = time.perf_counter()
     out.mkdir(parents=True, exist_ok=True)
     results.optimisation = run_with_progress(quiet=quiet)
-    results.summary = json.loads(json.dumps(write_outputs(results.optimisation, out), default=_jsonable))
+    if validate_front:
+        step(f"validate every front design in MuJoCo ({len(results.optimisation.F)} designs, 2 processes)")
+    summary = write_outputs(results.optimisation, out, validate_front=validate_front, workers=2)
+    results.summary = json.loads(json.dumps(summary, default=_jsonable))
     results.timings["optimisation_s"] = time.perf_counter() - t0
 
 

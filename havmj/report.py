@@ -159,6 +159,12 @@ def optimisation_section(summary: Mapping[str, Any]) -> str:
         (f"hypervolume (Hz^2, reference point {hv.get('ref_point')} Hz)", hv.get("value")),
         ("front designs dominating the paper's optimum", summary.get("n_dominating_paper_optimum")),
     ]
+    front = summary.get("front_validation")
+    if front:
+        facts += [
+            ("front designs validated in MuJoCo (5-500 Hz)", front.get("n_designs")),
+            ("worst MuJoCo-vs-HBM relative error over the front", front.get("max_rel_error")),
+        ]
     parts.append(table(["quantity", "value"], [[_e(k), _num(v, ".6g")] for k, v in facts if v is not None]))
     extremes = summary.get("extremes") or {}
     designs = {

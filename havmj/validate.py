@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -167,3 +167,24 @@ def validate(
         ss.wall_time,
         ivp_seconds,
     )
+
+
+def validate_many(
+    mechs: Sequence[Mechanism], freq_hz: np.ndarray | list[float], *, workers: int = 1, **kwargs: Any
+) -> list[Validation]:
+    """``validate`` for many mechanisms (e.g. every design of a Pareto front), in input order.
+
+    With ``workers > 1`` the mechanisms are spread over that many processes with dask (each MuJoCo
+    run is single-threaded, so processes, not threads, scale). ``kwargs`` go to ``validate``
+    (no ``progress``: it does not cross processes).
+    """
+    if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
+        raise HavmjError(f"--workers: must be an integer >= 1, got {workers!r}")
+    if "progress" in kwargs:
+        raise HavmjError("validate_many: progress callbacks are not supported")
+    if workers == 1 or len(mechs) < 2:
+        return [validate(m, freq_hz, **kwargs) for m in mechs]
+    import dask
+
+    tasks = [dask.delayed(validate)(m, freq_hz, **kwargs) for m in mechs]
+    return list(dask.compute(*tasks, scheduler="processes", num_workers=min(workers, len(mechs))))

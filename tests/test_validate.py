@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 from analytics.hbm import frequency_response
+from havmj.errors import HavmjError
 from havmj.hand_arm import model
 from havmj.mechanism import Mechanism
 from havmj.validate import TOLERANCE, validate
@@ -102,3 +103,45 @@ def test_cli_bad_input_has_no_traceback(tmp_path):
     )
     assert proc.returncode == 2 and proc.stdout == ""
     assert proc.stderr.count("\n") == 1 and "Traceback" not in proc.stderr and "mass" in proc.stderr
+
+
+def test_validate_many_in_processes_equals_one_at_a_time():
+    """dask's process pool gives the same answers as a plain loop, in input order."""
+    from havmj.validate import validate_many
+
+    mechs = [model("bare"), model("gloved", "paper-optimum"), model("gloved")]
+    f = [10.0, 120.0, 480.0]
+    parallel = validate_many(mechs, f, workers=2)
+    assert [v.model for v in parallel] == [m.name for m in mechs]
+    for v, m in zip(parallel, mechs, strict=True):
+        np.testing.assert_array_equal(v.mujoco, validate(m, f).mujoco)
+        assert v.passed
+
+
+def test_validate_many_rejects_bad_workers():
+    from havmj.validate import validate_many
+
+    with pytest.raises(HavmjError, match="--workers"):
+        validate_many([model("bare")], [10.0], workers=0)
+
+
+def test_optimize_validates_the_whole_front(cli, tmp_path):
+    code, _, _ = cli(
+        "optimize",
+        "--pop",
+        "8",
+        "--gens",
+        "3",
+        "--validate-front",
+        "--workers",
+        "2",
+        "-q",
+        "--out",
+        str(tmp_path),
+    )
+    assert code == 0
+    summary = json.loads((tmp_path / "summary.json").read_text())["front_validation"]
+    rows = np.loadtxt(tmp_path / "front_validation.csv", delimiter=",", comments="#", skiprows=2, ndmin=2)
+    assert summary["n_designs"] == len(rows) >= 1
+    assert summary["all_passed"] and np.max(rows[:, 3]) == pytest.approx(summary["max_rel_error"])
+    assert np.all(rows[:, 3] < 1e-4)

@@ -81,6 +81,13 @@ def register(sub) -> None:
         help="also simulate the knee design in MuJoCo (havmj.validate) at its peak frequencies and at "
         "100 Hz and FMAX, and record the errors against the exact solution in summary.json",
     )
+    p.add_argument(
+        "--validate-front",
+        action="store_true",
+        help="simulate every front design in MuJoCo at 5-500 Hz (step 5 Hz) against the exact solution; "
+        "writes front_validation.csv and its summary into summary.json",
+    )
+    p.add_argument("--workers", type=int, default=2, help="processes for --validate-front (dask; default 2)")
     p.add_argument("-q", "--quiet", action="store_true", help="no progress display")
 
 
@@ -102,7 +109,13 @@ def run_optimize(args: argparse.Namespace) -> int:
         bounds=bounds,
         algorithm=args.algorithm,
     )
-    write_outputs(result, out, validate_knee=args.validate_knee)
+    write_outputs(
+        result,
+        out,
+        validate_knee=args.validate_knee,
+        validate_front=args.validate_front,
+        workers=args.workers,
+    )
     if not args.quiet:
         print(
             f"{len(result.F)} designs on the front, {result.n_dominating} dominate the paper's optimum "
@@ -114,11 +127,21 @@ def run_optimize(args: argparse.Namespace) -> int:
     return 0
 
 
-def write_outputs(result: OptimizeResult, out: Path, *, validate_knee: bool = False) -> dict[str, Any]:
-    """Write ``pareto.csv``, ``summary.json`` and ``pareto.png`` into ``out``; returns the summary."""
+def write_outputs(
+    result: OptimizeResult,
+    out: Path,
+    *,
+    validate_knee: bool = False,
+    validate_front: bool = False,
+    workers: int = 2,
+) -> dict[str, Any]:
+    """Write ``pareto.csv``, ``summary.json`` and ``pareto.png`` (and ``front_validation.csv``) into
+    ``out``; returns the summary."""
     check = recheck(result)
     validation = _validate_knee(result, check) if validate_knee else None
     summary = summarize(result, check, validation)
+    if validate_front:
+        summary["front_validation"] = _validate_front(result, out / "front_validation.csv", workers)
     _write(out / "pareto.csv", pareto_csv(result))
     _write(out / "summary.json", common.to_json(summary))
     try:
@@ -254,6 +277,47 @@ def _validate_knee(result: OptimizeResult, check: dict[str, Any]) -> dict[str, A
     freqs = sorted(x for x in freqs if 0 < x <= f[-1])
     mech = GLOVED.mechanism({**TABLE1, **result.design(result.knee)}, name="gloved-knee")
     return validate(mech, freqs).to_dict()
+
+
+#: Frequencies (Hz) of --validate-front: one multisine MuJoCo run per design.
+FRONT_VALIDATION_HZ = np.arange(5.0, 500.0 + 1e-9, 5.0)
+
+
+def _validate_front(result: OptimizeResult, path: Path, workers: int) -> dict[str, Any]:
+    """MuJoCo vs exact HBM for every front design, over ``workers`` processes; writes ``path``."""
+    import time
+
+    from havmj.validate import TOLERANCE, validate_many
+
+    t0 = time.perf_counter()
+    mechs = [
+        GLOVED.mechanism({**TABLE1, **result.design(i)}, name=f"gloved-front-{i}")
+        for i in range(len(result.F))
+    ]
+    checks = validate_many(mechs, FRONT_VALIDATION_HZ, workers=workers)
+    errors = np.array([v.max_rel_error for v in checks])
+    f = FRONT_VALIDATION_HZ
+    _write(
+        path,
+        common.to_csv(
+            ["row", "area_palm", "area_finger", "max_rel_error"],
+            [np.arange(len(errors)), result.F[:, 0], result.F[:, 1], errors],
+            [
+                "havmj optimize --validate-front: largest relative error of MuJoCo's complex amplitude "
+                f"against the exact HBM, every DOF, {f[0]:g}-{f[-1]:g} Hz step {f[1] - f[0]:g} Hz; "
+                "areas in Hz",
+            ],
+        ),
+    )
+    return {
+        "n_designs": len(errors),
+        "freq_hz": [float(f[0]), float(f[-1])],
+        "max_rel_error": float(errors.max()),
+        "tolerance": TOLERANCE,
+        "all_passed": bool(np.all(errors <= TOLERANCE)),
+        "workers": workers,
+        "wall_time_s": time.perf_counter() - t0,
+    }
 
 
 def _write(path: Path, text: str) -> None:

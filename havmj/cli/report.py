@@ -114,7 +114,7 @@ def run_demo(args: argparse.Namespace) -> int:
     written = mjcf.write_all(out / "mjcf")
     results = pipeline.Results()
     pipeline.run_validations(pipeline.builtin_models(), results, step)
-    pipeline.run_optimisation(out / "optimize", results, step)
+    pipeline.run_optimisation(out / "optimize", results, step, validate_front=True)
     step("record the gloved and the bare hand at 60 Hz for rerun")
     rrd = out / "hand.rrd"
     code = main(
@@ -128,7 +128,8 @@ def run_demo(args: argparse.Namespace) -> int:
     s = results.summary or {}
     worst = max(v.max_rel_error for v in results.dense + results.sparse)
     ivp = max(float(v.solve_ivp_error.max()) for v in results.sparse)
-    passed = all(v.passed for v in results.dense + results.sparse)
+    front = s.get("front_validation") or {}
+    passed = all(v.passed for v in results.dense + results.sparse) and bool(front.get("all_passed"))
     lines = [
         "",
         f"havmj demo done in {time.perf_counter() - step.start:.1f} s. Results in {out}/:",
@@ -138,6 +139,9 @@ def run_demo(args: argparse.Namespace) -> int:
         f"(solve_ivp {ivp:.2e}), tolerance 1e-4: {'PASSED' if passed else 'FAILED'}",
         f"  optimize/       Pareto front of {s.get('n_front')} gloves; {s.get('n_dominating_paper_optimum')} "
         "dominate the paper's optimum (pareto.csv, summary.json, pareto.png)",
+        "                  every front design in MuJoCo: worst relative error "
+        f"{front.get('max_rel_error', 0):.2e} (front_validation.csv): "
+        f"{'PASSED' if front.get('all_passed') else 'FAILED'}",
         f"  hand.rrd        rerun recording (open: rerun {rrd})",
         f"  figures/        {len(made)} figures, PNG and SVG",
         f"  report.html     everything above in one page ({report})",
