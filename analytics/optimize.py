@@ -267,6 +267,11 @@ class OptimizeResult:
     paper_optimum_F: np.ndarray
     table1_F: np.ndarray
     hypervolume_history: np.ndarray = field(repr=False)
+    hand: dict[str, float] = field(default_factory=lambda: dict(TABLE1), repr=False)
+
+    def parameters(self, row: int) -> dict[str, float]:
+        """Every model parameter of front row ``row``: the hand with that glove (SI units)."""
+        return {**self.hand, **self.design(row)}
 
     @property
     def dominating(self) -> np.ndarray:
@@ -351,6 +356,7 @@ def optimize(
     bounds: Bounds | None = None,
     algorithm: str = "nsga2",
     progress: Callable[[Progress], None] | None = None,
+    hand: Mapping[str, float] | None = None,
 ) -> OptimizeResult:
     """Run the glove optimisation and return the Pareto front.
 
@@ -362,12 +368,14 @@ def optimize(
     bounds : box bounds (default: the paper's).
     algorithm : one of ``ALGORITHMS``.
     progress : called with a :class:`Progress` after every generation.
+    hand : the full parameter set whose hand the glove is designed for (default: Table 1's); its
+        glove parameters are ignored, except that the comparison designs use their own.
     """
     check_settings(pop, gens, seed, fmin, fmax, df, algorithm)
     algo = _algorithm(algorithm, int(pop))
     t0 = time.perf_counter()
     f = frequency_grid(fmin, fmax, df)
-    problem = GloveProblem(f, bounds)
+    problem = GloveProblem(f, bounds, hand)
     ref = np.full(2, f[-1] - f[0])
     monitor = _Monitor(problem, int(gens), ref, progress)
     res = minimize(problem, algo, ("n_gen", int(gens)), seed=int(seed), callback=monitor, verbose=False)
@@ -393,6 +401,7 @@ def optimize(
         paper_optimum_F=problem.areas(PAPER_OPTIMUM)[0],
         table1_F=problem.areas(TABLE1_GLOVE)[0],
         hypervolume_history=np.array(monitor.history),
+        hand=dict(problem.hand),
     )
 
 
@@ -416,17 +425,17 @@ def recheck(result: OptimizeResult) -> dict[str, Any]:
       (ERRATA point 8).
     """
     f = result.freq_hz
-    plain = plain_areas(result.X, f)
+    plain = plain_areas(result.X, f, result.hand)
     err = float(np.max(np.abs(plain - result.F) / np.abs(plain)))
     k = result.knee
     design = result.design(k)
-    gloved = GLOVED.mechanism({**TABLE1, **design})
+    gloved = GLOVED.mechanism({**result.hand, **design})
     m = modes(gloved)
-    params = glove_parameters(result.X[k])
+    params = glove_parameters(result.X[k], result.hand)
     t = relative_transmissibility(GLOVED.matrices(params), BARE.matrices(params), f)
     df = f[1] - f[0]
     fine = frequency_grid(f[0], f[-1], df / 2)
-    half = plain_areas(result.X[k], fine)[0]
+    half = plain_areas(result.X[k], fine, result.hand)[0]
     peaks = {}
     for label, curve in (("palm", t.relative_palm), ("finger", t.relative_finger)):
         j = int(np.argmax(curve))

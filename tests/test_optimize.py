@@ -337,3 +337,39 @@ def test_cli_help_documents_bounds_format(capsys):
         main(["optimize", "--help"])
     text = capsys.readouterr().out
     assert "name = [lower, upper]" in text and "N s/m" in text and "pareto.csv" in text
+
+
+def test_optimising_for_another_hand():
+    """--params changes the hand the glove is designed for; every comparison uses that hand."""
+    from havmj.hand_arm import parameters
+
+    hand = parameters({"mH": 1.0, "k2": 1.5e5})
+    result = optimize(pop=8, gens=2, seed=3, hand=hand)
+    f = frequency_grid()
+    po = {**hand, **dict(zip(GLOVE_PARAMETERS, PAPER_OPTIMUM, strict=True))}
+    t = relative_transmissibility(model("gloved", po), model("bare", hand), f)
+    np.testing.assert_allclose(result.paper_optimum_F, [t.area_palm, t.area_finger], rtol=1e-9)
+    assert abs(result.paper_optimum_F[0] - 453.75) > 1.0  # not Table 1's hand
+    assert recheck(result)["max_rel_area_error"] < 1e-9
+    assert result.parameters(0)["mH"] == 1.0
+
+
+def test_cli_params_sets_the_hand(tmp_path):
+    (tmp_path / "hand.toml").write_text("mH = 1.0\n")
+    code = main(
+        [
+            "optimize",
+            "--pop",
+            "8",
+            "--gens",
+            "2",
+            "-q",
+            "--params",
+            str(tmp_path / "hand.toml"),
+            "--out",
+            str(tmp_path),
+        ]
+    )
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert code == 0 and summary["settings"]["hand"] == str(tmp_path / "hand.toml")
+    assert main(["optimize", "-q", "--params", "nope", "--out", str(tmp_path)]) == 2

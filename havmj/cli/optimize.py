@@ -25,13 +25,13 @@ from analytics.optimize import (
 from havmj.cli import common
 from havmj.errors import HavmjError
 from havmj.figures import plot_pareto
-from havmj.hand_arm import GLOVE_PARAMETERS, GLOVED, PAPER_OPTIMUM, TABLE1, unit
+from havmj.hand_arm import GLOVE_PARAMETERS, GLOVED, PAPER_OPTIMUM, parameters, unit
 
 DESCRIPTION = (
     """\
 Find the Pareto front of the 14 glove parameters {mg1..mg6 (kg), k4..k7 (N/m), c4..c7 (N s/m)}
 minimising the areas (Hz) under the palm (zp) and finger (zf) relative transmissibility curves
-over FMIN..FMAX Hz, on Table 1's hand, with pymoo. Writes into --out:
+over FMIN..FMAX Hz, on Table 1's hand (or the hand of --params), with pymoo. Writes into --out:
   pareto.csv    one row per non-dominated design: the 14 parameters (SI units in the header),
                 area_palm and area_finger (Hz)
   summary.json  settings, seed, wall time, evaluations, hypervolume and its reference point (Hz),
@@ -62,6 +62,7 @@ def register(sub) -> None:
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
     p.set_defaults(run=run_optimize)
+    common.add_params(p)
     p.add_argument("--algorithm", choices=ALGORITHMS, default="nsga2", help="pymoo algorithm (default nsga2)")
     p.add_argument("--pop", type=int, default=100, help="population size (default 100)")
     p.add_argument("--gens", type=int, default=200, help="number of generations (default 200)")
@@ -108,6 +109,7 @@ def run_optimize(args: argparse.Namespace) -> int:
         df=args.df,
         bounds=bounds,
         algorithm=args.algorithm,
+        hand=parameters(args.params),
     )
     write_outputs(
         result,
@@ -115,6 +117,7 @@ def run_optimize(args: argparse.Namespace) -> int:
         validate_knee=args.validate_knee,
         validate_front=args.validate_front,
         workers=args.workers,
+        hand=args.params or "table1",
     )
     if not args.quiet:
         print(
@@ -134,12 +137,13 @@ def write_outputs(
     validate_knee: bool = False,
     validate_front: bool = False,
     workers: int = 2,
+    hand: str = "table1",
 ) -> dict[str, Any]:
     """Write ``pareto.csv``, ``summary.json`` and ``pareto.png`` (and ``front_validation.csv``) into
     ``out``; returns the summary."""
     check = recheck(result)
     validation = _validate_knee(result, check) if validate_knee else None
-    summary = summarize(result, check, validation)
+    summary = summarize(result, check, validation, hand)
     if validate_front:
         summary["front_validation"] = _validate_front(result, out / "front_validation.csv", workers)
     _write(out / "pareto.csv", pareto_csv(result))
@@ -196,7 +200,10 @@ def _design(result: OptimizeResult, row: int) -> dict[str, Any]:
 
 
 def summarize(
-    result: OptimizeResult, check: dict[str, Any], validation: dict[str, Any] | None = None
+    result: OptimizeResult,
+    check: dict[str, Any],
+    validation: dict[str, Any] | None = None,
+    hand: str = "table1",
 ) -> dict[str, Any]:
     """The ``summary.json`` content (areas in Hz, hypervolume in Hz^2, parameters in SI units)."""
     f = result.freq_hz
@@ -218,7 +225,7 @@ def summarize(
             "n_freq": f.size,
             "bounds_source": result.bounds.source,
             "bounds": result.bounds.to_dict(),
-            "hand": "Table 1",
+            "hand": hand,
         },
         "seed": result.seed,
         "wall_time_s": result.wall_time_s,
@@ -275,7 +282,7 @@ def _validate_knee(result: OptimizeResult, check: dict[str, Any]) -> dict[str, A
     f = result.freq_hz
     freqs = {knee["palm_peak_freq_hz"], knee["finger_peak_freq_hz"], 100.0, float(f[-1])}
     freqs = sorted(x for x in freqs if 0 < x <= f[-1])
-    mech = GLOVED.mechanism({**TABLE1, **result.design(result.knee)}, name="gloved-knee")
+    mech = GLOVED.mechanism(result.parameters(result.knee), name="gloved-knee")
     return validate(mech, freqs).to_dict()
 
 
@@ -290,10 +297,7 @@ def _validate_front(result: OptimizeResult, path: Path, workers: int) -> dict[st
     from havmj.validate import TOLERANCE, validate_many
 
     t0 = time.perf_counter()
-    mechs = [
-        GLOVED.mechanism({**TABLE1, **result.design(i)}, name=f"gloved-front-{i}")
-        for i in range(len(result.F))
-    ]
+    mechs = [GLOVED.mechanism(result.parameters(i), name=f"gloved-front-{i}") for i in range(len(result.F))]
     checks = validate_many(mechs, FRONT_VALIDATION_HZ, workers=workers)
     errors = np.array([v.max_rel_error for v in checks])
     f = FRONT_VALIDATION_HZ
