@@ -6,9 +6,25 @@ it as ``havmj: error: <message>`` and exit non-zero without a traceback.
 
 from __future__ import annotations
 
+import math
+from numbers import Real
+
 
 class HavmjError(ValueError):
     """Bad input: a malformed file, an unknown name, an impossible value or range."""
 
     def __init__(self, message: str) -> None:
         super().__init__(" ".join(str(message).split()))
+
+
+def check_number(value: object, where: str, unit: str, *, positive: bool = True) -> float:
+    """``value`` as a float: a real number, finite, and > 0 (``positive``) or >= 0, else a one-line
+    ``HavmjError`` naming ``where``, the unit and the value."""
+    if isinstance(value, bool) or not isinstance(value, Real):
+        raise HavmjError(f"{where}: expected a number in {unit}, got {value!r}")
+    x = float(value)
+    if not math.isfinite(x) or (x <= 0 if positive else x < 0):
+        raise HavmjError(
+            f"{where}: must be a finite number {'>' if positive else '>='} 0 {unit}, got {value!r}"
+        )
+    return x

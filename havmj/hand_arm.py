@@ -12,14 +12,13 @@ optimum glove ``{x}_optimum``.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
-from havmj.errors import HavmjError
+from havmj.errors import HavmjError, check_number
 from havmj.mechanism import (
     BASE,
     GROUND,
@@ -195,13 +194,7 @@ def check_parameters(params: Mapping[str, float], where: str = "parameters") -> 
     for name in TABLE1:
         if name not in params:
             raise HavmjError(f"{where}: missing parameter {name!r}")
-        value = params[name]
-        if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):
-            raise HavmjError(f"{where}: {name} must be a number in {unit(name)}, got {value!r}")
-        x = float(value)
-        if not math.isfinite(x) or x < 0:
-            raise HavmjError(f"{where}: {name} must be a finite number >= 0 {unit(name)}, got {value!r}")
-        out[name] = x
+        out[name] = check_number(params[name], f"{where}: {name}", unit(name), positive=False)
     unknown = set(params) - set(TABLE1)
     if unknown:
         raise HavmjError(f"{where}: unknown parameter {sorted(unknown)[0]!r}")

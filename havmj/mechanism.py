@@ -41,7 +41,7 @@ from typing import Any
 import numpy as np
 import tomli_w
 
-from havmj.errors import HavmjError
+from havmj.errors import HavmjError, check_number
 
 GROUND = "ground"
 BASE = "base"
@@ -150,16 +150,6 @@ def incidence(ends: list[tuple[str, str]], dofs: tuple[str, ...]) -> tuple[np.nd
     return G, beta
 
 
-def _number(value: Any, where: str, unit: str, *, positive: bool) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise HavmjError(f"{where}: expected a number in {unit}, got {value!r}")
-    x = float(value)
-    if not math.isfinite(x) or (x <= 0 if positive else x < 0):
-        bound = "> 0" if positive else ">= 0"
-        raise HavmjError(f"{where}: must be a finite number {bound} {unit}, got {value!r}")
-    return x
-
-
 @dataclass(frozen=True)
 class Mechanism:
     """Bodies and links of a lumped model; validated on construction.
@@ -194,7 +184,7 @@ class Mechanism:
             if body.name in names:
                 raise HavmjError(f"{where}: duplicate body name {body.name!r}")
             names.add(body.name)
-            _number(body.mass, f"{where}: body {body.name!r}: mass", "kg", positive=True)
+            check_number(body.mass, f"{where}: body {body.name!r}: mass", "kg", positive=True)
             if body.position is not None:
                 p = body.position
                 if len(p) != 3 or not all(
@@ -218,8 +208,8 @@ class Mechanism:
                 raise HavmjError(f"{lw}: joins {link.a!r} to itself")
             if link.a in RESERVED and link.b in RESERVED:
                 raise HavmjError(f"{lw}: joins {link.a!r} to {link.b!r}; one end must be a body")
-            k = _number(link.stiffness, f"{lw}: stiffness", "N/m", positive=False)
-            c = _number(link.damping, f"{lw}: damping", "N s/m", positive=False)
+            k = check_number(link.stiffness, f"{lw}: stiffness", "N/m", positive=False)
+            c = check_number(link.damping, f"{lw}: damping", "N s/m", positive=False)
             if k == 0 and c == 0:
                 raise HavmjError(f"{lw}: stiffness and damping are both 0")
         self._check_anchored()

@@ -31,7 +31,7 @@ import rerun as rr
 import rerun.blueprint as rrb
 
 from analytics.hbm import FINGER, PALM, frequency_grid, frequency_response, relative_transmissibility
-from havmj.errors import HavmjError
+from havmj.errors import HavmjError, check_number
 from havmj.mechanism import BASE, GROUND, Mechanism
 from havmj.signals import TimeResponse
 
@@ -122,13 +122,7 @@ def nice_scale(max_displacement: float, target: float = TARGET_DISPLAY) -> float
 
 def check_positive(name: str, value: float, unit: str) -> float:
     """``value`` as a float, finite and > 0, else a one-line ``HavmjError`` naming ``name``."""
-    try:
-        x = float(value)
-    except (TypeError, ValueError):
-        raise HavmjError(f"{name}: expected a number in {unit}, got {value!r}") from None
-    if not (math.isfinite(x) and x > 0):
-        raise HavmjError(f"{name}: must be a finite number > 0 {unit}, got {value!r}")
-    return x
+    return check_number(value, name, unit)
 
 
 def sample_rate(freq_hz: float, rate_hz: float | None = None) -> float:

@@ -29,7 +29,7 @@ import numpy as np
 from mujoco import rollout
 
 from analytics.modes import modes
-from havmj.errors import HavmjError
+from havmj.errors import HavmjError, check_number
 from havmj.mechanism import Mechanism
 from havmj.mjcf import HISTORY_DELAY_STEPS, MjcfModel, build, default_timestep
 from havmj.signals import TimeResponse, fit_harmonics, settling_time
@@ -47,12 +47,7 @@ _STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
 
 
 def _positive(value: float, label: str, unit: str) -> float:
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.floating, np.integer)):
-        raise HavmjError(f"{label}: expected a number in {unit}, got {value!r}")
-    x = float(value)
-    if not (math.isfinite(x) and x > 0):
-        raise HavmjError(f"{label}: must be a finite number > 0 {unit}, got {value!r}")
-    return x
+    return check_number(value, label, unit)
 
 
 @dataclass(frozen=True)
