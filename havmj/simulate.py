@@ -46,10 +46,6 @@ CHUNK_STEPS = 200_000
 _STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
 
 
-def _positive(value: float, label: str, unit: str) -> float:
-    return check_number(value, label, unit)
-
-
 @dataclass(frozen=True)
 class Multisine:
     """Base motion ``z_b(t) = sum_j amplitude_j cos(2 pi freq_hz_j t + phase_j)`` in m.
@@ -99,7 +95,7 @@ class Simulator:
 
     def model(self, timestep: float | None = None) -> mujoco.MjModel:
         """The compiled model with time step ``timestep`` s (default: the spec's)."""
-        dt = self.mjcf.timestep if timestep is None else _positive(timestep, "timestep", "s")
+        dt = self.mjcf.timestep if timestep is None else check_number(timestep, "timestep", "s")
         if dt not in self._compiled:
             self.mjcf.set_timestep(dt)
             self._compiled[dt] = self.mjcf.compile()
@@ -188,14 +184,14 @@ def simulate(
     -------
     TimeResponse with ``t`` (T,) s from 0, ``z`` (T, n) m, ``zb`` (T,) m.
     """
-    f = _positive(freq_hz, "frequency", "Hz")
-    T = _positive(duration, "duration", "s")
+    f = check_number(freq_hz, "frequency", "Hz")
+    T = check_number(duration, "duration", "s")
     if isinstance(amplitude, bool) or not math.isfinite(float(amplitude)):
         raise HavmjError(f"amplitude: must be a finite number of m, got {amplitude!r}")
     dt = default_timestep(mech, f)
     stride = 1
     if sample_rate is not None:
-        ts = 1.0 / _positive(sample_rate, "sample_rate", "Hz")
+        ts = 1.0 / check_number(sample_rate, "sample_rate", "Hz")
         stride = max(1, math.ceil(ts / dt - 1e-9))
         dt = ts / stride
     n_steps = max(1, math.floor(T / dt + 1e-9))
@@ -317,9 +313,9 @@ def steady_state(
         raise HavmjError(f"method: expected 'multisine' or 'sine', got {method!r}")
     if not (0 < tolerance < 1):
         raise HavmjError(f"tolerance: the remaining transient fraction must be in (0, 1), got {tolerance!r}")
-    _positive(max_window, "max_window", "s")
+    check_number(max_window, "max_window", "s")
     if timestep is not None:
-        _positive(timestep, "timestep", "s")
+        check_number(timestep, "timestep", "s")
     f, inverse = np.unique(f_in, return_inverse=True)
     sim = simulator or Simulator(mech)
     sigma = modes(mech).slowest_decay_rate
