@@ -28,6 +28,7 @@ import mujoco
 import numpy as np
 from mujoco import rollout
 
+from analytics.hbm import check_frequencies
 from analytics.modes import modes
 from havmj.errors import HavmjError, check_number
 from havmj.mechanism import Mechanism
@@ -303,12 +304,7 @@ def steady_state(
     max_window : longest multisine fit window in s.
     progress : called as ``progress(done_runs, total_runs)``.
     """
-    f_in = np.array(freq_hz, dtype=float, ndmin=1)
-    if f_in.ndim != 1 or f_in.size == 0:
-        raise HavmjError(f"frequencies: expected a non-empty list of Hz, got shape {f_in.shape}")
-    bad = ~np.isfinite(f_in) | (f_in <= 0)
-    if bad.any():
-        raise HavmjError(f"frequencies: each must be a finite number > 0 Hz, got {float(f_in[bad][0])!r}")
+    f_in = check_frequencies(freq_hz, positive=True)
     if method not in ("multisine", "sine"):
         raise HavmjError(f"method: expected 'multisine' or 'sine', got {method!r}")
     if not (0 < tolerance < 1):
