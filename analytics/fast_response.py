@@ -163,7 +163,7 @@ def _modal(system: SystemMatrices, f: np.ndarray, dofs: tuple[str, ...]):
 
 
 def _plain(flat: SystemMatrices, bad: np.ndarray, f: np.ndarray, idx: list[int]) -> np.ndarray:
-    sub = SystemMatrices(*(x[bad] for x in (flat.M, flat.C, flat.K, flat.kb, flat.cb)), flat.dofs)
+    sub = SystemMatrices(*(x[bad] for x in (flat.M, flat.C, flat.K, flat.kb, flat.cb)), flat.dofs, flat.roles)
     return np.swapaxes(frequency_response(sub, f).response[..., idx], -1, -2)  # (B, K, F)
 
 
@@ -213,8 +213,7 @@ def output_magnitude(
 ) -> tuple[np.ndarray, int]:
     """Transmissibility ``|Z_i| / Z0`` (m/m) of ``dofs``, shape ``(..., K, F)`` (outputs before
     frequencies, ready to integrate over the last axis), and how many designs fell back to the plain
-    solve. The hot path of the glove optimisation (single-threaded: splitting a population of 100
-    over two threads was slower on the 2-core machine)."""
+    solve. The hot path of the glove optimisation."""
     f = check_frequencies(freq_hz)
     flat, idx, sec, bad = _modal(system, f, tuple(dofs))
     mag = evaluate_magnitude(sec, 2 * np.pi * f)
@@ -232,4 +231,5 @@ def _flatten(system: SystemMatrices) -> SystemMatrices:
         system.kb.reshape(-1, n),
         system.cb.reshape(-1, n),
         system.dofs,
+        system.roles,
     )

@@ -14,18 +14,16 @@ which this module solves exactly, vectorised over frequencies and designs. Trans
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from collections.abc import Mapping
+from dataclasses import dataclass, field
 
 import numpy as np
 
 from havmj.errors import HavmjError
-from havmj.mechanism import Mechanism, SystemMatrices
+from havmj.mechanism import Mechanism, SystemMatrices, as_system, role_dof
 
-PALM, FINGER = "zp", "zf"
-
-
-def _system(system: Mechanism | SystemMatrices) -> SystemMatrices:
-    return system.matrices() if isinstance(system, Mechanism) else system
+#: The two roles whose transmissibility the paper studies (``zp`` and ``zf`` in its models).
+PALM, FINGER = "palm", "fingers"
 
 
 def frequency_grid(fmin: float = 0.0, fmax: float = 500.0, df: float = 1.0) -> np.ndarray:
@@ -64,12 +62,13 @@ class FrequencyResponse:
 
     ``response`` has shape ``(..., F, n)``: optional design axes, then frequency, then DOF.
     ``response[..., j, i]`` is ``Z_i / Z0`` at ``freq_hz[j]``, with ``z_i(t) = Re(Z_i e^{i w t})``.
-    Unpacks as ``freq_hz, response``.
+    ``roles`` maps roles (``palm``, ...) to DOF names. Unpacks as ``freq_hz, response``.
     """
 
     freq_hz: np.ndarray
     response: np.ndarray
     dofs: tuple[str, ...]
+    roles: Mapping[str, str] = field(default_factory=dict)
 
     def __iter__(self):
         return iter((self.freq_hz, self.response))
@@ -79,6 +78,10 @@ class FrequencyResponse:
         if name not in self.dofs:
             raise HavmjError(f"unknown DOF {name!r} (model has {', '.join(self.dofs)})")
         return self.response[..., self.dofs.index(name)]
+
+    def role(self, role: str) -> np.ndarray:
+        """Complex response of the body that plays ``role`` (e.g. ``"palm"``), shape ``(..., F)``."""
+        return self.dof(role_dof(self.roles, role, "frequency response"))
 
     @property
     def magnitude(self) -> np.ndarray:
@@ -100,7 +103,7 @@ def frequency_response(
     -------
     FrequencyResponse with ``response`` of shape ``(..., F, n)``.
     """
-    s = _system(system)
+    s = as_system(system)
     f = check_frequencies(freq_hz)
     w = 2 * np.pi * f
     M, C, K = (x[..., None, :, :] for x in (s.M, s.C, s.K))
@@ -115,7 +118,7 @@ def frequency_response(
             "frequency response: singular dynamic stiffness (an undamped resonance or a body "
             "with no path to ground or base)"
         ) from None
-    return FrequencyResponse(f, Z, s.dofs)
+    return FrequencyResponse(f, Z, s.dofs, s.roles)
 
 
 def transmissibility(system: Mechanism | SystemMatrices, freq_hz, dof: str) -> np.ndarray:
@@ -125,7 +128,8 @@ def transmissibility(system: Mechanism | SystemMatrices, freq_hz, dof: str) -> n
 
 @dataclass(frozen=True)
 class Transmissibility:
-    """Palm (``zp``) and finger (``zf``) transmissibility, bare, gloved and relative.
+    """Palm and finger transmissibility (the bodies with roles ``palm`` and ``fingers``: ``zp`` and
+    ``zf`` in the paper's models), bare, gloved and relative.
 
     Arrays have shape ``(..., F)``; ``area_palm``/``area_finger`` are the integrals of the relative
     transmissibility over ``freq_hz`` in Hz (trapezoid rule), shape ``(...)``.
@@ -157,15 +161,16 @@ class Transmissibility:
 def relative_transmissibility(
     gloved: Mechanism | SystemMatrices, bare: Mechanism | SystemMatrices, freq_hz
 ) -> Transmissibility:
-    """Transmissibility of palm and fingers with and without the glove (Eqs. 17-21)."""
+    """Transmissibility of palm and fingers with and without the glove (Eqs. 17-21); each model
+    says which of its bodies are the palm and the fingers (their roles)."""
     g = frequency_response(gloved, freq_hz)
     b = frequency_response(bare, freq_hz)
     return Transmissibility(
         g.freq_hz,
-        np.abs(b.dof(PALM)),
-        np.abs(b.dof(FINGER)),
-        np.abs(g.dof(PALM)),
-        np.abs(g.dof(FINGER)),
+        np.abs(b.role(PALM)),
+        np.abs(b.role(FINGER)),
+        np.abs(g.role(PALM)),
+        np.abs(g.role(FINGER)),
     )
 
 

@@ -11,12 +11,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from havmj.mechanism import Mechanism, SystemMatrices
+from havmj.mechanism import Mechanism, SystemMatrices, as_system
 
 
 def state_matrix(system: Mechanism | SystemMatrices) -> np.ndarray:
     """``A`` of shape ``(..., 2n, 2n)`` for the free system ``x' = A x``, ``x = [z, z']``."""
-    s = system.matrices() if isinstance(system, Mechanism) else system
+    s = as_system(system)
     n = s.n_dof
     Minv = np.linalg.inv(s.M)
     batch = s.M.shape[:-2]

@@ -158,9 +158,12 @@ class GloveProblem(Problem):
         self.freq_hz = frequency_grid() if freq_hz is None else np.asarray(freq_hz, float)
         self.hand = dict(TABLE1 if hand is None else hand)
         self.weights = trapezoid_weights(self.freq_hz)
-        bare = frequency_response(BARE.matrices(self.hand), self.freq_hz)
+        bare_system = BARE.matrices(self.hand)
+        bare = frequency_response(bare_system, self.freq_hz)
         #: |Z_bare| / Z0 of palm and fingers, (2, F): solved once, exactly.
-        self.bare_magnitude = np.abs(np.stack([bare.dof(PALM), bare.dof(FINGER)]))
+        self.bare_magnitude = np.abs(np.stack([bare.dof(bare_system.dof_of(r)) for r in (PALM, FINGER)]))
+        #: The gloved model's palm and finger DOFs (``zp``, ``zf``).
+        self.outputs = tuple(GLOVED.role_dofs[r] for r in (PALM, FINGER))
         self._weights_over_bare = self.weights / self.bare_magnitude
         self.n_evals = 0
         self.n_fallback = 0
@@ -171,7 +174,7 @@ class GloveProblem(Problem):
     def relative(self, x: np.ndarray) -> np.ndarray:
         """Relative transmissibility of palm and fingers, ``(N, 2, F)``, for designs ``x`` ``(N, 14)``."""
         system = GLOVED.matrices(glove_parameters(np.atleast_2d(x), self.hand))
-        mag, n_fallback = output_magnitude(system, self.freq_hz, (PALM, FINGER))
+        mag, n_fallback = output_magnitude(system, self.freq_hz, self.outputs)
         self.n_fallback += n_fallback
         return mag / self.bare_magnitude
 
@@ -179,7 +182,7 @@ class GloveProblem(Problem):
         """Objectives ``(N, 2)`` in Hz (area palm, area finger) for designs ``x`` ``(N, 14)``:
         ``sum_f |Z_gloved| * w_f / |Z_bare|`` with the trapezoid weights ``w_f`` (Hz)."""
         system = GLOVED.matrices(glove_parameters(np.atleast_2d(x), self.hand))
-        mag, n_fallback = output_magnitude(system, self.freq_hz, (PALM, FINGER))
+        mag, n_fallback = output_magnitude(system, self.freq_hz, self.outputs)
         self.n_fallback += n_fallback
         return np.einsum("nkf,kf->nk", mag, self._weights_over_bare)
 

@@ -13,7 +13,7 @@ from scipy.integrate import solve_ivp
 
 from analytics.modes import modes, state_matrix
 from havmj.errors import HavmjError
-from havmj.mechanism import Mechanism, SystemMatrices
+from havmj.mechanism import Mechanism, SystemMatrices, as_system
 from havmj.signals import TimeResponse, fit_harmonics, settling_time
 
 
@@ -29,7 +29,7 @@ def simulate(
     method: str = "DOP853",
 ) -> TimeResponse:
     """Integrate from rest under ``z(t) = z0 cos(2 pi f t)`` (m) up to ``t_end`` (s)."""
-    s = system.matrices() if isinstance(system, Mechanism) else system
+    s = as_system(system)
     if s.M.ndim != 2:
         raise HavmjError("time simulation: one design at a time (no batch axes)")
     if not (np.isfinite(freq_hz) and freq_hz > 0):
@@ -80,7 +80,7 @@ def steady_state(
     ``sigma_min`` the slowest decay rate (1/s). The fit covers ``periods`` whole periods sampled
     ``samples_per_period`` times each.
     """
-    s = system.matrices() if isinstance(system, Mechanism) else system
+    s = as_system(system)
     if not (np.isfinite(freq_hz) and freq_hz > 0):
         raise HavmjError(f"frequency: must be a finite number > 0 Hz, got {freq_hz!r}")
     period = 1.0 / freq_hz

@@ -76,9 +76,9 @@ def palm_transmissibility_data(
     overrides on Table 1)."""
     f = frequency_grid(1.0, 500.0, 0.5) if freq_hz is None else freq_hz
     gloves = gloves or default_gloves()
-    curves = {"bare hand": np.abs(frequency_response(model("bare"), f).dof(PALM))}
+    curves = {"bare hand": np.abs(frequency_response(model("bare"), f).role(PALM))}
     for label, overrides in gloves.items():
-        curves[label] = np.abs(frequency_response(model("gloved", {**TABLE1, **overrides}), f).dof(PALM))
+        curves[label] = np.abs(frequency_response(model("gloved", {**TABLE1, **overrides}), f).role(PALM))
     return Curves(f, curves, "palm transmissibility $|z_p|/Z_0$ (m/m)")
 
 
@@ -144,8 +144,8 @@ def parametric_study(
                 name,
                 values,
                 f,
-                np.abs(g.dof(PALM)) / np.abs(bare.dof(PALM)),
-                np.abs(g.dof(FINGER)) / np.abs(bare.dof(FINGER)),
+                np.abs(g.role(PALM)) / np.abs(bare.role(PALM)),
+                np.abs(g.role(FINGER)) / np.abs(bare.role(FINGER)),
             )
         )
     return sweeps
@@ -214,6 +214,7 @@ class TimeResponses:
     model: str
     freq_hz: float
     t: np.ndarray
+    dofs: dict[str, str]
     mujoco: dict[str, np.ndarray]
     solve_ivp: dict[str, np.ndarray]
     hbm: dict[str, np.ndarray]
@@ -239,9 +240,10 @@ def time_response_data(
                 mech.name,
                 freq_hz,
                 mj.t,
-                {k: mj.dof(d) for k, d in parts.items()},
-                {k: ivp.dof(d) for k, d in parts.items()},
-                {k: np.real(Z.dof(d)[0] * phase) for k, d in parts.items()},
+                {k: mech.dof_of(r) for k, r in parts.items()},
+                {k: mj.dof(mech.dof_of(r)) for k, r in parts.items()},
+                {k: ivp.dof(mech.dof_of(r)) for k, r in parts.items()},
+                {k: np.real(Z.role(r)[0] * phase) for k, r in parts.items()},
             )
         )
     return out
@@ -263,7 +265,7 @@ def plot_time_responses(data: Sequence[TimeResponses]) -> Figure:
                 label="solve_ivp (DOP853) from rest",
             )
             ax.set_title(
-                f"{d.model}: {part} ({PALM if part == 'palm' else FINGER}) at {d.freq_hz:g} Hz", fontsize=10
+                f"{d.model}: {part} ({d.dofs[part]}) at {d.freq_hz:g} Hz", fontsize=10
             )
             ax.set_ylabel("displacement per unit $Z_0$ (m/m)")
             ax.grid(True, alpha=0.3)

@@ -5,9 +5,13 @@ tissue masses move with the handle, so ``zH`` carries ``mtf + mtp + mH``). ``glo
 model ``[z0, zf, zp, ztp, ztf, zH]`` (Eqs. 10-11, ERRATA point 4).
 
 Parameters are named as in the paper (``m0``, ``mg1``, ``k4``, ``c7``, ...), in SI units: kg, N/m,
-N·s/m. ``table1`` is Table 1 with the reference-glove rule ``mg2 = mg1, mg4 = mg3, mg6 = mg5,
-k7 = k6, c7 = c6`` (ERRATA point 5); ``paper-optimum`` is Table 1's hand with the paper's reported
-optimum glove ``{x}_optimum``.
+N·s/m. ``table1`` is Table 1 with the reference-glove rule ``REFERENCE_GLOVE_RULE`` (ERRATA
+point 5); ``paper-optimum`` is Table 1's hand with the paper's reported optimum glove
+``{x}_optimum``.
+
+Each body of the paper's models has a role (``havmj.mechanism.ROLES``): ``z0`` the arm, ``zp`` the
+palm, ``zf`` the fingers, ``ztp``/``ztf`` the palm and finger tissue (skin side of the glove), ``zH``
+the handle. ``DOF_ROLES`` is the one place that says so; generic code asks the model for a role.
 """
 
 from __future__ import annotations
@@ -34,6 +38,10 @@ from havmj.mechanism import (
 #: Units of every named parameter, by its first letter.
 UNITS = {"m": "kg", "k": "N/m", "c": "N s/m"}
 
+#: The reference-glove rule (ERRATA point 5): Table 1 lists half the glove; each key takes the
+#: value of the parameter it maps to (``mg2 = mg1``, ...).
+REFERENCE_GLOVE_RULE: dict[str, str] = {"mg2": "mg1", "mg4": "mg3", "mg6": "mg5", "k7": "k6", "c7": "c6"}
+
 #: Table 1 of the paper (Dong et al. [26]), SI units, plus the reference-glove rule (ERRATA 5).
 TABLE1: dict[str, float] = {
     "m0": 6.015, "mp": 1.4618, "mf": 0.0958, "mtp": 0.0338, "mtf": 0.0186, "mH": 3.0,
@@ -43,7 +51,10 @@ TABLE1: dict[str, float] = {
     "c0": 106.0, "cw": 134.0, "c1": 52.0, "c2": 122.0, "c3": 126.0,
     "c4": 1.0, "c5": 0.0, "c6": 106.0, "cs": 79.0,
 }  # fmt: skip
-TABLE1.update(mg2=TABLE1["mg1"], mg4=TABLE1["mg3"], mg6=TABLE1["mg5"], k7=TABLE1["k6"], c7=TABLE1["c6"])
+TABLE1.update({copy: TABLE1[source] for copy, source in REFERENCE_GLOVE_RULE.items()})
+
+#: The rule as text, e.g. for provenance headers: ``mg2=mg1, mg4=mg3, ...``.
+RULE_TEXT = ", ".join(f"{copy}={source}" for copy, source in REFERENCE_GLOVE_RULE.items())
 
 #: The 14 glove parameters {x} of the optimisation, in the paper's order.
 GLOVE_PARAMETERS: tuple[str, ...] = (
@@ -65,9 +76,17 @@ PARAMETER_SETS: dict[str, dict[str, float]] = {
     "paper-optimum": {**TABLE1, **dict(zip(GLOVE_PARAMETERS, PAPER_OPTIMUM.tolist(), strict=True))},
 }
 PARAMETER_SOURCES = {
-    "table1": "Table 1 (Dong et al. [26]) with mg2=mg1, mg4=mg3, mg6=mg5, k7=k6, c7=c6",
+    "table1": f"Table 1 (Dong et al. [26]) with {RULE_TEXT}",
     "paper-optimum": "Table 1's hand with the paper's reported optimum glove {x}_optimum",
 }
+
+
+def provenance(params: str | Path | None) -> str:
+    """Where a parameter set's numbers come from, one line: a built-in set's source, or the file."""
+    name = "table1" if params is None else str(params)
+    if name in PARAMETER_SETS:
+        return f"{name}: {PARAMETER_SOURCES[name]}"
+    return f"parameter file {Path(name).name} (overrides on table1)"
 
 
 def unit(name: str) -> str:
@@ -80,8 +99,9 @@ class Template:
     """A model whose element values are sums of named parameters.
 
     ``bodies`` maps each DOF to the parameters whose sum is its mass; ``links`` are
-    ``(name, a, b, stiffness parameter, damping parameter)``. Because the matrices are linear in the
-    parameters, a batch of designs is assembled in one vectorised call (``matrices``).
+    ``(name, a, b, stiffness parameter, damping parameter)``; ``roles`` maps DOFs to their role.
+    Because the matrices are linear in the parameters, a batch of designs is assembled in one
+    vectorised call (``matrices``).
     """
 
     name: str
@@ -89,6 +109,12 @@ class Template:
     links: tuple[tuple[str, str, str, str, str], ...]
     positions: Mapping[str, tuple[float, float, float]]
     description: str
+    roles: Mapping[str, str]
+
+    @property
+    def role_dofs(self) -> dict[str, str]:
+        """Role -> DOF, for the DOFs of this model."""
+        return {self.roles[d]: d for d in self.dofs if d in self.roles}
 
     @property
     def dofs(self) -> tuple[str, ...]:
@@ -115,14 +141,14 @@ class Template:
         k = np.stack([np.broadcast_to(vals[kp], shape) for *_, kp, _ in self.links], -1)
         c = np.stack([np.broadcast_to(vals[cp], shape) for *_, cp in self.links], -1)
         G, beta = incidence([(a, b) for _, a, b, _, _ in self.links], self.dofs)
-        return assemble(G, beta, masses, k, c, self.dofs)
+        return assemble(G, beta, masses, k, c, self.dofs, self.role_dofs)
 
     def mechanism(self, params: Mapping[str, float], name: str | None = None) -> Mechanism:
         """The mechanism for one parameter set. A link whose spring and damper are both 0 (e.g.
         Table 1's ``k5 = c5 = 0``) is no link and is left out."""
         params = check_parameters(params)
         bodies = tuple(
-            Body(dof, float(sum(params[p] for p in terms)), self.positions.get(dof))
+            Body(dof, float(sum(params[p] for p in terms)), self.positions.get(dof), self.roles.get(dof))
             for dof, terms in self.bodies
         )
         links = tuple(
@@ -132,6 +158,16 @@ class Template:
         )
         return Mechanism(name or self.name, bodies, links, source=self.description)
 
+
+#: What each DOF of the paper's models is (ERRATA points 3-4).
+DOF_ROLES = {
+    "z0": "arm",
+    "zp": "palm",
+    "zf": "fingers",
+    "ztp": "palm_tissue",
+    "ztf": "finger_tissue",
+    "zH": "handle",
+}
 
 # Display layout of the clamp-like hand (m): arm to the left, handle at the origin, palm below,
 # fingers wrapping over the top. Used by the MJCF visuals and the rerun scene.
@@ -157,6 +193,7 @@ BARE = Template(
     ),
     positions=_POSITIONS,
     description="paper Eqs. (1)-(5), Appendix A M, C, K: hand-arm model without a glove (4 DOF)",
+    roles=DOF_ROLES,
 )
 
 GLOVED = Template(
@@ -183,9 +220,23 @@ GLOVED = Template(
     ),
     positions=_POSITIONS,
     description="paper Eqs. (6)-(11), Appendix A M1, C1, K1: hand-arm model with a glove (6 DOF)",
+    roles=DOF_ROLES,
 )
 
 MODELS: dict[str, Template] = {"bare": BARE, "gloved": GLOVED}
+
+#: The built-in models every file set, report and demo shows: name -> (model, parameter set).
+#: The names are the file stems of ``models/mjcf``.
+BUILTIN: dict[str, tuple[str, str]] = {
+    "bare": ("bare", "table1"),
+    "gloved": ("gloved", "table1"),
+    "gloved-paper-optimum": ("gloved", "paper-optimum"),
+}
+
+
+def builtin_models() -> dict[str, Mechanism]:
+    """The ``BUILTIN`` models as mechanisms, by name."""
+    return {name: model(m, params) for name, (m, params) in BUILTIN.items()}
 
 
 def check_parameters(params: Mapping[str, float], where: str = "parameters") -> dict[str, float]:

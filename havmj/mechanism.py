@@ -20,6 +20,7 @@ The TOML form (SI units)::
     name = "z0"
     mass = 6.015            # kg
     position = [0, 0, 0.3]  # m, optional, only for display
+    role = "arm"            # optional: what the body is in a hand-arm model (see ROLES)
     [[link]]
     name = "k0"
     from = "z0"
@@ -34,6 +35,7 @@ from __future__ import annotations
 
 import math
 import tomllib
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -47,6 +49,15 @@ GROUND = "ground"
 BASE = "base"
 RESERVED = (GROUND, BASE)
 
+#: What a body can be in a hand-arm model. Roles let generic code (transmissibility, ISO 10819,
+#: MJCF visuals, rerun) find "the palm" of any mechanism without knowing its DOF names; each role
+#: is held by at most one body. The paper's assignment (``zp`` is the palm, ...) lives in
+#: ``havmj.hand_arm``.
+ROLES = ("arm", "palm", "fingers", "palm_tissue", "finger_tissue", "handle")
+
+#: Spacing (m) of bodies laid out along x when the mechanism gives them no position.
+LAYOUT_SPACING = 0.1
+
 
 @dataclass(frozen=True)
 class Body:
@@ -57,11 +68,13 @@ class Body:
     name : DOF name, e.g. ``"zp"``.
     mass : kg, finite and > 0.
     position : optional display position (x, y, z) in m (rerun and MJCF layout only).
+    role : optional role in a hand-arm model, one of ``ROLES``.
     """
 
     name: str
     mass: float
     position: tuple[float, float, float] | None = None
+    role: str | None = None
 
 
 @dataclass(frozen=True)
@@ -93,10 +106,32 @@ class SystemMatrices:
     kb: np.ndarray
     cb: np.ndarray
     dofs: tuple[str, ...] = ()
+    roles: Mapping[str, str] = field(default_factory=dict)
 
     @property
     def n_dof(self) -> int:
         return self.M.shape[-1]
+
+    def dof_of(self, role: str) -> str:
+        """The DOF that plays ``role`` (one of ``ROLES``); a one-line error if none does."""
+        return role_dof(self.roles, role, "system")
+
+    def index_of(self, role: str) -> int:
+        """Position in the DOF vector of the body that plays ``role``."""
+        return self.dofs.index(self.dof_of(role))
+
+
+def role_dof(roles: Mapping[str, str], role: str, where: str) -> str:
+    """``roles[role]`` (role -> DOF name), or a one-line ``HavmjError`` naming what is missing."""
+    if role not in roles:
+        have = ", ".join(f"{r}={d}" for r, d in roles.items()) or "none"
+        raise HavmjError(f"{where}: no body has the role {role!r} (roles: {have})")
+    return roles[role]
+
+
+def as_system(system: Mechanism | SystemMatrices) -> SystemMatrices:
+    """The system matrices of a mechanism, or ``system`` itself if it already is one."""
+    return system.matrices() if isinstance(system, Mechanism) else system
 
 
 def assemble(
@@ -106,6 +141,7 @@ def assemble(
     stiffness: np.ndarray,
     damping: np.ndarray,
     dofs: tuple[str, ...] = (),
+    roles: Mapping[str, str] | None = None,
 ) -> SystemMatrices:
     """Assemble the system matrices from link incidence and (batches of) element values.
 
@@ -131,7 +167,7 @@ def assemble(
     C = np.einsum("li,...l,lj->...ij", G, damping, G)
     kb = -np.einsum("li,...l->...i", G, stiffness * beta)
     cb = -np.einsum("li,...l->...i", G, damping * beta)
-    return SystemMatrices(M, C, K, kb, cb, tuple(dofs))
+    return SystemMatrices(M, C, K, kb, cb, tuple(dofs), dict(roles or {}))
 
 
 def incidence(ends: list[tuple[str, str]], dofs: tuple[str, ...]) -> tuple[np.ndarray, np.ndarray]:
@@ -176,6 +212,7 @@ class Mechanism:
         if not self.bodies:
             raise HavmjError(f"{where}: needs at least one [[body]]")
         names: set[str] = set()
+        roles: dict[str, str] = {}
         for body in self.bodies:
             if not isinstance(body.name, str) or not body.name.isidentifier():
                 raise HavmjError(f"{where}: body name must be an identifier, got {body.name!r}")
@@ -185,6 +222,18 @@ class Mechanism:
                 raise HavmjError(f"{where}: duplicate body name {body.name!r}")
             names.add(body.name)
             check_number(body.mass, f"{where}: body {body.name!r}: mass", "kg", positive=True)
+            if body.role is not None:
+                if not isinstance(body.role, str) or body.role not in ROLES:
+                    raise HavmjError(
+                        f"{where}: body {body.name!r}: role must be one of {', '.join(ROLES)}, "
+                        f"got {body.role!r}"
+                    )
+                if body.role in roles:
+                    raise HavmjError(
+                        f"{where}: body {body.name!r}: role {body.role!r} is already body "
+                        f"{roles[body.role]!r}'s"
+                    )
+                roles[body.role] = body.name
             if body.position is not None:
                 p = body.position
                 if len(p) != 3 or not all(
@@ -256,6 +305,29 @@ class Mechanism:
                 f"mechanism {self.name!r}: unknown DOF {dof!r} (has {', '.join(self.dofs)})"
             ) from None
 
+    @property
+    def roles(self) -> dict[str, str]:
+        """Role -> DOF name, for the bodies that have a role."""
+        return {b.role: b.name for b in self.bodies if b.role is not None}
+
+    def dof_of(self, role: str) -> str:
+        """The DOF that plays ``role`` (one of ``ROLES``); a one-line error if none does."""
+        return role_dof(self.roles, role, f"mechanism {self.name!r}")
+
+    def layout(self) -> dict[str, tuple[float, float, float]]:
+        """Rest display position (x, y, z) in m of every body, the one rule MJCF visuals and rerun
+        share: a body's ``position`` as given; the others in DOF order in a row along x,
+        ``LAYOUT_SPACING`` m apart, centred on 0 if no body has a position, else to the right of the
+        rightmost positioned body."""
+        given = {b.name: tuple(float(v) for v in b.position) for b in self.bodies if b.position is not None}
+        missing = [b.name for b in self.bodies if b.position is None]
+        if given:
+            x0 = max(p[0] for p in given.values()) + LAYOUT_SPACING
+        else:
+            x0 = -LAYOUT_SPACING * (len(missing) - 1) / 2
+        placed = {name: (round(x0 + LAYOUT_SPACING * i, 9), 0.0, 0.0) for i, name in enumerate(missing)}
+        return {b.name: (given | placed)[b.name] for b in self.bodies}
+
     def body(self, name: str) -> Body:
         return self.bodies[self.index(name)]
 
@@ -279,6 +351,7 @@ class Mechanism:
             [link.stiffness for link in self.links],
             [link.damping for link in self.links],
             self.dofs,
+            self.roles,
         )
 
     # --- TOML -------------------------------------------------------------------------------
@@ -288,6 +361,8 @@ class Mechanism:
             entry: dict[str, Any] = {"name": b.name, "mass": b.mass}
             if b.position is not None:
                 entry["position"] = [float(v) for v in b.position]
+            if b.role is not None:
+                entry["role"] = b.role
             out["body"].append(entry)
         for link in self.links:
             out["link"].append(
@@ -362,13 +437,13 @@ def _require(entry: dict[str, Any], keys: tuple[str, ...], optional: tuple[str, 
 
 def _body_from(entry: dict[str, Any], i: int, where: str) -> Body:
     label = f"{where}: body[{i}]" + (f" {entry['name']!r}" if "name" in entry else "")
-    _require(entry, ("name", "mass"), ("position",), label)
+    _require(entry, ("name", "mass"), ("position", "role"), label)
     pos = entry.get("position")
     if pos is not None:
         if not isinstance(pos, list):
             raise HavmjError(f"{label}: position must be [x, y, z] in m, got {pos!r}")
         pos = tuple(pos)
-    return Body(entry["name"], entry["mass"], pos)
+    return Body(entry["name"], entry["mass"], pos, entry.get("role"))
 
 
 def _link_from(entry: dict[str, Any], i: int, where: str) -> Link:

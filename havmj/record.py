@@ -32,13 +32,11 @@ import rerun.blueprint as rrb
 
 from analytics.hbm import FINGER, PALM, frequency_grid, frequency_response, relative_transmissibility
 from havmj.errors import HavmjError, check_number
-from havmj.mechanism import BASE, GROUND, Mechanism
+from havmj.mechanism import BASE, GROUND, Body, Mechanism
 from havmj.signals import TimeResponse
 
 #: Name of the duration timeline, in s of simulated time.
 TIMELINE = "time"
-#: Spacing (m) of bodies laid out along x when the mechanism gives no position.
-SPACING = 0.1
 #: Anchors (ground, base) are drawn this far (m) below the body they hold.
 ANCHOR_DROP = 0.08
 #: The automatic scale draws the largest displacement as about this many metres.
@@ -48,14 +46,17 @@ COMPARE_OFFSET = (0.0, 0.0, -0.25)
 #: Highest frequency (Hz) of the FRF curves unless the driving frequency needs more.
 FRF_MAX_HZ = 500.0
 
-_ROLES = {
-    "z0": ("arm", (214, 170, 130)),
-    "zp": ("palm", (235, 190, 150)),
-    "zf": ("fingers", (235, 190, 150)),
-    "ztp": ("tissue", (240, 130, 140)),
-    "ztf": ("tissue", (240, 130, 140)),
-    "zH": ("handle", (150, 160, 175)),
+#: Display label and colour (RGB) of a body by its role (``havmj.mechanism.ROLES``).
+_ROLE_STYLE = {
+    "arm": ("arm", (214, 170, 130)),
+    "palm": ("palm", (235, 190, 150)),
+    "fingers": ("fingers", (235, 190, 150)),
+    "palm_tissue": ("tissue", (240, 130, 140)),
+    "finger_tissue": ("tissue", (240, 130, 140)),
+    "handle": ("handle", (150, 160, 175)),
 }
+#: Curve colour index of each role, so a DOF keeps its colour in every model.
+_SERIES = {"arm": 0, "fingers": 1, "palm": 2, "handle": 3, "palm_tissue": 4, "finger_tissue": 5}
 _PALETTE = [(31, 119, 180), (255, 127, 14), (44, 160, 44), (214, 39, 40), (148, 103, 189), (140, 86, 75)]
 _SPRING_COLOR = (90, 140, 230)
 _DAMPER_COLOR = (230, 140, 40)
@@ -64,39 +65,25 @@ _DRIVE_COLOR = (220, 30, 30)
 _BASE_SERIES_COLOR = (200, 200, 200)
 
 
-def label(dof: str) -> str:
-    """Display label of a body: its DOF name and, for the paper's bodies, its role."""
-    return f"{dof} {_ROLES[dof][0]}" if dof in _ROLES else dof
+def label(body: Body) -> str:
+    """Display label of a body: its DOF name and, if it has a role, the role."""
+    return f"{body.name} {_ROLE_STYLE[body.role][0]}" if body.role in _ROLE_STYLE else body.name
 
 
-def color(dof: str, index: int) -> tuple[int, int, int]:
+def color(body: Body, index: int) -> tuple[int, int, int]:
     """Display colour (RGB) of a body."""
-    return _ROLES[dof][1] if dof in _ROLES else _PALETTE[index % len(_PALETTE)]
+    return _ROLE_STYLE[body.role][1] if body.role in _ROLE_STYLE else _PALETTE[index % len(_PALETTE)]
 
 
-_SERIES = {"z0": 0, "zf": 1, "zp": 2, "zH": 3, "ztp": 4, "ztf": 5}
-
-
-def series_color(dof: str, index: int) -> tuple[int, int, int]:
-    """Colour of a body's curves: distinct per DOF, the same for a DOF in every model."""
-    return _PALETTE[_SERIES.get(dof, index) % len(_PALETTE)]
+def series_color(body: Body, index: int) -> tuple[int, int, int]:
+    """Colour of a body's curves: distinct per DOF, the same for a role in every model."""
+    return _PALETTE[_SERIES.get(body.role, index) % len(_PALETTE)]
 
 
 def layout(mech: Mechanism) -> dict[str, np.ndarray]:
-    """Rest display position (x, y, z) in m of every body.
-
-    A body's ``position`` from the mechanism is used as given; the others are placed in DOF order in
-    a row along x, ``SPACING`` m apart, centred on 0 if no body has a position, else to the right
-    of the rightmost positioned body.
-    """
-    given = {b.name: np.asarray(b.position, float) for b in mech.bodies if b.position is not None}
-    missing = [b.name for b in mech.bodies if b.position is None]
-    if given:
-        x0 = max(p[0] for p in given.values()) + SPACING
-    else:
-        x0 = -SPACING * (len(missing) - 1) / 2
-    placed = {name: np.array([x0 + SPACING * i, 0.0, 0.0]) for i, name in enumerate(missing)}
-    return {b.name: (given | placed)[b.name] for b in mech.bodies}
+    """Rest display position (x, y, z) in m of every body: ``Mechanism.layout``, the rule the MJCF
+    visuals use too."""
+    return {name: np.asarray(p, float) for name, p in mech.layout().items()}
 
 
 def half_sizes(mech: Mechanism, rest: Mapping[str, np.ndarray]) -> np.ndarray:
@@ -198,8 +185,9 @@ def record(
         transmissibility of ``zp`` and ``zf`` when both have them).
     """
     freq_hz, duration, amplitude, rate, scale = check_inputs(freq_hz, duration, amplitude, rate_hz, scale)
-    if compare is not None and not {PALM, FINGER} <= set(mech.dofs) & set(compare.dofs):
-        raise HavmjError(f"compare: both models need the DOFs {PALM!r} and {FINGER!r}")
+    if compare is not None:
+        for m in (mech, compare):
+            m.dof_of(PALM), m.dof_of(FINGER)
 
     response = simulate(mech, freq_hz, duration, amplitude, rate)
     other = simulate(compare, freq_hz, duration, amplitude, rate) if compare is not None else None
@@ -237,12 +225,13 @@ def log_motion(rec: rr.RecordingStream, mech: Mechanism, r: TimeResponse, *, pre
     """Every DOF and the base motion as ``rr.Scalars`` in m, one ``send_columns`` call each."""
     index = _time(r.t)
     series = [
-        *((d, r.dof(d), series_color(d, i)) for i, d in enumerate(r.dofs)),
+        *((b.name, r.dof(b.name), series_color(b, i)) for i, b in enumerate(mech.bodies)),
         (BASE, r.zb, _BASE_SERIES_COLOR),
     ]
+    labels = {b.name: label(b) for b in mech.bodies} | {BASE: "base"}
     for name, values, rgb in series:
         path = f"{prefix}motion/{name}"
-        title = f"{label(name) if name != BASE else 'base'} (m)"
+        title = f"{labels[name]} (m)"
         rec.log(path, rr.SeriesLines(names=title, colors=[rgb], widths=1.5), static=True)
         rec.send_columns(path, indexes=index, columns=rr.Scalars.columns(scalars=np.asarray(values, float)))
 
@@ -278,13 +267,14 @@ def log_scene(
             track[(kind, body)] = point + scale * moving[kind][:, None] * up
     pos = np.stack([rest[d] for d in mech.dofs])
     gap = np.linalg.norm(pos[:, None] - pos[None], axis=-1) + np.diag(np.full(len(pos), np.inf))
-    for i, d in enumerate(mech.dofs):
+    for i, body in enumerate(mech.bodies):
+        d = body.name
         path = f"{prefix}scene/bodies/{d}"
         # the role only where there is room for it; the time series legend always has it
-        text = label(d) if gap[i].min() >= 0.08 else d
+        text = label(body) if gap[i].min() >= 0.08 else d
         rec.log(
             path,
-            rr.Boxes3D(half_sizes=[sizes[i]], colors=[color(d, i)], labels=[text], fill_mode="solid"),
+            rr.Boxes3D(half_sizes=[sizes[i]], colors=[color(body, i)], labels=[text], fill_mode="solid"),
             static=True,
         )
         rec.send_columns(path, indexes=index, columns=rr.Boxes3D.columns(centers=track[d]))
@@ -399,8 +389,8 @@ def log_frf(
     """Exact transmissibility ``|Z|/Z0`` (m/m) of every DOF over ``f`` (Hz), driving frequency marked."""
     H = np.abs(frequency_response(mech, f).response)
     H0 = np.abs(frequency_response(mech, [drive_hz]).response[0])
-    for i, d in enumerate(mech.dofs):
-        _bars(rec, f"{prefix}frf/{d}", f, H[:, i], series_color(d, i), drive_hz, H0[i])
+    for i, body in enumerate(mech.bodies):
+        _bars(rec, f"{prefix}frf/{body.name}", f, H[:, i], series_color(body, i), drive_hz, H0[i])
 
 
 def log_relative(
@@ -436,7 +426,8 @@ def describe(
     if compare is not None:
         lines.append(
             f"- lower hand: {compare.name} (offset {COMPARE_OFFSET[2]:g} m in z); relative "
-            f"transmissibility = {mech.name} / {compare.name} of palm ({PALM}) and fingers ({FINGER})"
+            f"transmissibility = {mech.name} / {compare.name} of palm ({mech.dof_of(PALM)}) and "
+            f"fingers ({mech.dof_of(FINGER)})"
         )
     lines.append(f"- model: {mech.source or mech.name}")
     return "\n".join(lines) + "\n"
@@ -497,9 +488,12 @@ def blueprint(mech: Mechanism, compare: Mechanism | None, freq_hz: float, scale:
         tabs.insert(
             0,
             rrb.Grid(
-                rrb.BarChartView(origin="/relative/palm", name=f"palm {PALM}: {mech.name}/{compare.name}"),
                 rrb.BarChartView(
-                    origin="/relative/finger", name=f"fingers {FINGER}: {mech.name}/{compare.name}"
+                    origin="/relative/palm", name=f"palm {mech.dof_of(PALM)}: {mech.name}/{compare.name}"
+                ),
+                rrb.BarChartView(
+                    origin="/relative/finger",
+                    name=f"fingers {mech.dof_of(FINGER)}: {mech.name}/{compare.name}",
                 ),
                 name="relative transmissibility",
             ),

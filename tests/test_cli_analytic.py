@@ -32,7 +32,7 @@ def test_frf_csv_grid(cli, tmp_path):
     out = tmp_path / "frf.csv"
     code, _, err = cli("frf", "bare", "--fmin", "0", "--fmax", "10", "--df", "0.5", "-o", str(out))
     assert code == 0 and "wrote" in err
-    rows = np.loadtxt(out, delimiter=",", comments="#", skiprows=2)
+    rows = np.loadtxt(out, delimiter=",", skiprows=1)
     assert rows.shape == (21, 9)
     np.testing.assert_allclose(rows[:, 0], np.arange(21) * 0.5)
 

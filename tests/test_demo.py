@@ -25,7 +25,7 @@ def test_demo_writes_every_output(tmp_path, capsys):
     summary = json.loads((tmp_path / "optimize" / "summary.json").read_text())
     assert summary["n_dominating_paper_optimum"] > 0
     assert summary["front_validation"]["all_passed"]
-    rows = np.loadtxt(tmp_path / "optimize" / "front_validation.csv", delimiter=",", comments="#", skiprows=2)
+    rows = np.loadtxt(tmp_path / "optimize" / "front_validation.csv", delimiter=",", skiprows=1)
     assert len(rows) == summary["n_front"] and rows[:, 3].max() < 1e-4
 
     entities = {str(c.entity_path) for c in RrdReader(tmp_path / "hand.rrd").store().stream()}

@@ -3,6 +3,8 @@ energy balance, limit cases, the static solution and the paper's reported natura
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 import scipy.linalg
@@ -13,7 +15,7 @@ from analytics.hbm import frequency_grid, frequency_response, relative_transmiss
 from analytics.modes import modes, natural_frequencies
 from analytics.time_domain import steady_state
 from havmj.hand_arm import GLOVE_PARAMETERS, model
-from havmj.mechanism import Body, Link, Mechanism, SystemMatrices
+from havmj.mechanism import Body, Link, Mechanism
 
 FREQS = [1.0, 7.0, 50.8, 120.0, 333.0, 500.0]
 
@@ -129,7 +131,7 @@ def test_single_dof_closed_form():
 @pytest.mark.parametrize("name", ["bare", "gloved"])
 def test_undamped_modes_match_generalised_eigenproblem(name):
     s = model(name).matrices()
-    undamped = SystemMatrices(s.M, 0 * s.C, s.K, s.kb, 0 * s.cb, s.dofs)
+    undamped = dataclasses.replace(s, C=0 * s.C, cb=0 * s.cb)
     want = np.sqrt(scipy.linalg.eigh(s.K, s.M, eigvals_only=True)) / (2 * np.pi)
     np.testing.assert_allclose(natural_frequencies(undamped), np.sort(want), rtol=1e-10)
     np.testing.assert_allclose(modes(undamped).damping_ratio, 0.0, atol=1e-10)
@@ -165,7 +167,7 @@ def test_area_grid_is_fine_enough(params):
 
 def _without_cs_forcing(mech):
     s = mech.matrices()
-    return SystemMatrices(s.M, s.C, s.K, s.kb, 0 * s.cb, s.dofs)
+    return dataclasses.replace(s, cb=0 * s.cb)
 
 
 def test_base_forcing_typo_cancels_only_when_both_models_share_it():

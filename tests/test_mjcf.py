@@ -12,12 +12,13 @@ import pytest
 
 from analytics.modes import modes
 from havmj import mjcf
+from havmj.hand_arm import BUILTIN
 from havmj.mechanism import BASE, GROUND, Body, Link, Mechanism
 
 ROOT = Path(__file__).resolve().parents[1]
 MJCF_DIR = ROOT / "models" / "mjcf"
 DATA = Path(__file__).parent / "data"
-STEMS = list(mjcf.BUILTIN_FILES)
+STEMS = list(BUILTIN)
 
 
 def expected_files() -> dict[str, str]:
@@ -236,6 +237,12 @@ def test_visual_layout_without_positions():
     assert len({tuple(p) for p in pos.values()}) == 3
     np.testing.assert_array_equal(pos["r"], [0.3, 0.1, 0.0])
     assert m.nu == 1 and m.actuator("c_damper").gainprm[0] == 2.0
+    # one layout rule: the MuJoCo bodies sit where the rerun scene draws them
+    from havmj.record import layout
+
+    for name, p in layout(mech).items():
+        np.testing.assert_allclose(pos[name], p, atol=1e-12)
+    np.testing.assert_allclose(pos["p"], [0.4, 0, 0]) and np.testing.assert_allclose(pos["q"], [0.5, 0, 0])
 
 
 def test_timestep_choice():

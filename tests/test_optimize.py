@@ -12,7 +12,7 @@ import scipy.linalg
 
 import analytics.fast_response as fr
 from analytics.fast_response import output_magnitude, output_response
-from analytics.hbm import FINGER, PALM, frequency_grid, frequency_response, relative_transmissibility
+from analytics.hbm import frequency_grid, frequency_response, relative_transmissibility
 from analytics.optimize import (
     ALGORITHMS,
     TABLE1_GLOVE,
@@ -45,6 +45,7 @@ from havmj.hand_arm import (
 )
 
 F_GRID = frequency_grid(0, 500, 1)
+PALM, FINGER = GLOVED.role_dofs["palm"], GLOVED.role_dofs["fingers"]  # zp, zf
 
 
 def random_designs(n: int, seed: int = 0) -> np.ndarray:

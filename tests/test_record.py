@@ -16,7 +16,7 @@ from analytics.hbm import frequency_response, relative_transmissibility
 from analytics.time_domain import simulate as reference_simulate
 from havmj import record as R
 from havmj.cli import main
-from havmj.mechanism import Body, Link, Mechanism
+from havmj.mechanism import LAYOUT_SPACING, Body, Link, Mechanism
 
 
 class Readback:
@@ -186,8 +186,8 @@ def test_mechanism_without_positions_is_laid_out_in_a_row(tmp_path):
     )
     rest = R.layout(mech)
     assert rest["c"].tolist() == [0.0, 0.3, 0.1]
-    np.testing.assert_allclose(rest["a"], [R.SPACING, 0, 0])
-    np.testing.assert_allclose(rest["b"], [2 * R.SPACING, 0, 0])
+    np.testing.assert_allclose(rest["a"], [LAYOUT_SPACING, 0, 0])
+    np.testing.assert_allclose(rest["b"], [2 * LAYOUT_SPACING, 0, 0])
     done, rb = write(tmp_path, mech, 20.0, duration=0.1, amplitude=1e-4, scale=10.0)
     assert done.scale == 10.0
     for d in mech.dofs:
@@ -205,7 +205,7 @@ def test_mechanism_without_positions_is_laid_out_in_a_row(tmp_path):
         (Link("k", "p", "ground", 1.0, 1.0), Link("kq", "p", "q", 1.0, 0.0)),
     )
     xs = [R.layout(none)[d][0] for d in none.dofs]
-    assert xs == pytest.approx([-R.SPACING / 2, R.SPACING / 2])
+    assert xs == pytest.approx([-LAYOUT_SPACING / 2, LAYOUT_SPACING / 2])
 
 
 @pytest.mark.parametrize(

@@ -141,7 +141,7 @@ def test_optimize_validates_the_whole_front(cli, tmp_path):
     )
     assert code == 0
     summary = json.loads((tmp_path / "summary.json").read_text())["front_validation"]
-    rows = np.loadtxt(tmp_path / "front_validation.csv", delimiter=",", comments="#", skiprows=2, ndmin=2)
+    rows = np.loadtxt(tmp_path / "front_validation.csv", delimiter=",", skiprows=1, ndmin=2)
     assert summary["n_designs"] == len(rows) >= 1
     assert summary["all_passed"] and np.max(rows[:, 3]) == pytest.approx(summary["max_rel_error"])
     assert np.all(rows[:, 3] < 1e-4)

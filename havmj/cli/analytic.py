@@ -3,8 +3,9 @@
 from __future__ import annotations
 
 import argparse
+import sys
 
-from analytics.hbm import FINGER, PALM, frequency_response, relative_transmissibility
+from analytics.hbm import frequency_response, relative_transmissibility
 from analytics.modes import modes
 from havmj.cli import common
 from havmj.hand_arm import GLOVE_PARAMETERS, MODELS, PARAMETER_SETS, PARAMETER_SOURCES, TABLE1, model, unit
@@ -76,7 +77,7 @@ def run_frf(args: argparse.Namespace) -> int:
     else:
         header = ["freq_hz"] + [f"{d}_{part}" for d in H.dofs for part in ("re", "im")]
         cols = [f] + [getattr(H.dof(d), part) for d in H.dofs for part in ("real", "imag")]
-        text = common.to_csv(header, cols, [f"model {mech.name}: Z/Z0 (m/m), z(t) = Re(Z exp(i 2 pi f t))"])
+        text = common.to_csv(header, cols)
     common.emit(text, args.output)
     return 0
 
@@ -95,14 +96,11 @@ def run_transmissibility(args: argparse.Namespace) -> int:
     else:
         header = ["freq_hz"] + [f"{g}_{part}" for g in groups for part in ("palm", "finger")]
         cols = [f] + [groups[g][part] for g in groups for part in ("palm", "finger")]
-        text = common.to_csv(
-            header,
-            cols,
-            [
-                f"palm = {PALM}, finger = {FINGER}; transmissibility |Z|/Z0 (m/m); relative = gloved/bare",
-                f"area_palm = {areas['palm']!r} Hz, area_finger = {areas['finger']!r} Hz "
-                f"(trapezoid over {f[0]:g}-{f[-1]:g} Hz)",
-            ],
+        text = common.to_csv(header, cols)
+        print(
+            f"area_palm = {areas['palm']!r} Hz, area_finger = {areas['finger']!r} Hz "
+            f"(trapezoid over {f[0]:g}-{f[-1]:g} Hz)",
+            file=sys.stderr,
         )
     common.emit(text, args.output)
     return 0

@@ -3,17 +3,12 @@
 from __future__ import annotations
 
 import argparse
-import csv
-import io
-import json
-import math
 import sys
 from collections.abc import Sequence
-from pathlib import Path
-from typing import Any
 
 import numpy as np
 
+from havmj import outputs
 from havmj.errors import HavmjError
 from havmj.hand_arm import resolve
 from havmj.mechanism import Mechanism
@@ -77,37 +72,7 @@ def frequencies(args: argparse.Namespace) -> np.ndarray:
     return frequency_grid(args.fmin, args.fmax, args.df)
 
 
-def clean(obj: Any) -> Any:
-    """JSON-ready copy: arrays to lists, numpy scalars to floats, non-finite floats to None."""
-    if isinstance(obj, dict):
-        return {str(k): clean(v) for k, v in obj.items()}
-    if isinstance(obj, (list, tuple)):
-        return [clean(v) for v in obj]
-    if isinstance(obj, np.ndarray):
-        return clean(obj.tolist())
-    if isinstance(obj, (np.floating, float)):
-        x = float(obj)
-        return x if math.isfinite(x) else None
-    if isinstance(obj, np.integer):
-        return int(obj)
-    if isinstance(obj, np.bool_):
-        return bool(obj)
-    return obj
-
-
-def to_json(obj: Any) -> str:
-    return json.dumps(clean(obj), indent=1) + "\n"
-
-
-def to_csv(header: Sequence[str], columns: Sequence[np.ndarray], comments: Sequence[str] = ()) -> str:
-    buf = io.StringIO()
-    for line in comments:
-        buf.write(f"# {line}\n")
-    w = csv.writer(buf, lineterminator="\n")
-    w.writerow(header)
-    for row in zip(*columns, strict=True):
-        w.writerow([repr(float(v)) for v in row])
-    return buf.getvalue()
+clean, to_json, to_csv = outputs.clean, outputs.to_json, outputs.to_csv
 
 
 def emit(text: str, output: str | None) -> None:
@@ -115,10 +80,5 @@ def emit(text: str, output: str | None) -> None:
     if output is None:
         sys.stdout.write(text)
         return
-    path = Path(output)
-    try:
-        path.parent.mkdir(parents=True, exist_ok=True)
-        path.write_text(text)
-    except OSError as exc:
-        raise HavmjError(f"-o {output!r}: cannot write: {exc.strerror or exc}") from None
+    path = outputs.write_text(output, text, what="-o")
     print(f"wrote {path}", file=sys.stderr)

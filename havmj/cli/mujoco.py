@@ -8,7 +8,7 @@ from pathlib import Path
 
 from havmj.cli import common
 from havmj.errors import HavmjError
-from havmj.hand_arm import MODELS, PARAMETER_SETS, PARAMETER_SOURCES
+from havmj.hand_arm import MODELS, provenance
 
 
 def register(sub) -> None:
@@ -64,14 +64,8 @@ def run_mjcf(args: argparse.Namespace) -> int:
     if args.model is None:
         raise HavmjError("MODEL: give a model (bare, gloved or a mechanism TOML file) or --all DIR")
     mech = common.mechanism(args)
-    if args.model in MODELS:
-        params = args.params or "table1"
-        provenance = (
-            f"{params}: {PARAMETER_SOURCES[params]}" if params in PARAMETER_SETS else f"--params {params}"
-        )
-    else:
-        provenance = f"mechanism file {Path(args.model).name}"
-    common.emit(mjcf.to_xml(mech, timestep=args.timestep, provenance=provenance), args.output)
+    source = provenance(args.params) if args.model in MODELS else f"mechanism file {Path(args.model).name}"
+    common.emit(mjcf.to_xml(mech, timestep=args.timestep, provenance=source), args.output)
     return 0
 
 

@@ -262,14 +262,7 @@ def pareto_csv(result: OptimizeResult) -> str:
     """``pareto.csv``: the 14 parameters (SI units in the header) and the two areas (Hz) per design."""
     header = [column(p) for p in GLOVE_PARAMETERS] + list(OBJECTIVES)
     cols = [result.X[:, i] for i in range(len(GLOVE_PARAMETERS))] + [result.F[:, 0], result.F[:, 1]]
-    f = result.freq_hz
-    comments = [
-        f"havmj optimize: Pareto front ({result.algorithm}, pop {result.pop}, gens {result.gens}, "
-        f"seed {result.seed}), sorted by area_palm",
-        f"area_palm, area_finger in Hz: area under the relative transmissibility of zp, zf over "
-        f"{f[0]:g}-{f[-1]:g} Hz (step {f[1] - f[0]:g} Hz)",
-    ]
-    return common.to_csv(header, cols, comments)
+    return common.to_csv(header, cols)
 
 
 def _validate_knee(result: OptimizeResult, check: dict[str, Any]) -> dict[str, Any]:
@@ -306,11 +299,6 @@ def _validate_front(result: OptimizeResult, path: Path, workers: int) -> dict[st
         common.to_csv(
             ["row", "area_palm", "area_finger", "max_rel_error"],
             [np.arange(len(errors)), result.F[:, 0], result.F[:, 1], errors],
-            [
-                "havmj optimize --validate-front: largest relative error of MuJoCo's complex amplitude "
-                f"against the exact HBM, every DOF, {f[0]:g}-{f[-1]:g} Hz step {f[1] - f[0]:g} Hz; "
-                "areas in Hz",
-            ],
         ),
     )
     return {

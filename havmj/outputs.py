@@ -1,0 +1,192 @@
+"""Every file havmj writes goes through here: JSON and CSV text, written so that nothing is lost.
+
+Rule: a file is written to a temporary name in its own folder and renamed into place only when it
+is complete (``os.replace`` is atomic on one file system). A job that writes several files writes
+them into a temporary folder beside the target and moves them in at the end (``output_dir``). A
+job that fails or is interrupted leaves every file that was there before it started byte-for-byte
+unchanged and no temporary file behind.
+
+CSV files have one header row and no comment lines, so ``pandas.read_csv`` and
+``csv.DictReader`` read them with their default settings; units go in the column names and
+metadata in a JSON summary beside them.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import csv
+import io
+import json
+import math
+import os
+import shutil
+import tempfile
+from collections.abc import Iterator, Sequence
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from havmj.errors import HavmjError
+
+_TMP_PREFIX = ".havmj-tmp-"
+
+
+def clean(obj: Any) -> Any:
+    """JSON-ready copy: arrays to lists, numpy scalars to Python numbers, tuples to lists.
+
+    A non-finite float is an error, not a number: it raises ``HavmjError``.
+    """
+    if isinstance(obj, dict):
+        return {str(k): clean(v) for k, v in obj.items()}
+    if isinstance(obj, (list, tuple)):
+        return [clean(v) for v in obj]
+    if isinstance(obj, np.ndarray):
+        return clean(obj.tolist())
+    if isinstance(obj, (np.bool_, bool)):
+        return bool(obj)
+    if isinstance(obj, (np.floating, float)):
+        x = float(obj)
+        if not math.isfinite(x):
+            raise HavmjError(f"result: a value is not finite ({x!r}); refusing to write it as a number")
+        return x
+    if isinstance(obj, np.integer):
+        return int(obj)
+    return obj
+
+
+def to_json(obj: Any) -> str:
+    """``obj`` as indented JSON text (see ``clean``), ending in a newline."""
+    return json.dumps(clean(obj), indent=1) + "\n"
+
+
+def to_csv(header: Sequence[str], columns: Sequence[Any]) -> str:
+    """CSV text: one header row, then one row per element of the columns (numbers as ``repr``,
+    strings quoted by the csv module where needed). Non-finite numbers are an error."""
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow(header)
+    for row in zip(*columns, strict=True):
+        w.writerow([_cell(v) for v in row])
+    return buf.getvalue()
+
+
+def _cell(v: Any) -> str:
+    if isinstance(v, (str, np.str_)):
+        return str(v)
+    if isinstance(v, (bool, np.bool_)):
+        return str(bool(v)).lower()
+    if isinstance(v, (int, np.integer)):
+        return str(int(v))
+    x = float(v)
+    if not math.isfinite(x):
+        raise HavmjError(f"result: a value is not finite ({x!r}); refusing to write it as a number")
+    return repr(x)
+
+
+def check_target(path: str | Path, what: str = "output") -> Path:
+    """``path`` as a ``Path`` that a file can be written to: not a folder, its parent a folder or
+    creatable. Checked before any work starts, so a bad path fails at once."""
+    p = Path(path)
+    if p.is_dir():
+        raise HavmjError(f"{what} {str(p)!r}: is a folder, expected a file name")
+    parent = p.parent
+    for q in (parent, *parent.parents):
+        if q.exists():
+            if not q.is_dir():
+                raise HavmjError(f"{what} {str(p)!r}: {str(q)!r} is not a folder")
+            if not os.access(q, os.W_OK | os.X_OK):
+                raise HavmjError(f"{what} {str(p)!r}: folder {str(q)!r} is not writable")
+            break
+    return p
+
+
+def check_folder(path: str | Path, what: str = "--out") -> Path:
+    """``path`` as a ``Path`` a folder can be written to: a folder, or creatable."""
+    p = Path(path)
+    if p.exists() and not p.is_dir():
+        raise HavmjError(f"{what} {str(p)!r}: is a file, expected a folder")
+    for q in (p, *p.parents):
+        if q.exists():
+            if not q.is_dir():
+                raise HavmjError(f"{what} {str(p)!r}: {str(q)!r} is not a folder")
+            if not os.access(q, os.W_OK | os.X_OK):
+                raise HavmjError(f"{what} {str(p)!r}: folder {str(q)!r} is not writable")
+            break
+    return p
+
+
+@contextlib.contextmanager
+def output_file(path: str | Path, what: str = "output") -> Iterator[Path]:
+    """Yield a temporary path beside ``path``; when the block ends normally, rename it to ``path``.
+    On any exception (or Ctrl-C) the temporary file is removed and ``path`` is untouched."""
+    target = check_target(path, what)
+    try:
+        target.parent.mkdir(parents=True, exist_ok=True)
+        fd, tmp = tempfile.mkstemp(prefix=_TMP_PREFIX, suffix=target.suffix, dir=target.parent)
+        os.close(fd)
+    except OSError as exc:
+        raise HavmjError(f"{what} {str(target)!r}: cannot write: {exc.strerror or exc}") from None
+    tmp_path = Path(tmp)
+    try:
+        yield tmp_path
+        _keep_mode(target, tmp_path)
+        os.replace(tmp_path, target)
+    except OSError as exc:
+        raise HavmjError(f"{what} {str(target)!r}: cannot write: {exc.strerror or exc}") from None
+    finally:
+        with contextlib.suppress(FileNotFoundError):
+            tmp_path.unlink()
+
+
+def _keep_mode(target: Path, tmp: Path) -> None:
+    """A new file gets the usual permissions (umask), an existing one keeps its own."""
+    if target.exists():
+        shutil.copymode(target, tmp)
+    else:
+        umask = os.umask(0)
+        os.umask(umask)
+        os.chmod(tmp, 0o666 & ~umask)
+
+
+def write_text(path: str | Path, text: str, what: str = "output") -> Path:
+    """Write ``text`` (UTF-8) to ``path`` atomically; returns the path."""
+    with output_file(path, what) as tmp:
+        tmp.write_text(text, encoding="utf-8")
+    return Path(path)
+
+
+def write_bytes(path: str | Path, data: bytes, what: str = "output") -> Path:
+    """Write ``data`` to ``path`` atomically; returns the path."""
+    with output_file(path, what) as tmp:
+        tmp.write_bytes(data)
+    return Path(path)
+
+
+@contextlib.contextmanager
+def output_dir(path: str | Path, what: str = "--out") -> Iterator[Path]:
+    """Yield a temporary folder beside ``path``; when the block ends normally, move every file in it
+    into ``path`` (creating it and sub-folders), each with an atomic rename. On any exception the
+    temporary folder is removed and ``path`` is untouched."""
+    target = check_folder(path, what)
+    try:
+        target.parent.mkdir(parents=True, exist_ok=True)
+        tmp = Path(tempfile.mkdtemp(prefix=_TMP_PREFIX, dir=target.parent))
+    except OSError as exc:
+        raise HavmjError(f"{what} {str(target)!r}: cannot create: {exc.strerror or exc}") from None
+    try:
+        yield tmp
+        files = sorted(p for p in tmp.rglob("*") if p.is_file())
+        for f in files:
+            dest = target / f.relative_to(tmp)
+            if dest.is_dir():
+                raise HavmjError(f"{what} {str(dest)!r}: is a folder, cannot replace it with a file")
+        for f in files:
+            dest = target / f.relative_to(tmp)
+            dest.parent.mkdir(parents=True, exist_ok=True)
+            _keep_mode(dest, f)
+            os.replace(f, dest)
+    except OSError as exc:
+        raise HavmjError(f"{what} {str(target)!r}: cannot write: {exc.strerror or exc}") from None
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
