@@ -30,16 +30,16 @@ def frequency_grid(fmin: float = 0.0, fmax: float = 500.0, df: float = 1.0) -> n
     """Evenly spaced frequencies ``fmin, fmin+df, ..., fmax`` in Hz, shape ``(F,)``."""
     for label, value in (("fmin", fmin), ("fmax", fmax), ("df", df)):
         if not np.isfinite(value):
-            raise HavmjError(f"--{label}: must be a finite number of Hz, got {value!r}")
+            raise HavmjError(f"{label}: must be a finite number of Hz, got {value!r}")
     if fmin < 0:
-        raise HavmjError(f"--fmin: must be >= 0 Hz, got {fmin!r}")
+        raise HavmjError(f"fmin: must be >= 0 Hz, got {fmin!r}")
     if fmax <= fmin:
-        raise HavmjError(f"--fmax: must be > fmin ({fmin!r} Hz), got {fmax!r}")
+        raise HavmjError(f"fmax: must be > fmin ({fmin!r} Hz), got {fmax!r}")
     if df <= 0 or df > fmax - fmin:
-        raise HavmjError(f"--df: must be in (0, fmax - fmin] = (0, {fmax - fmin!r}] Hz, got {df!r}")
+        raise HavmjError(f"df: must be in (0, fmax - fmin] = (0, {fmax - fmin!r}] Hz, got {df!r}")
     n = int(np.floor((fmax - fmin) / df + 1e-9)) + 1
     if n > 10_000_000:
-        raise HavmjError(f"--df: {df!r} Hz gives {n} frequencies; at most 10,000,000")
+        raise HavmjError(f"df: {df!r} Hz gives {n} frequencies; at most 10,000,000")
     return fmin + df * np.arange(n)
 
 

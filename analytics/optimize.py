@@ -16,10 +16,9 @@ dominate the paper's optimum.
 
 from __future__ import annotations
 
-import math
 import time
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 from pathlib import Path
 from typing import Any
 
@@ -33,7 +32,7 @@ from pymoo.optimize import minimize
 from analytics.fast_response import output_magnitude
 from analytics.hbm import FINGER, PALM, frequency_grid, frequency_response, relative_transmissibility
 from analytics.modes import modes
-from havmj.errors import HavmjError
+from havmj.errors import HavmjError, check_integer, check_number
 from havmj.hand_arm import (
     BARE,
     GLOVE_LOWER,
@@ -64,6 +63,51 @@ the parameter). Example:
     mg5 = [0.0, 0.0]        # no glove mass on the handle side
     k4 = [1e5, 5e5]         # N/m
 """
+
+
+# --- settings -----------------------------------------------------------------------------------
+@dataclass(frozen=True)
+class OptimizeSettings:
+    """How the front is searched: the one home of the optimiser's defaults.
+
+    ``pop`` and ``gens``: population size and number of generations (``pop * gens`` evaluations at
+    most); ``seed``: the same seed gives the same front; ``fmin, fmax, df``: the frequency grid of
+    the areas in Hz; ``algorithm``: one of ``ALGORITHMS``.
+    """
+
+    pop: int = 100
+    gens: int = 200
+    seed: int = 1
+    fmin: float = 0.0
+    fmax: float = 500.0
+    df: float = 1.0
+    algorithm: str = "nsga2"
+
+    def check(self) -> OptimizeSettings:
+        """One-line ``HavmjError`` for impossible settings, before any work starts; returns self."""
+        for name, low in (("pop", 4), ("gens", 1), ("seed", 0)):
+            check_integer(getattr(self, name), name, low)
+        if self.algorithm not in ALGORITHMS:
+            raise HavmjError(
+                f"algorithm: unknown algorithm {self.algorithm!r} (choose from {', '.join(ALGORITHMS)})"
+            )
+        self.grid()
+        return self
+
+    def grid(self) -> np.ndarray:
+        """The frequency grid of the areas, Hz, shape ``(F,)``."""
+        return frequency_grid(self.fmin, self.fmax, self.df)
+
+    def describe(self) -> str:
+        """One line, e.g. ``nsga2, pop 100, 200 generations, seed 1, 0-500 Hz every 1 Hz``."""
+        return (
+            f"{self.algorithm}, pop {self.pop}, {self.gens} generations, seed {self.seed}, "
+            f"{self.fmin:g}-{self.fmax:g} Hz every {self.df:g} Hz"
+        )
+
+
+#: The default settings (the paper's setting of the problem, havmj's of the algorithm).
+DEFAULTS = OptimizeSettings()
 
 
 # --- bounds -------------------------------------------------------------------------------------
@@ -104,14 +148,10 @@ def bounds_from_dict(data: Mapping[str, Any], where: str = "bounds") -> Bounds:
         u = unit(name)
         if not isinstance(value, list) or len(value) != 2:
             raise HavmjError(f"{where}: {name} must be [lower, upper] in {u}, got {value!r}")
-        pair = []
-        for label, v in zip(("lower", "upper"), value, strict=True):
-            if isinstance(v, bool) or not isinstance(v, (int, float)):
-                raise HavmjError(f"{where}: {name} {label} must be a number in {u}, got {v!r}")
-            x = float(v)
-            if not math.isfinite(x) or x < 0:
-                raise HavmjError(f"{where}: {name} {label} must be a finite number >= 0 {u}, got {v!r}")
-            pair.append(x)
+        pair = [
+            check_number(v, f"{where}: {name} {label}", u, positive=False)
+            for label, v in zip(("lower", "upper"), value, strict=True)
+        ]
         if pair[0] > pair[1]:
             raise HavmjError(f"{where}: {name} lower {pair[0]!r} {u} > upper {pair[1]!r} {u}")
         i = GLOVE_PARAMETERS.index(name)
@@ -256,10 +296,7 @@ class OptimizeResult:
 
     X: np.ndarray
     F: np.ndarray
-    algorithm: str
-    pop: int
-    gens: int
-    seed: int
+    settings: OptimizeSettings
     freq_hz: np.ndarray
     bounds: Bounds
     n_evals: int
@@ -271,6 +308,22 @@ class OptimizeResult:
     table1_F: np.ndarray
     hypervolume_history: np.ndarray = field(repr=False)
     hand: dict[str, float] = field(default_factory=lambda: dict(TABLE1), repr=False)
+
+    @property
+    def algorithm(self) -> str:
+        return self.settings.algorithm
+
+    @property
+    def pop(self) -> int:
+        return self.settings.pop
+
+    @property
+    def gens(self) -> int:
+        return self.settings.gens
+
+    @property
+    def seed(self) -> int:
+        return self.settings.seed
 
     def parameters(self, row: int) -> dict[str, float]:
         """Every model parameter of front row ``row``: the hand with that glove (SI units)."""
@@ -319,7 +372,7 @@ def _algorithm(name: str, pop: int):
 
         ref_dirs = get_reference_directions("das-dennis", 2, n_partitions=pop - 1)
         return NSGA3(ref_dirs, pop_size=pop, crossover=SBX(eta=5, prob=0.9), mutation=PM(eta=5))
-    raise HavmjError(f"--algorithm: unknown algorithm {name!r} (choose from {', '.join(ALGORITHMS)})")
+    raise HavmjError(f"algorithm: unknown algorithm {name!r} (choose from {', '.join(ALGORITHMS)})")
 
 
 class _Monitor(Callback):
@@ -336,48 +389,28 @@ class _Monitor(Callback):
             self.report(Progress(algorithm.n_gen, self.gens, self.problem.n_evals, F.min(axis=0), hv))
 
 
-def check_settings(
-    pop: int, gens: int, seed: int, fmin: float, fmax: float, df: float, algorithm: str
-) -> None:
-    """One-line ``HavmjError`` for impossible settings, before any work starts."""
-    for name, value, low in (("pop", pop, 4), ("gens", gens, 1), ("seed", seed, 0)):
-        if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < low:
-            raise HavmjError(f"--{name}: must be an integer >= {low}, got {value!r}")
-    if algorithm not in ALGORITHMS:
-        choices = ", ".join(ALGORITHMS)
-        raise HavmjError(f"--algorithm: unknown algorithm {algorithm!r} (choose from {choices})")
-    frequency_grid(fmin, fmax, df)
-
-
 def optimize(
-    pop: int = 100,
-    gens: int = 200,
-    seed: int = 1,
-    fmin: float = 0.0,
-    fmax: float = 500.0,
-    df: float = 1.0,
+    settings: OptimizeSettings = DEFAULTS,
+    *,
     bounds: Bounds | None = None,
-    algorithm: str = "nsga2",
-    progress: Callable[[Progress], None] | None = None,
     hand: Mapping[str, float] | None = None,
+    progress: Callable[[Progress], None] | None = None,
 ) -> OptimizeResult:
     """Run the glove optimisation and return the Pareto front.
 
     Parameters
     ----------
-    pop, gens : population size and number of generations (``pop * gens`` evaluations at most).
-    seed : random seed; the same seed gives the same front.
-    fmin, fmax, df : frequency grid in Hz for the areas.
+    settings : population, generations, seed, frequency grid (Hz) and algorithm.
     bounds : box bounds (default: the paper's).
-    algorithm : one of ``ALGORITHMS``.
-    progress : called with a :class:`Progress` after every generation.
     hand : the full parameter set whose hand the glove is designed for (default: Table 1's); its
         glove parameters are ignored, except that the comparison designs use their own.
+    progress : called with a :class:`Progress` after every generation.
     """
-    check_settings(pop, gens, seed, fmin, fmax, df, algorithm)
+    settings.check()
+    pop, gens, seed, algorithm = settings.pop, settings.gens, settings.seed, settings.algorithm
     algo = _algorithm(algorithm, int(pop))
     t0 = time.perf_counter()
-    f = frequency_grid(fmin, fmax, df)
+    f = settings.grid()
     problem = GloveProblem(f, bounds, hand)
     ref = np.full(2, f[-1] - f[0])
     monitor = _Monitor(problem, int(gens), ref, progress)
@@ -390,10 +423,7 @@ def optimize(
     return OptimizeResult(
         X=X,
         F=F,
-        algorithm=algorithm,
-        pop=int(pop),
-        gens=int(gens),
-        seed=int(seed),
+        settings=settings,
         freq_hz=f,
         bounds=problem.glove_bounds,
         n_evals=n_evals,
@@ -417,39 +447,61 @@ def plain_areas(X: np.ndarray, freq_hz: np.ndarray, hand: Mapping[str, float] | 
     return np.stack([t.area_palm, t.area_finger], axis=-1)
 
 
-def recheck(result: OptimizeResult) -> dict[str, Any]:
-    """Re-check a front with independent computations.
+@dataclass(frozen=True)
+class KneeCheck:
+    """The knee design re-checked independently of the optimiser.
 
-    - ``max_rel_area_error``: largest relative difference between the front's areas and the plain
-      solver's, over every front design;
-    - ``knee``: the knee design's natural frequencies (Hz) and damping ratios from the state-space
-      eigenvalues, the peak relative transmissibility of palm and fingers and the grid frequency
-      (Hz) of each peak, and the relative change of its areas when the grid step is halved
-      (ERRATA point 8).
+    ``natural_freq_hz`` and ``damping_ratio`` ``(n,)`` from the state-space eigenvalues; the peak
+    relative transmissibility of palm and fingers (-) and the grid frequency of each peak (Hz);
+    ``area_rel_change_half_step`` ``(2,)``: the relative change of its areas when the grid step
+    is halved (ERRATA point 8).
     """
+
+    row: int
+    natural_freq_hz: np.ndarray
+    damping_ratio: np.ndarray
+    palm_peak_relative_transmissibility: float
+    palm_peak_freq_hz: float
+    finger_peak_relative_transmissibility: float
+    finger_peak_freq_hz: float
+    area_rel_change_half_step: np.ndarray
+
+    def to_dict(self) -> dict[str, Any]:
+        """The fields by name (``summary.json``'s ``knee`` entries)."""
+        return {f.name: getattr(self, f.name) for f in fields(self)}
+
+
+@dataclass(frozen=True)
+class Recheck:
+    """A front re-checked with independent computations: ``max_rel_area_error`` is the largest
+    relative difference between the front's areas and the plain solver's over every design."""
+
+    max_rel_area_error: float
+    knee: KneeCheck
+
+
+def recheck(result: OptimizeResult) -> Recheck:
+    """Re-check a front: every design's areas by the plain solver, and the knee (see ``KneeCheck``)."""
     f = result.freq_hz
     plain = plain_areas(result.X, f, result.hand)
     err = float(np.max(np.abs(plain - result.F) / np.abs(plain)))
     k = result.knee
-    design = result.design(k)
-    gloved = GLOVED.mechanism({**result.hand, **design})
-    m = modes(gloved)
+    m = modes(GLOVED.mechanism(result.parameters(k)))
     params = glove_parameters(result.X[k], result.hand)
     t = relative_transmissibility(GLOVED.matrices(params), BARE.matrices(params), f)
-    df = f[1] - f[0]
-    fine = frequency_grid(f[0], f[-1], df / 2)
+    fine = frequency_grid(f[0], f[-1], (f[1] - f[0]) / 2)
     half = plain_areas(result.X[k], fine, result.hand)[0]
-    peaks = {}
-    for label, curve in (("palm", t.relative_palm), ("finger", t.relative_finger)):
-        j = int(np.argmax(curve))
-        peaks[label] = {"peak_relative_transmissibility": float(curve[j]), "peak_freq_hz": float(f[j])}
-    return {
-        "max_rel_area_error": err,
-        "knee": {
-            "row": k,
-            "natural_freq_hz": m.freq_hz,
-            "damping_ratio": m.damping_ratio,
-            **{f"{lab}_{key}": v for lab, d in peaks.items() for key, v in d.items()},
-            "area_rel_change_half_step": np.abs(half - result.F[k]) / result.F[k],
-        },
-    }
+    jp, jf = int(np.argmax(t.relative_palm)), int(np.argmax(t.relative_finger))
+    return Recheck(
+        max_rel_area_error=err,
+        knee=KneeCheck(
+            row=k,
+            natural_freq_hz=m.freq_hz,
+            damping_ratio=m.damping_ratio,
+            palm_peak_relative_transmissibility=float(t.relative_palm[jp]),
+            palm_peak_freq_hz=float(f[jp]),
+            finger_peak_relative_transmissibility=float(t.relative_finger[jf]),
+            finger_peak_freq_hz=float(f[jf]),
+            area_rel_change_half_step=np.abs(half - result.F[k]) / result.F[k],
+        ),
+    )

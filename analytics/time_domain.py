@@ -1,9 +1,15 @@
 """A time-domain reference: integrate the equations of motion with ``scipy.integrate.solve_ivp``.
 
-This is the paper's ode45 check (Fig. 2), independent of the harmonic balance: the system starts
-from rest under ``z(t) = Z0 cos(w t)``, is integrated until the slowest transient has decayed below
-``tolerance`` (settling time from the slowest state-space eigenvalue), and the steady-state complex
-amplitude of every DOF is fitted by least squares over whole periods.
+This is the paper's ode45 check (Fig. 2), independent of the harmonic balance. ``simulate``
+integrates from rest under ``z(t) = Z0 cos(w t)``. ``steady_state`` finds the periodic steady state
+and fits the complex amplitude of every DOF by least squares over whole periods; it reaches the
+steady state in one of two ways:
+
+- ``"shooting"`` (default): one period is integrated from rest together with the 2n free unit
+  states, which gives the monodromy matrix ``Phi``; the periodic initial state solves
+  ``(I - Phi) x* = x_forced(T)``, so no transient is waited for;
+- ``"settle"``: the system starts from rest and is integrated until the slowest transient has
+  decayed below ``tolerance`` (settling time from the slowest state-space eigenvalue).
 """
 
 from __future__ import annotations
@@ -12,7 +18,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from analytics.modes import modes, state_matrix
-from havmj.errors import HavmjError
+from havmj.errors import HavmjError, check_number
 from havmj.mechanism import Mechanism, SystemMatrices, as_system
 from havmj.signals import TimeResponse, fit_harmonics, settling_time
 
@@ -32,8 +38,7 @@ def simulate(
     s = as_system(system)
     if s.M.ndim != 2:
         raise HavmjError("time simulation: one design at a time (no batch axes)")
-    if not (np.isfinite(freq_hz) and freq_hz > 0):
-        raise HavmjError(f"frequency: must be a finite number > 0 Hz, got {freq_hz!r}")
+    freq_hz = check_number(freq_hz, "frequency", "Hz")
     n = s.n_dof
     w = 2 * np.pi * freq_hz
     A, u = _forcing(s, freq_hz)
@@ -81,8 +86,7 @@ def steady_state(
     ``samples_per_period`` times each.
     """
     s = as_system(system)
-    if not (np.isfinite(freq_hz) and freq_hz > 0):
-        raise HavmjError(f"frequency: must be a finite number > 0 Hz, got {freq_hz!r}")
+    freq_hz = check_number(freq_hz, "frequency", "Hz")
     period = 1.0 / freq_hz
     n2 = 2 * s.n_dof
     A, u = _forcing(s, freq_hz)

@@ -19,7 +19,7 @@ import time
 import numpy as np
 
 from analytics.hbm import frequency_grid, frequency_response
-from analytics.optimize import GloveProblem, optimize
+from analytics.optimize import GloveProblem, OptimizeSettings, optimize
 from havmj.hand_arm import GLOVE_LOWER, GLOVE_UPPER, GLOVED, glove_parameters
 
 
@@ -74,7 +74,7 @@ def main() -> None:
     print(f"  speed ratio havmj / plain:   {rate_fast / rate_plain:8.1f}x (target >= 100x)")
     print(f"  speed ratio havmj / batched: {rate_fast / rate_batched:8.1f}x")
 
-    optimize(pop=20, gens=2)  # imports and first-call costs out of the timing
+    optimize(OptimizeSettings(pop=20, gens=2))  # imports and first-call costs out of the timing
     walls = [optimize().wall_time_s for _ in range(3)]
     print(
         f"default optimisation (nsga2, pop 100, 200 generations, 20000 evaluations, 1 Hz grid): "

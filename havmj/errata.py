@@ -5,6 +5,8 @@ Each entry: a short title, the reading, and where the code and the tests make it
 
 from __future__ import annotations
 
+from havmj.hand_arm import RULE_TEXT
+
 ERRATA: tuple[tuple[str, str, str], ...] = (
     (
         "Base excitation",
@@ -35,9 +37,9 @@ ERRATA: tuple[tuple[str, str, str], ...] = (
     ),
     (
         "Reference glove",
-        "Table 1 lists half of the glove; the rest follows mg2 = mg1, mg4 = mg3, mg6 = mg5, "
-        "k7 = k6, c7 = c6. Table 1's k5 = c5 = 0 is no link.",
-        "havmj.hand_arm.TABLE1",
+        f"Table 1 lists half of the glove; the rest follows {RULE_TEXT}. Table 1's k5 = c5 = 0 is "
+        "no link.",
+        "havmj.hand_arm.REFERENCE_GLOVE_RULE, TABLE1",
     ),
     (
         "Bounds vs reference glove",

@@ -9,6 +9,8 @@ from __future__ import annotations
 import math
 from numbers import Real
 
+import numpy as np
+
 
 class HavmjError(ValueError):
     """Bad input: a malformed file, an unknown name, an impossible value or range."""
@@ -28,3 +30,10 @@ def check_number(value: object, where: str, unit: str, *, positive: bool = True)
             f"{where}: must be a finite number {'>' if positive else '>='} 0 {unit}, got {value!r}"
         )
     return x
+
+
+def check_integer(value: object, where: str, low: int = 0) -> int:
+    """``value`` as an int >= ``low`` (not a bool, not a float), else a one-line ``HavmjError``."""
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < low:
+        raise HavmjError(f"{where}: must be an integer >= {low}, got {value!r}")
+    return int(value)

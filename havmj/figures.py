@@ -17,10 +17,22 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from analytics.hbm import FINGER, PALM, frequency_grid, frequency_response, relative_transmissibility
-from havmj.hand_arm import BARE, GLOVE_LOWER, GLOVE_PARAMETERS, GLOVE_UPPER, GLOVED, TABLE1, model, unit
+from havmj import outputs
+from havmj.hand_arm import (
+    BARE,
+    GLOVE_LOWER,
+    GLOVE_PARAMETERS,
+    GLOVE_UPPER,
+    GLOVED,
+    REFERENCE_GLOVE_RULE,
+    TABLE1,
+    model,
+    unit,
+)
 
-#: Paper's parametric study: varying the first also varies the second in proportion (Results, Table 1).
-PROPORTIONAL = {"mg1": "mg2", "mg3": "mg4", "mg5": "mg6", "k6": "k7", "c6": "c7"}
+#: Paper's parametric study: varying a parameter also varies its copy under the reference-glove
+#: rule (ERRATA 5) in proportion.
+PROPORTIONAL = {source: copy for copy, source in REFERENCE_GLOVE_RULE.items()}
 #: The nine independent glove parameters of Fig. 4, one panel each.
 STUDIED = ("mg1", "mg3", "mg5", "k4", "k5", "k6", "c4", "c5", "c6")
 
@@ -40,13 +52,13 @@ LABELS = {
 def save(
     fig: Figure, out_dir: str | Path, name: str, formats: Sequence[str] = ("png", "svg"), dpi: float = 110
 ) -> list[Path]:
-    """Write ``fig`` as ``out_dir/name.<fmt>`` for each format (PNG at ``dpi``); returns the paths."""
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
+    """Write ``fig`` as ``out_dir/name.<fmt>`` for each format (PNG at ``dpi``), each file
+    atomically (``havmj.outputs``); returns the paths."""
     paths = []
     for fmt in formats:
-        path = out / f"{name}.{fmt}"
-        fig.savefig(path, dpi=dpi if fmt == "png" else None, bbox_inches="tight")
+        path = Path(out_dir) / f"{name}.{fmt}"
+        with outputs.output_file(path) as tmp:
+            fig.savefig(tmp, format=fmt, dpi=dpi if fmt == "png" else None, bbox_inches="tight")
         paths.append(path)
     return paths
 
@@ -181,14 +193,17 @@ def plot_parametric_study(sweeps: Sequence[Sweep]) -> Figure:
 
 # --- Fig. 5: relative transmissibility of chosen gloves -----------------------------------------
 def relative_data(
-    gloves: Mapping[str, Mapping[str, float]], freq_hz: np.ndarray | None = None
+    gloves: Mapping[str, Mapping[str, float]],
+    freq_hz: np.ndarray | None = None,
+    hand: Mapping[str, float] | None = None,
 ) -> dict[str, Curves]:
-    """Fig. 5: relative finger and palm transmissibility for each glove (full glove parameter
-    mappings on Table 1's hand)."""
+    """Fig. 5: relative finger and palm transmissibility for each glove (glove parameter mappings)
+    on ``hand`` (a full parameter set; default Table 1's)."""
     f = frequency_grid(1.0, 500.0, 0.5) if freq_hz is None else freq_hz
+    hand = dict(TABLE1 if hand is None else hand)
     palm, finger = {}, {}
     for label, glove in gloves.items():
-        t = relative_transmissibility(model("gloved", {**TABLE1, **glove}), model("bare"), f)
+        t = relative_transmissibility(model("gloved", {**hand, **glove}), model("bare", hand), f)
         palm[label], finger[label] = t.relative_palm, t.relative_finger
     return {
         "finger": Curves(f, finger, "relative finger transmissibility $T_f$ (-)"),
@@ -264,9 +279,7 @@ def plot_time_responses(data: Sequence[TimeResponses]) -> Figure:
                 ls="--",
                 label="solve_ivp (DOP853) from rest",
             )
-            ax.set_title(
-                f"{d.model}: {part} ({d.dofs[part]}) at {d.freq_hz:g} Hz", fontsize=10
-            )
+            ax.set_title(f"{d.model}: {part} ({d.dofs[part]}) at {d.freq_hz:g} Hz", fontsize=10)
             ax.set_ylabel("displacement per unit $Z_0$ (m/m)")
             ax.grid(True, alpha=0.3)
     for ax in axes[-1]:

@@ -275,7 +275,7 @@ def parameters(spec: str | Path | Mapping[str, float] | None = None) -> dict[str
     if Path(spec).suffix == ".toml" or Path(spec).exists():
         return load_parameters(spec)
     raise HavmjError(
-        f"--params: unknown parameter set {str(spec)!r} (built-in: {', '.join(PARAMETER_SETS)}; "
+        f"params: unknown parameter set {str(spec)!r} (built-in: {', '.join(PARAMETER_SETS)}; "
         "or a .toml file of name = value pairs)"
     )
 
@@ -296,11 +296,11 @@ def resolve(model_arg: str, params: str | Path | None = None) -> Mechanism:
         return model(model_arg, params)
     if params is not None:
         raise HavmjError(
-            f"--params {params!r}: a mechanism file ({model_arg}) carries its own numbers; "
-            "--params applies only to the built-in models"
+            f"params {params!r}: a mechanism file ({model_arg}) carries its own numbers; "
+            "a parameter set applies only to the built-in models"
         )
     if not Path(model_arg).exists():
-        raise HavmjError(f"MODEL: {model_arg!r} is neither a built-in model ({', '.join(MODELS)}) nor a file")
+        raise HavmjError(f"model: {model_arg!r} is neither a built-in model ({', '.join(MODELS)}) nor a file")
     return Mechanism.load(model_arg)
 
 

@@ -34,7 +34,8 @@ import mujoco
 import numpy as np
 
 from analytics.modes import state_matrix
-from havmj.errors import HavmjError
+from havmj import outputs
+from havmj.errors import check_number
 from havmj.hand_arm import BUILTIN, model, provenance
 from havmj.mechanism import BASE, GROUND, Body, Mechanism
 
@@ -69,8 +70,7 @@ _MATERIALS = {
 
 def nice_step(dt: float) -> float:
     """Largest number ``{1, 2, 2.5, 4, 5, 8} x 10^k`` that is <= ``dt`` (s), so file time steps read well."""
-    if not (math.isfinite(dt) and dt > 0):
-        raise HavmjError(f"timestep: must be a finite number > 0 s, got {dt!r}")
+    dt = check_number(dt, "timestep", "s")
     exp = math.floor(math.log10(dt))
     for m in reversed(_NICE):
         if m * 10.0**exp <= dt * (1 + 1e-12):
@@ -85,8 +85,7 @@ def default_timestep(mech: Mechanism, f_max_hz: float = F_MAX_HZ) -> float:
     Measured on the paper's models (multisine 5-500 Hz, RK4, cubic control history): the worst
     relative error of any DOF at 500 Hz is 2.3e-5 at dt = 5e-5 s, 2.3e-4 at 1e-4 s (O(dt^4)).
     """
-    if not (math.isfinite(f_max_hz) and f_max_hz > 0):
-        raise HavmjError(f"f_max: must be a finite number > 0 Hz, got {f_max_hz!r}")
+    f_max_hz = check_number(f_max_hz, "f_max", "Hz")
     fastest = float(np.max(np.abs(np.linalg.eigvals(state_matrix(mech)))))
     dt = 1.0 / (STEPS_PER_PERIOD * f_max_hz)
     if fastest > 0:
@@ -117,8 +116,7 @@ class MjcfModel:
 
     def set_timestep(self, dt: float) -> None:
         """Change the time step (s) and the control-history delay with it; recompile afterwards."""
-        if not (math.isfinite(dt) and dt > 0):
-            raise HavmjError(f"timestep: must be a finite number > 0 s, got {dt!r}")
+        dt = check_number(dt, "timestep", "s")
         self.spec.option.timestep = dt
         assert self.main_class is not None
         self.main_class.actuator.delay = HISTORY_DELAY_STEPS * dt
@@ -215,9 +213,7 @@ def build(mech: Mechanism, *, timestep: float | None = None, provenance: str | N
     timestep : RK4 time step in s (default ``default_timestep(mech)``, for excitation to 500 Hz).
     provenance : where the numbers come from, for the header comment.
     """
-    dt = default_timestep(mech) if timestep is None else float(timestep)
-    if not (math.isfinite(dt) and dt > 0):
-        raise HavmjError(f"timestep: must be a finite number > 0 s, got {timestep!r}")
+    dt = default_timestep(mech) if timestep is None else check_number(timestep, "timestep", "s")
     spec = mujoco.MjSpec()
     spec.modelname = mech.name
     spec.comment = _header(mech, provenance, dt)
@@ -345,24 +341,17 @@ def builtin(stem: str) -> tuple[Mechanism, str]:
 
 
 def write_all(directory: str | Path) -> list[Path]:
-    """Write every built-in model file and its scene into ``directory``; returns the paths."""
+    """Write every built-in model file and its scene into ``directory``, all or none
+    (``havmj.outputs.output_dir``); returns the paths."""
     out = Path(directory)
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise HavmjError(f"--all {str(out)!r}: cannot create folder: {exc.strerror or exc}") from None
-    written = []
-    for stem in BUILTIN:
-        mech, provenance = builtin(stem)
-        files = {
-            f"{stem}.xml": to_xml(mech, provenance=provenance),
-            SCENES[stem]: scene_xml(f"{stem}.xml", stem),
-        }
-        for fname, text in files.items():
-            path = out / fname
-            try:
-                path.write_text(text)
-            except OSError as exc:
-                raise HavmjError(f"--all: cannot write {str(path)!r}: {exc.strerror or exc}") from None
-            written.append(path)
-    return written
+    names = []
+    with outputs.output_dir(out, "directory") as tmp:
+        for stem in BUILTIN:
+            mech, source = builtin(stem)
+            for fname, text in (
+                (f"{stem}.xml", to_xml(mech, provenance=source)),
+                (SCENES[stem], scene_xml(f"{stem}.xml", stem)),
+            ):
+                (tmp / fname).write_text(text)
+                names.append(fname)
+    return [out / n for n in names]

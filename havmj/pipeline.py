@@ -1,99 +1,80 @@
-"""The end-to-end job behind ``havmj figures``, ``havmj report`` and ``havmj demo``.
+"""The end-to-end jobs behind ``havmj figures``, ``havmj report`` and ``havmj demo``.
 
-It only composes the spokes: MJCF generation (``havmj.mjcf``), cross-validation (``havmj.validate``),
-the Pareto optimisation (``analytics.optimize``), the rerun recording (``havmj.record``), the figures
-(``havmj.figures``) and the report (``havmj.report``). Each step reports to a ``Steps`` callback so
-that the CLI can show progress.
+They only compose the spokes: MJCF generation (``havmj.mjcf``), cross-validation
+(``havmj.validate``), the design job (``havmj.design``), the rerun recording (``havmj.record``), the
+figures (``havmj.figures``) and the report (``havmj.report``). ``analyse`` runs the validations and
+the optimisation once; ``figures``, ``report`` and ``demo`` write their outputs from it. Each job
+writes into a temporary folder and moves its files into ``out`` only when everything succeeded, so
+a failed run leaves ``out`` as it was. Each step is announced to a ``step`` callback (the CLI
+prints numbered lines).
 """
 
 from __future__ import annotations
 
-import json
 import time
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 
-from analytics.optimize import OptimizeResult
+from havmj import design, outputs
 from havmj import figures as fig
-from havmj.hand_arm import GLOVE_PARAMETERS, GLOVED, PARAMETER_SETS, TABLE1, model
+from havmj.hand_arm import GLOVE_PARAMETERS, PARAMETER_SETS, TABLE1, builtin_models, model
 from havmj.mechanism import Mechanism
-from havmj.validate import Validation, validate
+from havmj.validate import DEFAULT_FREQS_HZ, TOLERANCE, Validation, validate
 
-#: Dense MuJoCo validation grid (Hz) and the sparser one also checked with solve_ivp.
-DENSE_HZ = np.arange(5.0, 500.0 + 1e-9, 5.0)
+#: The sparser grid (Hz) on which solve_ivp checks HBM too (one solve_ivp run per frequency).
 SPARSE_HZ = np.array([1.0, 4.5, 10.0, 50.8, 100.0, 200.0, 350.0, 500.0])
+#: What the demo records for rerun: the gloved hand beside the bare one at this frequency (Hz).
+DEMO_RECORDING_HZ = 60.0
 
 Step = Callable[[str], None]
 
 
-def builtin_models() -> dict[str, Mechanism]:
-    """The models every report shows: bare and gloved (table1) and the paper's optimum glove."""
-    return {
-        "bare": model("bare"),
-        "gloved": model("gloved"),
-        "gloved-paper-optimum": model("gloved", "paper-optimum"),
-    }
+@dataclass(frozen=True)
+class Analysis:
+    """What the figures and the report are made of: MuJoCo vs HBM on ``DEFAULT_FREQS_HZ``
+    (``dense``) and MuJoCo and solve_ivp vs HBM on ``SPARSE_HZ`` (``sparse``) for every built-in
+    model, and the default design run."""
+
+    dense: tuple[Validation, ...]
+    sparse: tuple[Validation, ...]
+    design: design.DesignRun
+
+    @property
+    def validations(self) -> tuple[Validation, ...]:
+        return self.dense + self.sparse
+
+    @property
+    def passed(self) -> bool:
+        """Every validation passed, and every front design too if it was checked."""
+        front = self.design.front_validation
+        return all(v.passed for v in self.validations) and (front is None or front.all_passed)
 
 
-@dataclass
-class Results:
-    """What the figures and the report are made of."""
-
-    dense: list[Validation] = field(default_factory=list)
-    sparse: list[Validation] = field(default_factory=list)
-    optimisation: OptimizeResult | None = None
-    summary: dict[str, Any] | None = None
-    timings: dict[str, float] = field(default_factory=dict)
-
-    def knee_glove(self) -> dict[str, float] | None:
-        if self.optimisation is None:
-            return None
-        return self.optimisation.design(self.optimisation.knee)
-
-
-def run_validations(models: dict[str, Mechanism], results: Results, step: Step) -> None:
-    """MuJoCo vs HBM on ``DENSE_HZ`` and, with solve_ivp as well, on ``SPARSE_HZ``, for each model."""
-    t0 = time.perf_counter()
+def run_validations(models: dict[str, Mechanism], step: Step) -> tuple[tuple, tuple]:
+    """``(dense, sparse)`` validations of each model (see ``Analysis``)."""
+    dense, sparse = [], []
     for name, mech in models.items():
-        step(f"validate {name}: MuJoCo vs HBM at {DENSE_HZ.size} frequencies")
-        results.dense.append(validate(mech, DENSE_HZ))
+        step(f"validate {name}: MuJoCo vs HBM at {DEFAULT_FREQS_HZ.size} frequencies")
+        dense.append(validate(mech, DEFAULT_FREQS_HZ))
         step(f"validate {name}: MuJoCo and solve_ivp vs HBM at {SPARSE_HZ.size} frequencies")
-        results.sparse.append(validate(mech, SPARSE_HZ, solve_ivp=True))
-    results.timings["validation_s"] = time.perf_counter() - t0
+        sparse.append(validate(mech, SPARSE_HZ, solve_ivp=True))
+    return tuple(dense), tuple(sparse)
 
 
-def run_optimisation(
-    out: Path, results: Results, step: Step, quiet: bool = False, validate_front: bool = False
-) -> None:
-    """The default optimisation, written as ``out/pareto.csv``, ``summary.json``, ``pareto.png``;
-    with ``validate_front`` every front design is also checked in MuJoCo (two dask processes)."""
-    from havmj.cli.optimize import run_with_progress, write_outputs
-
-    step("optimise the glove (NSGA-II, pop 100, 200 generations, 1 Hz grid)")
-    t0 = time.perf_counter()
-    out.mkdir(parents=True, exist_ok=True)
-    results.optimisation = run_with_progress(quiet=quiet)
-    if validate_front:
-        step(f"validate every front design in MuJoCo ({len(results.optimisation.F)} designs, 2 processes)")
-    summary = write_outputs(results.optimisation, out, validate_front=validate_front, workers=2)
-    results.summary = json.loads(json.dumps(summary, default=_jsonable))
-    results.timings["optimisation_s"] = time.perf_counter() - t0
-
-
-def _jsonable(x: Any) -> Any:
-    if isinstance(x, np.ndarray):
-        return x.tolist()
-    if isinstance(x, np.generic):
-        return x.item()
-    raise TypeError(type(x))
+def analyse(step: Step, *, validate_front: bool = False, workers: int = 2) -> Analysis:
+    """Validate the built-in models and run the default design job (with every front design
+    checked in MuJoCo if ``validate_front``)."""
+    dense, sparse = run_validations(builtin_models(), step)
+    step(f"optimise the glove ({design.DEFAULTS.describe()})")
+    run = design.run(validate_front_designs=validate_front, workers=workers, step=step)
+    return Analysis(dense, sparse, run)
 
 
 def render_figures(
-    out: Path, results: Results, step: Step, *, dpi: float = 110, svg: bool = True
+    out: Path, analysis: Analysis, step: Step, *, dpi: float = 110, svg: bool = True
 ) -> dict[str, tuple[Path, str]]:
     """Every figure as PNG (and SVG) in ``out``; returns ``{key: (png path, caption)}``."""
     made: dict[str, tuple[Path, str]] = {}
@@ -121,49 +102,137 @@ def render_figures(
         "fig4_parametric_study",
         fig.plot_parametric_study(fig.parametric_study()),
         "Fig. 4: relative palm transmissibility, each glove parameter varied over its optimisation "
-        "bounds around the Table 1 glove (mg2 = mg1, mg4 = mg3, mg6 = mg5, k7 = k6, c7 = c6).",
+        "bounds around the Table 1 glove (reference-glove rule of ERRATA 5 kept).",
     )
+    r = analysis.design.result
     gloves = {
+        "havmj knee design": r.design(r.knee),
         "paper's optimum": {p: PARAMETER_SETS["paper-optimum"][p] for p in GLOVE_PARAMETERS},
         "Table 1 glove (Dong et al.)": {p: TABLE1[p] for p in GLOVE_PARAMETERS},
     }
-    knee = results.knee_glove()
-    if knee is not None:
-        gloves = {"havmj knee design": knee, **gloves}
     step("figure 5: relative transmissibility of the optimum gloves")
     put(
         "fig5_relative_transmissibility",
-        fig.plot_relative(fig.relative_data(gloves)),
-        "Fig. 5: relative finger and palm transmissibility of the paper's optimum, the Table 1 glove"
-        + (" and the knee of havmj's Pareto front" if knee is not None else "")
-        + " (0-500 Hz, linear axis: the objectives are the areas under these curves).",
+        fig.plot_relative(fig.relative_data(gloves, hand=r.hand)),
+        "Fig. 5: relative finger and palm transmissibility of the paper's optimum, the Table 1 glove "
+        "and the knee of havmj's Pareto front (0-500 Hz, linear axis: the objectives are the areas "
+        "under these curves).",
     )
-    if results.optimisation is not None:
-        step("figure: the Pareto front")
-        put(
-            "pareto_front",
-            fig.plot_pareto(results.optimisation),
-            "Pareto front of the two areas (Hz): front designs dominating the paper's optimum in green.",
-        )
-    if results.dense:
-        step("figure: MuJoCo vs HBM error over frequency")
-        put(
-            "validation_error",
-            fig.plot_validation_errors(results.dense),
-            "Largest relative error of MuJoCo's complex amplitude against the exact harmonic balance, "
-            "over every DOF, 5-500 Hz.",
-        )
+    step("figure: the Pareto front")
+    put(
+        "pareto_front",
+        fig.plot_pareto(r),
+        "Pareto front of the two areas (Hz): front designs dominating the paper's optimum in green.",
+    )
+    step("figure: MuJoCo vs HBM error over frequency")
+    put(
+        "validation_error",
+        fig.plot_validation_errors(analysis.dense),
+        "Largest relative error of MuJoCo's complex amplitude against the exact harmonic balance, "
+        "over every DOF, 5-500 Hz.",
+    )
     return made
 
 
-def write_report(out: Path, results: Results, figures: dict[str, tuple[Path, str]]) -> Path:
-    from havmj.report import write_report as write
+def write_report(path: Path, analysis: Analysis, figures: dict[str, tuple[Path, str]]) -> Path:
+    """The HTML report of ``analysis`` with ``figures`` embedded, written to ``path``."""
+    from havmj import report
 
-    extra = {}
-    knee = results.knee_glove()
-    if knee is not None:
-        extra["gloved (havmj knee design)"] = GLOVED.mechanism({**TABLE1, **knee}, name="gloved-knee")
-    validation = [v.to_dict() for v in results.dense + results.sparse]
-    return write(
-        out, figures=figures, validation=validation, optimisation=results.summary, extra_models=extra
+    knee = {"gloved (havmj knee design)": analysis.design.knee_mechanism()}
+    html = report.render(
+        figures=figures, validation=analysis.validations, design=analysis.design, extra_models=knee
     )
+    return outputs.write_text(path, html)
+
+
+@dataclass(frozen=True)
+class JobResult:
+    """A finished job: its ``analysis``, the folder ``out`` and the files written there."""
+
+    analysis: Analysis
+    out: Path
+    files: tuple[Path, ...]
+    seconds: float
+
+
+def _moved(tmp: Path, out: Path) -> tuple[Path, ...]:
+    return tuple(out / p.relative_to(tmp) for p in sorted(tmp.rglob("*")) if p.is_file())
+
+
+def figures(out: str | Path, step: Step, *, dpi: float = 110, svg: bool = True) -> JobResult:
+    """``havmj figures``: every figure into ``out``."""
+    t0 = time.perf_counter()
+    analysis = analyse(step)
+    with outputs.output_dir(out) as tmp:
+        render_figures(tmp, analysis, step, dpi=dpi, svg=svg)
+        files = _moved(tmp, Path(out))
+    return JobResult(analysis, Path(out), files, time.perf_counter() - t0)
+
+
+def report(out: str | Path, step: Step) -> JobResult:
+    """``havmj report``: ``report.html``, ``figures/`` and ``optimize/`` into ``out``."""
+    t0 = time.perf_counter()
+    analysis = analyse(step)
+    with outputs.output_dir(out) as tmp:
+        design.write_outputs(analysis.design, tmp / "optimize")
+        made = render_figures(tmp / "figures", analysis, step)
+        write_report(tmp / "report.html", analysis, made)
+        files = _moved(tmp, Path(out))
+    return JobResult(analysis, Path(out), files, time.perf_counter() - t0)
+
+
+def demo(out: str | Path, step: Step) -> JobResult:
+    """``havmj demo``, the main job: the MJCF files, the validations, the optimisation with every
+    front design checked in MuJoCo, a rerun recording, the figures and the report, into ``out``."""
+    from havmj import mjcf
+    from havmj.record import record_file
+
+    t0 = time.perf_counter()
+    out = outputs.check_folder(out)
+    with outputs.output_dir(out) as tmp:
+        step("generate the MJCF models (MjSpec) into mjcf/")
+        mjcf.write_all(tmp / "mjcf")
+        analysis = analyse(step, validate_front=True)
+        design.write_outputs(analysis.design, tmp / "optimize")
+        step(f"record the gloved and the bare hand at {DEMO_RECORDING_HZ:g} Hz for rerun")
+        record_file(tmp / "hand.rrd", model("gloved"), DEMO_RECORDING_HZ, duration=1.0, compare=model("bare"))
+        made = render_figures(tmp / "figures", analysis, step)
+        write_report(tmp / "report.html", analysis, made)
+        files = _moved(tmp, out)
+    return JobResult(analysis, out, files, time.perf_counter() - t0)
+
+
+def demo_lines(result: JobResult) -> list[str]:
+    """What ``havmj demo`` prints when it is done: each output and the verdicts."""
+    a, out = result.analysis, result.out
+    worst = max(v.max_rel_error for v in a.validations)
+    ivp = max(float(np.max(v.solve_ivp_error)) for v in a.sparse)
+    r = a.design.result
+    front = a.design.front_validation
+    n_mjcf = sum(1 for p in result.files if p.parent.name == "mjcf")
+    n_png = sum(1 for p in result.files if p.parent.name == "figures" and p.suffix == ".png")
+
+    def verdict(ok: bool) -> str:
+        return "PASSED" if ok else "FAILED"
+
+    lines = [
+        "",
+        f"havmj demo done in {result.seconds:.1f} s. Results in {out}/:",
+        f"  mjcf/           {n_mjcf} MuJoCo files "
+        f"(view: python -m mujoco.viewer --mjcf {out / 'mjcf' / 'scene.xml'})",
+        f"  validation      MuJoCo vs exact HBM, worst relative error {worst:.2e} (solve_ivp {ivp:.2e}), "
+        f"tolerance {TOLERANCE:g}: {verdict(all(v.passed for v in a.validations))}",
+        f"  optimize/       Pareto front of {len(r.F)} gloves; {r.n_dominating} dominate the paper's optimum "
+        "(pareto.csv, summary.json, pareto.png)",
+    ]
+    if front is not None:
+        lines.append(
+            "                  every front design in MuJoCo: worst relative error "
+            f"{front.max_rel_error.max():.2e} (front_validation.csv): {verdict(front.all_passed)}"
+        )
+    lines += [
+        f"  hand.rrd        rerun recording (open: rerun {out / 'hand.rrd'})",
+        f"  figures/        {n_png} figures, PNG and SVG",
+        f"  report.html     everything above in one page ({out / 'report.html'})",
+    ]
+    return lines

@@ -25,16 +25,20 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 import rerun as rr
 import rerun.blueprint as rrb
 
 from analytics.hbm import FINGER, PALM, frequency_grid, frequency_response, relative_transmissibility
+from havmj import outputs
 from havmj.errors import HavmjError, check_number
 from havmj.mechanism import BASE, GROUND, Body, Mechanism
 from havmj.signals import TimeResponse
 
+#: rerun application id of havmj recordings (viewer blueprints are remembered per id).
+APPLICATION_ID = "havmj"
 #: Name of the duration timeline, in s of simulated time.
 TIMELINE = "time"
 #: Anchors (ground, base) are drawn this far (m) below the body they hold.
@@ -508,3 +512,19 @@ def blueprint(mech: Mechanism, compare: Mechanism | None, freq_hz: float, scale:
         rrb.SelectionPanel(state="collapsed"),
         rrb.TimePanel(state="collapsed"),
     )
+
+
+def record_file(path: str | Path, mech: Mechanism, freq_hz: float, **kwargs) -> Recorded:
+    """``record`` into an ``.rrd`` file: written to a temporary file beside ``path`` and renamed
+    into place only when the recording is complete (``kwargs`` go to ``record``)."""
+    with outputs.output_file(path, "recording") as tmp:
+        rec = rr.RecordingStream(APPLICATION_ID)
+        try:
+            rec.save(tmp)
+            done = record(rec, mech, freq_hz, **kwargs)
+            rec.flush()
+        except RuntimeError as exc:
+            raise HavmjError(f"recording {str(path)!r}: cannot write: {str(exc).splitlines()[0]}") from None
+        finally:
+            rec.disconnect()
+    return done

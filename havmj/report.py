@@ -1,8 +1,8 @@
 """A single self-contained HTML report: models, modes, validation, figures, optimisation, errata.
 
-The report only formats what it is given (figure files, validation and optimisation summaries as
-written by ``havmj validate --format json`` and ``havmj optimize``); it computes only the cheap
-analytic tables itself. Images are embedded as data URIs, so the one file can be mailed around.
+The report only formats what it is given (figure files, ``havmj.validate`` results and a
+``havmj.design`` run); it computes only the cheap analytic tables itself. Images are
+embedded as data URIs, so the one file can be mailed around.
 """
 
 from __future__ import annotations
@@ -18,16 +18,21 @@ import numpy as np
 
 from analytics.modes import modes
 from havmj import __version__
+from havmj.design import DesignRun
 from havmj.errata import ERRATA
 from havmj.hand_arm import (
+    BUILTIN,
     GLOVE_PARAMETERS,
+    PAPER_OPTIMUM,
     PARAMETER_SETS,
     PARAMETER_SOURCES,
+    REFERENCE_GLOVE_RULE,
     TABLE1,
     model,
     unit,
 )
 from havmj.mechanism import Mechanism
+from havmj.validate import Validation
 
 TITLE = "havmj report: anti-vibration glove models, validation and optimisation"
 PAPER = "On the modeling and optimization of anti-vibration gloves for hand-arm vibration control"
@@ -90,9 +95,11 @@ def parameter_table() -> str:
     rows = []
     optimum = PARAMETER_SETS["paper-optimum"]
     for name, value in TABLE1.items():
-        source = "Table 1"
-        if name in ("mg2", "mg4", "mg6", "k7", "c7"):
-            source = "rule (ERRATA 5)"
+        source = (
+            f"rule (ERRATA 5: {name} = {REFERENCE_GLOVE_RULE[name]})"
+            if name in REFERENCE_GLOVE_RULE
+            else "Table 1"
+        )
         rows.append(
             [
                 f"<code>{name}</code>",
@@ -119,19 +126,22 @@ def modes_table(models: Mapping[str, Mechanism]) -> str:
     return table(["model", "natural frequencies (Hz)", "damping ratios (-)"], rows, left=3)
 
 
-def validation_table(results: Sequence[Mapping[str, Any]]) -> str:
+def _verdict(ok: bool) -> str:
+    return f"<span class={'pass' if ok else 'fail'}>{'pass' if ok else 'FAIL'}</span>"
+
+
+def validation_table(results: Sequence[Validation]) -> str:
     rows = []
     for r in results:
-        ok = bool(r.get("passed"))
-        f = np.asarray(r.get("freq_hz", [np.nan]), dtype=float)
+        f = r.freq_hz
         rows.append(
             [
-                _e(r.get("model", "?")),
+                _e(r.model),
                 f"{f.size} ({_num(f.min(), 'g')}-{_num(f.max(), 'g')} Hz)",
-                _num(r.get("max_rel_error"), ".2e"),
-                _num(r["solve_ivp"]["max_rel_error"], ".2e") if r.get("solve_ivp") else "-",
-                _num(r.get("tolerance"), ".0e"),
-                f"<span class={'pass' if ok else 'fail'}>{'pass' if ok else 'FAIL'}</span>",
+                _num(r.max_rel_error, ".2e"),
+                _num(np.max(r.solve_ivp_error), ".2e") if r.solve_ivp_error is not None else "-",
+                _num(r.tolerance, ".0e"),
+                _verdict(r.passed),
             ]
         )
     return table(
@@ -141,96 +151,81 @@ def validation_table(results: Sequence[Mapping[str, Any]]) -> str:
     )
 
 
-def optimisation_section(summary: Mapping[str, Any]) -> str:
-    """``havmj optimize``'s ``summary.json``: settings, the front's facts and the designs compared."""
-    parts = []
-    settings = {k: v for k, v in summary.get("settings", {}).items() if k != "bounds"}
-    if settings:
-        parts.append(
-            "<p>Settings: "
-            + ", ".join(f"{_e(k)} = <code>{_e(v)}</code>" for k, v in settings.items())
-            + "</p>"
-        )
-    hv = summary.get("hypervolume") or {}
-    facts = [
-        ("wall time (s)", summary.get("wall_time_s")),
-        ("evaluations", summary.get("n_evals")),
-        ("designs on the front", summary.get("n_front")),
-        (f"hypervolume (Hz^2, reference point {hv.get('ref_point')} Hz)", hv.get("value")),
-        ("front designs dominating the paper's optimum", summary.get("n_dominating_paper_optimum")),
+def optimisation_section(run: DesignRun) -> str:
+    """A design run: settings, the front's facts and the designs compared."""
+    r = run.result
+    parts = [
+        f"<p>Settings: <code>{_e(r.settings.describe())}</code>; bounds: {_e(r.bounds.source)}; "
+        f"hand: <code>{_e(run.hand)}</code>.</p>"
     ]
-    front = summary.get("front_validation")
-    if front:
+    facts = [
+        ("wall time (s)", r.wall_time_s),
+        ("evaluations", r.n_evals),
+        ("designs on the front", len(r.F)),
+        (f"hypervolume (Hz^2, reference point {r.ref_point.tolist()} Hz)", r.hypervolume),
+        ("front designs dominating the paper's optimum", r.n_dominating),
+        ("largest relative area difference, front vs plain solver", run.recheck.max_rel_area_error),
+    ]
+    front = run.front_validation
+    if front is not None:
         facts += [
-            ("front designs validated in MuJoCo (5-500 Hz)", front.get("n_designs")),
-            ("worst MuJoCo-vs-HBM relative error over the front", front.get("max_rel_error")),
+            ("front designs validated in MuJoCo (5-500 Hz)", front.max_rel_error.size),
+            ("worst MuJoCo-vs-HBM relative error over the front", float(front.max_rel_error.max())),
         ]
-    parts.append(table(["quantity", "value"], [[_e(k), _num(v, ".6g")] for k, v in facts if v is not None]))
-    extremes = summary.get("extremes") or {}
+    parts.append(table(["quantity", "value"], [[_e(k), _num(v, ".6g")] for k, v in facts]))
+    ext = r.extremes
     designs = {
-        label: d
-        for label, d in (
-            ("paper's reported optimum", summary.get("paper_optimum")),
-            ("Table 1 glove (outside the bounds)", summary.get("table1_glove")),
-            ("knee of havmj's front", summary.get("knee")),
-            ("front extreme: best palm", extremes.get("best_palm")),
-            ("front extreme: best finger", extremes.get("best_finger")),
-        )
-        if isinstance(d, Mapping)
+        "paper's reported optimum": (
+            r.paper_optimum_F,
+            dict(zip(GLOVE_PARAMETERS, PAPER_OPTIMUM, strict=True)),
+        ),
+        "Table 1 glove (outside the bounds)": (r.table1_F, {p: TABLE1[p] for p in GLOVE_PARAMETERS}),
+        "knee of havmj's front": (r.F[r.knee], r.design(r.knee)),
+        "front extreme: best palm": (r.F[ext["best_palm"]], r.design(ext["best_palm"])),
+        "front extreme: best finger": (r.F[ext["best_finger"]], r.design(ext["best_finger"])),
     }
-    if designs:
-        rows = [
-            [_e(name), *(_num(d.get(key), ".2f") for d in designs.values())]
-            for name, key in (("area palm (Hz)", "area_palm"), ("area finger (Hz)", "area_finger"))
-        ]
-        rows += [
-            [
-                f"<code>{p}</code> ({_e(unit(p))})",
-                *(_num((d.get("params") or {}).get(p), ".4g") for d in designs.values()),
-            ]
-            for p in GLOVE_PARAMETERS
-        ]
-        parts.append(f"<div class=wide>{table(['', *map(_e, designs)], rows)}</div>")
-    knee = summary.get("knee") or {}
-    if "natural_freq_hz" in knee:
-        peaks = [
-            f"{part} {_num(knee.get(f'{key}_peak_relative_transmissibility'), '.3f')} at "
-            f"{_num(knee.get(f'{key}_peak_freq_hz'), 'g')} Hz"
-            for part, key in (("palm", "palm"), ("fingers", "finger"))
-        ]
-        parts.append(
-            "<p>Knee design re-checked: natural frequencies "
-            + ", ".join(_num(f, ".1f") for f in knee["natural_freq_hz"])
-            + " Hz; peak relative transmissibility "
-            + ", ".join(peaks)
-            + ".</p>"
-        )
+    rows = [
+        [_e(name), *(_num(F[i], ".2f") for F, _ in designs.values())]
+        for i, name in enumerate(("area palm (Hz)", "area finger (Hz)"))
+    ]
+    rows += [
+        [f"<code>{p}</code> ({_e(unit(p))})", *(_num(params[p], ".4g") for _, params in designs.values())]
+        for p in GLOVE_PARAMETERS
+    ]
+    parts.append(f"<div class=wide>{table(['', *map(_e, designs)], rows)}</div>")
+    knee = run.recheck.knee
+    parts.append(
+        "<p>Knee design re-checked: natural frequencies "
+        + ", ".join(_num(f, ".1f") for f in knee.natural_freq_hz)
+        + " Hz; peak relative transmissibility palm "
+        + f"{_num(knee.palm_peak_relative_transmissibility, '.3f')} at "
+        + f"{_num(knee.palm_peak_freq_hz, 'g')} Hz, "
+        + f"fingers {_num(knee.finger_peak_relative_transmissibility, '.3f')} at "
+        + f"{_num(knee.finger_peak_freq_hz, 'g')} Hz.</p>"
+    )
     return "".join(parts)
 
 
-def summary_list(
-    validation: Sequence[Mapping[str, Any]] | None, optimisation: Mapping[str, Any] | None
-) -> str:
+def summary_list(validation: Sequence[Validation], run: DesignRun | None) -> str:
     """The headline numbers, each with the section that backs it."""
     items = []
     if validation:
-        worst = max(float(r["max_rel_error"]) for r in validation)
-        ivp = [float(r["solve_ivp"]["max_rel_error"]) for r in validation if r.get("solve_ivp")]
-        ok = all(r.get("passed") for r in validation)
+        worst = max(v.max_rel_error for v in validation)
+        ivp = [float(np.max(v.solve_ivp_error)) for v in validation if v.solve_ivp_error is not None]
+        ok = all(v.passed for v in validation)
         items.append(
             f"MuJoCo agrees with the exact harmonic balance to <b>{worst:.1e}</b> relative error of the "
             "complex amplitude (every DOF, every model, 1-500 Hz)"
             + (f"; solve_ivp to <b>{max(ivp):.1e}</b>" if ivp else "")
             + f": <span class={'pass' if ok else 'fail'}>{'all pass' if ok else 'FAILURES'}</span>."
         )
-    if optimisation:
-        po = optimisation.get("paper_optimum") or {}
+    if run is not None:
+        r = run.result
+        po = r.paper_optimum_F
         items.append(
-            f"The Pareto front holds {_e(optimisation.get('n_front'))} gloves, "
-            f"<b>{_e(optimisation.get('n_dominating_paper_optimum'))}</b> of which dominate the paper's "
-            f"reported optimum (areas {_num(po.get('area_palm'), '.2f')} Hz palm, "
-            f"{_num(po.get('area_finger'), '.2f')} Hz fingers); found in "
-            f"{_num(optimisation.get('wall_time_s'), '.1f')} s."
+            f"The Pareto front holds {len(r.F)} gloves, <b>{r.n_dominating}</b> of which dominate the "
+            f"paper's reported optimum (areas {po[0]:.2f} Hz palm, {po[1]:.2f} Hz fingers); found in "
+            f"{r.wall_time_s:.1f} s."
         )
     f = modes(model("gloved", "paper-optimum")).freq_hz
     near = f[np.argmin(np.abs(f - 50.8))]
@@ -249,34 +244,28 @@ def figure_html(path: Path, caption: str) -> str:
     )
 
 
-def write_report(
-    out_dir: str | Path,
+def render(
     *,
     figures: Mapping[str, tuple[Path, str]] | None = None,
-    validation: Sequence[Mapping[str, Any]] | None = None,
-    optimisation: Mapping[str, Any] | None = None,
+    validation: Sequence[Validation] = (),
+    design: DesignRun | None = None,
     extra_models: Mapping[str, Mechanism] | None = None,
-    name: str = "report.html",
-) -> Path:
-    """Write ``out_dir/report.html``.
+) -> str:
+    """The report as one HTML document.
 
-    ``figures`` maps a key to ``(png path, caption)``; ``validation`` is a list of
-    ``havmj validate --format json`` results; ``optimisation`` is ``havmj optimize``'s
-    ``summary.json``; ``extra_models`` adds models (e.g. the knee design) to the tables.
+    ``figures`` maps a key to ``(png path, caption)``; ``validation`` holds ``havmj.validate``
+    results; ``design`` is a design run (``havmj.design``); ``extra_models`` adds models (e.g. the
+    knee design) to the tables.
     """
-    models = {
-        "bare (table1)": model("bare"),
-        "gloved (table1)": model("gloved"),
-        "gloved (paper-optimum)": model("gloved", "paper-optimum"),
-        **(extra_models or {}),
-    }
+    models = {f"{name} ({params})": model(m, params) for name, (m, params) in BUILTIN.items()}
+    models.update(extra_models or {})
     sections = [
         f"<h1>{_e(TITLE)}</h1>",
         f"<p>havmj {_e(__version__)}, generated {dt.datetime.now().isoformat(timespec='seconds')}. "
         f"Implements <em>{_e(PAPER)}</em>. SI units throughout: kg, N/m, N s/m, m, s; frequencies "
         "in Hz.</p>",
         "<h2>Summary</h2>",
-        summary_list(validation, optimisation),
+        summary_list(validation, design),
         "<h2>Models</h2>",
         "<p>Lumped hand-arm models, one slide DOF along z per body; links are springs and dampers in "
         "parallel. The base moves as z(t) = Z0 cos(2 pi f t) and drives the handle through ks, cs.</p>",
@@ -295,11 +284,11 @@ def write_report(
             "frequency.</p>",
             validation_table(validation),
         ]
-    if optimisation:
-        sections += ["<h2>Pareto optimisation of the glove</h2>", optimisation_section(optimisation)]
+    if design is not None:
+        sections += ["<h2>Pareto optimisation of the glove</h2>", optimisation_section(design)]
     if figures:
         sections.append("<h2>Figures</h2>")
-        sections += [figure_html(p, c) for p, c in figures.values() if Path(p).exists()]
+        sections += [figure_html(p, c) for p, c in figures.values()]
     sections += [
         "<h2>Errata adopted</h2>",
         table(
@@ -308,12 +297,7 @@ def write_report(
             left=4,
         ),
     ]
-    doc = (
+    return (
         f"<!DOCTYPE html><html lang=en><head><meta charset=utf-8><title>{_e(TITLE)}</title>"
         f"<style>{CSS}</style></head><body>{''.join(sections)}</body></html>\n"
     )
-    out = Path(out_dir)
-    out.mkdir(parents=True, exist_ok=True)
-    path = out / name
-    path.write_text(doc)
-    return path

@@ -1,4 +1,4 @@
-"""Excitation signals and steady-state amplitude fitting, shared by every time-domain solver.
+"""Time responses and steady-state amplitude fitting, shared by every time-domain solver.
 
 Convention (as in ``analytics.hbm``): a DOF in steady state moves as ``Re(Z e^{i w t})``, so a fit
 of ``a cos(w t) + b sin(w t)`` gives ``Z = a - i b``.
@@ -61,13 +61,3 @@ def settling_time(decay_rate: float, tolerance: float = 1e-9) -> float:
     if not decay_rate > 0:
         raise HavmjError(f"settling time: the slowest mode must decay (rate > 0 1/s), got {decay_rate!r}")
     return float(np.log(1 / tolerance) / decay_rate)
-
-
-def common_period(freq_hz: np.ndarray, resolution_hz: float) -> float:
-    """Shortest window in s that holds a whole number of periods of every frequency on a grid of
-    step ``resolution_hz`` (each frequency a multiple of it): ``1 / resolution_hz``."""
-    f = np.array(freq_hz, dtype=float, ndmin=1)
-    cycles = f / resolution_hz
-    if np.any(np.abs(cycles - np.round(cycles)) > 1e-9 * np.maximum(1, cycles)):
-        raise HavmjError(f"frequencies must be multiples of {resolution_hz!r} Hz for a common period")
-    return 1.0 / resolution_hz

@@ -187,7 +187,7 @@ def simulate(
     """
     f = check_number(freq_hz, "frequency", "Hz")
     T = check_number(duration, "duration", "s")
-    if isinstance(amplitude, bool) or not math.isfinite(float(amplitude)):
+    if isinstance(amplitude, bool) or not isinstance(amplitude, (int, float)) or not math.isfinite(amplitude):
         raise HavmjError(f"amplitude: must be a finite number of m, got {amplitude!r}")
     dt = default_timestep(mech, f)
     stride = 1

@@ -8,7 +8,6 @@ independent ``scipy`` integration (``analytics.time_domain.steady_state``) must 
 
 from __future__ import annotations
 
-import math
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -16,14 +15,19 @@ from typing import Any
 
 import numpy as np
 
-from analytics.hbm import frequency_response
+from analytics.hbm import frequency_grid, frequency_response
 from analytics.time_domain import steady_state as ivp_steady_state
-from havmj.errors import HavmjError
+from havmj.errors import HavmjError, check_integer, check_number
 from havmj.mechanism import Mechanism
 from havmj.simulate import steady_state
 
 #: Default largest relative error of the complex amplitude, for every DOF and frequency.
 TOLERANCE = 1e-4
+
+#: The default validation grid ``(fmin, fmax, df)`` in Hz: the paper's band, one multisine run.
+DEFAULT_GRID_HZ = (5.0, 500.0, 5.0)
+#: ``DEFAULT_GRID_HZ`` as frequencies, Hz, shape ``(100,)``.
+DEFAULT_FREQS_HZ = frequency_grid(*DEFAULT_GRID_HZ)
 
 
 def relative_error(z: np.ndarray, reference: np.ndarray) -> np.ndarray:
@@ -130,8 +134,7 @@ def validate(
     ``method`` and ``timestep`` are passed to ``havmj.simulate.steady_state``; ``progress`` is
     called as ``progress(stage, done, total)`` with stage ``"mujoco"`` or ``"solve_ivp"``.
     """
-    if isinstance(tolerance, bool) or not (math.isfinite(float(tolerance)) and tolerance > 0):
-        raise HavmjError(f"tolerance: must be a finite number > 0, got {tolerance!r}")
+    check_number(tolerance, "tolerance", "(relative)")
 
     def tick(stage):
         return None if progress is None else (lambda done, total: progress(stage, done, total))
@@ -178,8 +181,7 @@ def validate_many(
     run is single-threaded, so processes, not threads, scale). ``kwargs`` go to ``validate``
     (no ``progress``: it does not cross processes).
     """
-    if isinstance(workers, bool) or not isinstance(workers, int) or workers < 1:
-        raise HavmjError(f"--workers: must be an integer >= 1, got {workers!r}")
+    check_integer(workers, "workers", 1)
     if "progress" in kwargs:
         raise HavmjError("validate_many: progress callbacks are not supported")
     if workers == 1 or len(mechs) < 2:

@@ -53,3 +53,13 @@ def cli(capsys):
         return code, out.out, out.err
 
     return run
+
+
+@pytest.fixture(scope="session")
+def demo(tmp_path_factory):
+    """The whole pipeline, run once per test run: ``havmj demo``'s job (MJCF files, validations,
+    the default optimisation with every front design in MuJoCo, the recording, the figures and
+    the report) into a temporary folder. Returns the ``havmj.pipeline.JobResult``."""
+    from havmj import pipeline
+
+    return pipeline.demo(tmp_path_factory.mktemp("demo"), lambda step: None)

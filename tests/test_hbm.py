@@ -85,8 +85,18 @@ def random_mechanisms(draw):
 @settings(max_examples=40, deadline=None)
 @given(random_mechanisms(), st.floats(0.1, 500.0))
 def test_energy_balance_holds_for_any_mechanism(mech, f):
+    """Supplied = dissipated, to round-off of the power flowing through the base links: the
+    supplied power is a difference of terms of size ``w |k + i w c| |Z|``, which cancel almost
+    exactly when a stiff base link barely stretches, so rounding of ``Z`` (eps |Z|) is amplified
+    there and a plain relative bound is too tight."""
     supplied, dissipated = average_powers(mech, f)
-    assert supplied == pytest.approx(dissipated, rel=1e-7, abs=1e-12)
+    w = 2 * np.pi * f
+    Z = frequency_response(mech, f).response[0]
+    G, beta = mech.incidence()
+    k = np.array([link.stiffness for link in mech.links])
+    c = np.array([link.damping for link in mech.links])
+    gross = 0.5 * w * np.sum(np.abs(beta * (k + 1j * w * c)) * (np.abs(G) @ np.abs(Z) + 1))
+    assert abs(supplied - dissipated) <= 1e-7 * dissipated + 16 * np.finfo(float).eps * gross
 
 
 def test_massless_decoupled_rigid_glove_changes_nothing(table1):

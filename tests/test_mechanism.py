@@ -143,7 +143,7 @@ def test_zero_hand_mass_is_rejected():
 
 def test_params_with_mechanism_file_is_an_error(tmp_path):
     path = write(tmp_path, GOOD)
-    with pytest.raises(HavmjError, match="--params"):
+    with pytest.raises(HavmjError, match=r"^params .table1.: a mechanism file"):
         resolve(str(path), "table1")
     assert resolve(str(path)).dofs == ("a", "b")
 

@@ -17,6 +17,7 @@ from analytics.optimize import (
     ALGORITHMS,
     TABLE1_GLOVE,
     GloveProblem,
+    OptimizeSettings,
     bounds_from_dict,
     dominates,
     hypervolume,
@@ -30,7 +31,7 @@ from analytics.optimize import (
     trapezoid_weights,
 )
 from havmj.cli import main
-from havmj.cli.optimize import column
+from havmj.design import column
 from havmj.errors import HavmjError
 from havmj.hand_arm import (
     BARE,
@@ -164,8 +165,9 @@ def test_non_dominated_hypervolume_knee_against_brute_force():
 
 # --- the default run ----------------------------------------------------------------------------
 @pytest.fixture(scope="module")
-def default_run():
-    return optimize()
+def default_run(demo):
+    """The default front, from the session's one run of the demo."""
+    return demo.analysis.design.result
 
 
 def test_default_front_dominates_paper_optimum(default_run):
@@ -191,7 +193,7 @@ def test_default_front_is_a_feasible_non_dominated_set(default_run):
 
 
 def test_default_hypervolume_within_one_percent_of_four_times_longer_run(default_run):
-    long = optimize(gens=4 * default_run.gens)
+    long = optimize(OptimizeSettings(gens=4 * default_run.gens))
     assert long.hypervolume >= default_run.hypervolume * 0.999  # the longer run is not worse
     assert abs(long.hypervolume - default_run.hypervolume) <= 0.01 * long.hypervolume
 
@@ -199,9 +201,9 @@ def test_default_hypervolume_within_one_percent_of_four_times_longer_run(default
 def test_recheck_of_default_front(default_run):
     r = default_run
     c = recheck(r)
-    assert c["max_rel_area_error"] < 1e-9
-    k = c["knee"]
-    assert k["row"] == r.knee
+    assert c.max_rel_area_error < 1e-9
+    k = c.knee
+    assert k.row == r.knee
     # natural frequencies from the generalised eigenproblem of (M, C, K), without inverting M
     s = GLOVED.matrices({**TABLE1, **r.design(r.knee)})
     n = s.n_dof
@@ -209,26 +211,26 @@ def test_recheck_of_default_front(default_run):
     B = np.block([[np.eye(n), np.zeros((n, n))], [np.zeros((n, n)), s.M]])
     lam = scipy.linalg.eigvals(A, B)
     wn = np.sort(np.abs(lam[lam.imag >= 0])) / (2 * np.pi)
-    assert np.allclose(k["natural_freq_hz"], wn, rtol=1e-8)
+    assert np.allclose(k.natural_freq_hz, wn, rtol=1e-8)
     t = relative_transmissibility(GLOVED.mechanism({**TABLE1, **r.design(r.knee)}), model("bare"), r.freq_hz)
-    assert k["palm_peak_relative_transmissibility"] == pytest.approx(t.relative_palm.max(), rel=1e-12)
-    assert k["palm_peak_freq_hz"] == r.freq_hz[np.argmax(t.relative_palm)]
-    assert k["finger_peak_relative_transmissibility"] == pytest.approx(t.relative_finger.max(), rel=1e-12)
+    assert k.palm_peak_relative_transmissibility == pytest.approx(t.relative_palm.max(), rel=1e-12)
+    assert k.palm_peak_freq_hz == r.freq_hz[np.argmax(t.relative_palm)]
+    assert k.finger_peak_relative_transmissibility == pytest.approx(t.relative_finger.max(), rel=1e-12)
     # ERRATA point 8: halving the 1 Hz step changes the knee's areas by less than 1e-4
-    assert np.all(k["area_rel_change_half_step"] < 1e-4)
+    assert np.all(k.area_rel_change_half_step < 1e-4)
 
 
 def test_same_seed_same_front_other_seed_other_front():
-    a = optimize(pop=20, gens=10, seed=3)
-    b = optimize(pop=20, gens=10, seed=3)
-    c = optimize(pop=20, gens=10, seed=4)
+    a = optimize(OptimizeSettings(pop=20, gens=10, seed=3))
+    b = optimize(OptimizeSettings(pop=20, gens=10, seed=3))
+    c = optimize(OptimizeSettings(pop=20, gens=10, seed=4))
     assert np.array_equal(a.X, b.X) and np.array_equal(a.F, b.F)
     assert a.F.shape != c.F.shape or not np.array_equal(a.F, c.F)
 
 
 @pytest.mark.parametrize("algorithm", ALGORITHMS)
 def test_every_algorithm_runs_within_bounds(algorithm):
-    r = optimize(pop=12, gens=4, seed=0, algorithm=algorithm, fmax=200, df=2)
+    r = optimize(OptimizeSettings(pop=12, gens=4, seed=0, algorithm=algorithm, fmax=200, df=2))
     assert len(r.F) >= 1 and np.all(paper_bounds().contains(r.X))
     assert np.allclose(r.F, plain_areas(r.X, r.freq_hz), rtol=1e-9)
 
@@ -236,16 +238,33 @@ def test_every_algorithm_runs_within_bounds(algorithm):
 @pytest.mark.parametrize(
     "kwargs, match",
     [
-        ({"pop": 2}, "--pop"),
-        ({"gens": 0}, "--gens"),
-        ({"seed": -1}, "--seed"),
-        ({"algorithm": "ga"}, "--algorithm: unknown algorithm 'ga'"),
-        ({"df": 0.0}, "--df"),
+        ({"pop": 2}, "^pop: must be an integer >= 4, got 2"),
+        ({"gens": 0}, "^gens:"),
+        ({"seed": -1}, "^seed:"),
+        ({"pop": 10.0}, "^pop: must be an integer"),
+        ({"algorithm": "ga"}, "^algorithm: unknown algorithm 'ga'"),
+        ({"df": 0.0}, "^df:"),
     ],
 )
 def test_bad_settings(kwargs, match):
+    """The library names its own parameters ..."""
     with pytest.raises(HavmjError, match=match):
-        optimize(**kwargs)
+        optimize(OptimizeSettings(**kwargs))
+
+
+@pytest.mark.parametrize(
+    "argv, start",
+    [
+        (["--pop", "2"], "--pop: must be an integer >= 4, got 2"),
+        (["--df", "0"], "--df: must be in (0, fmax - fmin]"),
+        (["--workers", "0"], "--workers: must be an integer >= 1"),
+    ],
+)
+def test_bad_settings_at_the_cli_name_the_flags(cli, tmp_path, argv, start):
+    """... and the CLI restates them with the flags the user typed."""
+    code, _, err = cli("optimize", "-q", "--out", str(tmp_path / "o"), *argv)
+    assert code == 2 and err == f"havmj optimize: error: {err.split('error: ', 1)[1]}"
+    assert err.split("error: ", 1)[1].startswith(start) and not (tmp_path / "o").exists()
 
 
 # --- bounds files -------------------------------------------------------------------------------
@@ -254,12 +273,12 @@ def test_bad_settings(kwargs, match):
     [
         ("k4 = [2e6, 1e6]", r"k4 lower 2000000.0 N/m > upper 1000000.0 N/m"),
         ("k1 = [1, 2]", r"unknown glove parameter 'k1'"),
-        ("c4 = [nan, 50]", r"c4 lower must be a finite number >= 0 N s/m, got nan"),
-        ("mg1 = [-1e-4, 5e-3]", r"mg1 lower must be a finite number >= 0 kg, got -0.0001"),
-        ("c5 = [10, inf]", r"c5 upper must be a finite number >= 0 N s/m, got inf"),
+        ("c4 = [nan, 50]", r"c4 lower: must be a finite number >= 0 N s/m, got nan"),
+        ("mg1 = [-1e-4, 5e-3]", r"mg1 lower: must be a finite number >= 0 kg, got -0.0001"),
+        ("c5 = [10, inf]", r"c5 upper: must be a finite number >= 0 N s/m, got inf"),
         ("k6 = 1e5", r"k6 must be \[lower, upper\] in N/m, got 100000.0"),
         ("k7 = [1e5]", r"k7 must be \[lower, upper\]"),
-        ('mg2 = ["a", 1]', r"mg2 lower must be a number in kg, got 'a'"),
+        ('mg2 = ["a", 1]', r"mg2 lower: expected a number in kg, got 'a'"),
         ("k4 = [1e5, 1e6", r"malformed TOML"),
     ],
 )
@@ -283,7 +302,7 @@ def test_bounds_file_narrows_and_fixes_parameters(tmp_path):
     assert b.lower[i5] == b.upper[i5] == 0 and (b.lower[i4], b.upper[i4]) == (2e5, 3e5)
     others = [i for i in range(14) if i not in (i4, i5)]
     assert np.array_equal(b.lower[others], GLOVE_LOWER[others])
-    r = optimize(pop=16, gens=5, bounds=b, fmax=100)
+    r = optimize(OptimizeSettings(pop=16, gens=5, fmax=100), bounds=b)
     assert np.all(r.X[:, i5] == 0) and np.all((r.X[:, i4] >= 2e5) & (r.X[:, i4] <= 3e5))
     assert bounds_from_dict({}).to_dict() == paper_bounds().to_dict()
 
@@ -296,10 +315,9 @@ def test_cli_writes_front_summary_and_plot(tmp_path, capsys):
     assert code == 0
     err = capsys.readouterr().err
     assert "optimize (nsga2)" in err and "designs on the front" in err
-    lines = [ln for ln in (out / "pareto.csv").read_text().splitlines() if not ln.startswith("#")]
-    rows = list(csv.reader(lines))
+    rows = list(csv.reader((out / "pareto.csv").read_text().splitlines()))
     header = rows[0]
-    assert header == [column(p) for p in GLOVE_PARAMETERS] + ["area_palm", "area_finger"]
+    assert header == [column(p) for p in GLOVE_PARAMETERS] + ["area_palm_Hz", "area_finger_Hz"]
     assert header[0] == "mg1_kg" and header[6] == "k4_N_per_m" and header[10] == "c4_N_s_per_m"
     data = np.array(rows[1:], float)
     X, F = data[:, :14], data[:, 14:]
@@ -345,13 +363,13 @@ def test_optimising_for_another_hand():
     from havmj.hand_arm import parameters
 
     hand = parameters({"mH": 1.0, "k2": 1.5e5})
-    result = optimize(pop=8, gens=2, seed=3, hand=hand)
+    result = optimize(OptimizeSettings(pop=8, gens=2, seed=3), hand=hand)
     f = frequency_grid()
     po = {**hand, **dict(zip(GLOVE_PARAMETERS, PAPER_OPTIMUM, strict=True))}
     t = relative_transmissibility(model("gloved", po), model("bare", hand), f)
     np.testing.assert_allclose(result.paper_optimum_F, [t.area_palm, t.area_finger], rtol=1e-9)
     assert abs(result.paper_optimum_F[0] - 453.75) > 1.0  # not Table 1's hand
-    assert recheck(result)["max_rel_area_error"] < 1e-9
+    assert recheck(result).max_rel_area_error < 1e-9
     assert result.parameters(0)["mH"] == 1.0
 
 

@@ -121,7 +121,7 @@ def test_validate_many_in_processes_equals_one_at_a_time():
 def test_validate_many_rejects_bad_workers():
     from havmj.validate import validate_many
 
-    with pytest.raises(HavmjError, match="--workers"):
+    with pytest.raises(HavmjError, match=r"^workers:"):
         validate_many([model("bare")], [10.0], workers=0)
 
 

@@ -43,6 +43,28 @@ def _version() -> str:
     return __version__
 
 
+def flag_names(parser: argparse.ArgumentParser, command: str) -> dict[str, str]:
+    """``{dest: option}`` of a command's options, e.g. ``{"pop": "--pop", "model": "MODEL"}``."""
+    sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+    out = {}
+    for action in sub.choices[command]._actions:
+        if action.option_strings:
+            out[action.dest] = max(action.option_strings, key=len)
+        elif action.dest != "help":
+            out[action.dest] = action.metavar or action.dest.upper()
+    return out
+
+
+def as_flags(message: str, flags: dict[str, str]) -> str:
+    """A library message that starts with a parameter name (``pop: ...``) restated with the flag the
+    user typed (``--pop: ...``); other messages unchanged."""
+    head, sep, rest = message.partition(":")
+    name = head.split(" ")[0]
+    if sep and name in flags:
+        return flags[name] + head[len(name) :] + sep + rest
+    return message
+
+
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the ``havmj`` console script; returns the exit code."""
     parser = build_parser()
@@ -50,7 +72,8 @@ def main(argv: list[str] | None = None) -> int:
     try:
         code = args.run(args)
     except HavmjError as exc:
-        print(f"havmj {args.command}: error: {exc}", file=sys.stderr)
+        message = as_flags(str(exc), flag_names(parser, args.command))
+        print(f"havmj {args.command}: error: {message}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("havmj: interrupted", file=sys.stderr)

@@ -12,9 +12,7 @@ from pathlib import Path
 from havmj.cli import common
 from havmj.errors import HavmjError
 from havmj.hand_arm import model
-
-#: rerun application id of havmj recordings (viewer blueprints are remembered per id).
-APPLICATION_ID = "havmj"
+from havmj.record import APPLICATION_ID
 
 
 def _number(text: str) -> float:

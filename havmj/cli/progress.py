@@ -1,0 +1,47 @@
+"""Progress on stderr with rich: a bar for a job with a known number of steps, and numbered step
+lines for a pipeline. The library reports through plain callbacks; only the CLI draws."""
+
+from __future__ import annotations
+
+import contextlib
+import time
+from collections.abc import Callable, Iterator
+
+from rich.console import Console
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+
+@contextlib.contextmanager
+def bar(description: str, total: int, *, quiet: bool = False) -> Iterator[Callable[..., None]]:
+    """Yield ``update(done, status="")`` drawing a bar of ``total`` steps (nothing when ``quiet``)."""
+    if quiet:
+        yield lambda done, status="": None
+        return
+    columns = (
+        TextColumn("{task.description}"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TimeElapsedColumn(),
+        TextColumn("{task.fields[status]}"),
+    )
+    with Progress(*columns, console=Console(stderr=True), transient=False) as p:
+        task = p.add_task(description, total=total, status="")
+
+        def update(done: int, status: str = "") -> None:
+            p.update(task, completed=done, status=status)
+
+        yield update
+
+
+class Steps:
+    """Numbered progress lines on stderr, each with the time since the start."""
+
+    def __init__(self) -> None:
+        self.console = Console(stderr=True, highlight=False)
+        self.n = 0
+        self.start = time.perf_counter()
+
+    def __call__(self, what: str) -> None:
+        self.n += 1
+        elapsed = time.perf_counter() - self.start
+        self.console.print(f"[dim]{elapsed:6.1f} s[/dim]  [bold]{self.n:2d}[/bold]  {what}")

@@ -1,0 +1,251 @@
+"""The glove-design job behind ``havmj optimize``: search the Pareto front, re-check it, validate
+it in MuJoCo, and write ``pareto.csv``, ``summary.json``, ``pareto.png`` (and
+``front_validation.csv``) into a folder.
+
+It composes spokes and does no physics of its own: the search and the re-check are
+``analytics.optimize``, the MuJoCo checks ``havmj.validate``, the plot ``havmj.figures``. The result
+is a typed ``DesignRun``; ``DesignRun.summary()`` is the ``summary.json`` content, so the report and
+the pipeline read the run, not a file.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from analytics.optimize import (
+    DEFAULTS,
+    OBJECTIVES,
+    TABLE1_GLOVE,
+    Bounds,
+    OptimizeResult,
+    OptimizeSettings,
+    Progress,
+    Recheck,
+    optimize,
+    recheck,
+)
+from havmj import outputs
+from havmj.errors import check_integer
+from havmj.hand_arm import GLOVE_PARAMETERS, GLOVED, PAPER_OPTIMUM, parameters, unit
+from havmj.mechanism import Mechanism
+from havmj.validate import DEFAULT_FREQS_HZ, TOLERANCE, Validation, validate, validate_many
+
+#: Column-name suffix of each unit in ``pareto.csv``.
+UNIT_TAGS = {"kg": "kg", "N/m": "N_per_m", "N s/m": "N_s_per_m"}
+
+#: The files a design run writes.
+FILES = ("pareto.csv", "summary.json", "pareto.png")
+
+
+def column(name: str) -> str:
+    """``pareto.csv`` column of a glove parameter, e.g. ``k4_N_per_m``."""
+    return f"{name}_{UNIT_TAGS[unit(name)]}"
+
+
+@dataclass(frozen=True)
+class FrontValidation:
+    """Every front design simulated in MuJoCo against its exact solution.
+
+    ``max_rel_error`` ``(P,)``: each design's largest relative error of the complex amplitude over
+    every DOF and ``freq_hz`` (Hz); ``tolerance`` the pass bound; ``workers`` the processes used.
+    """
+
+    freq_hz: np.ndarray
+    max_rel_error: np.ndarray
+    tolerance: float
+    workers: int
+    wall_time_s: float
+
+    @property
+    def all_passed(self) -> bool:
+        return bool(np.all(self.max_rel_error <= self.tolerance))
+
+    def to_dict(self) -> dict[str, Any]:
+        f = self.freq_hz
+        return {
+            "n_designs": int(self.max_rel_error.size),
+            "freq_hz": [float(f[0]), float(f[-1])],
+            "max_rel_error": float(self.max_rel_error.max()),
+            "tolerance": self.tolerance,
+            "all_passed": self.all_passed,
+            "workers": self.workers,
+            "wall_time_s": self.wall_time_s,
+        }
+
+
+@dataclass(frozen=True)
+class DesignRun:
+    """A finished design job: the front (``result``), its independent re-check, and the MuJoCo
+    checks that were asked for. ``hand`` names the parameter set the glove was designed for."""
+
+    result: OptimizeResult
+    recheck: Recheck
+    hand: str
+    knee_validation: Validation | None = None
+    front_validation: FrontValidation | None = None
+
+    def knee_mechanism(self) -> Mechanism:
+        """The knee glove on the run's own hand (the one ``--params`` chose)."""
+        r = self.result
+        return GLOVED.mechanism(r.parameters(r.knee), name="gloved-knee")
+
+    def summary(self) -> dict[str, Any]:
+        """The ``summary.json`` content (areas in Hz, hypervolume in Hz^2, parameters in SI units)."""
+        r = self.result
+        f = r.freq_hz
+        knee = {**_design(r, r.knee), **{k: v for k, v in self.recheck.knee.to_dict().items() if k != "row"}}
+        out = {
+            "units": {
+                "area": "Hz (integral of relative transmissibility over frequency)",
+                "hypervolume": "Hz^2",
+                "params": {p: unit(p) for p in GLOVE_PARAMETERS},
+            },
+            "settings": {
+                "algorithm": r.algorithm,
+                "pop": r.pop,
+                "gens": r.gens,
+                "seed": r.seed,
+                "fmin_hz": f[0],
+                "fmax_hz": f[-1],
+                "df_hz": f[1] - f[0],
+                "n_freq": f.size,
+                "bounds_source": r.bounds.source,
+                "bounds": r.bounds.to_dict(),
+                "hand": self.hand,
+            },
+            "seed": r.seed,
+            "wall_time_s": r.wall_time_s,
+            "n_evals": r.n_evals,
+            "n_fallback_plain_solve": r.n_fallback,
+            "objectives": list(OBJECTIVES),
+            "hypervolume": {
+                "value": r.hypervolume,
+                "ref_point": r.ref_point,
+                "ref_point_meaning": "areas of a glove with relative transmissibility 1 at every frequency",
+            },
+            "n_front": len(r.F),
+            "paper_optimum": {
+                "area_palm": r.paper_optimum_F[0],
+                "area_finger": r.paper_optimum_F[1],
+                "params": dict(zip(GLOVE_PARAMETERS, PAPER_OPTIMUM.tolist(), strict=True)),
+            },
+            "table1_glove": {
+                "area_palm": r.table1_F[0],
+                "area_finger": r.table1_F[1],
+                "params": dict(zip(GLOVE_PARAMETERS, TABLE1_GLOVE.tolist(), strict=True)),
+                "note": "outside the optimisation bounds (ERRATA point 6)",
+            },
+            "n_dominating_paper_optimum": r.n_dominating,
+            "dominating_rows": np.flatnonzero(r.dominating),
+            "extremes": {name: _design(r, row) for name, row in r.extremes.items()},
+            "knee": knee,
+            "recheck": {"max_rel_area_error_vs_plain_solve": self.recheck.max_rel_area_error},
+            "knee_validation": None if self.knee_validation is None else self.knee_validation.to_dict(),
+        }
+        if self.front_validation is not None:
+            out["front_validation"] = self.front_validation.to_dict()
+        return out
+
+
+def _design(result: OptimizeResult, row: int) -> dict[str, Any]:
+    return {
+        "row": row,
+        "params": result.design(row),
+        "area_palm": result.F[row, 0],
+        "area_finger": result.F[row, 1],
+    }
+
+
+def pareto_csv(result: OptimizeResult) -> str:
+    """``pareto.csv``: one row per front design (ascending ``area_palm``): the 14 parameters, SI
+    unit in the column name, then ``area_palm`` and ``area_finger`` in Hz."""
+    header = [column(p) for p in GLOVE_PARAMETERS] + [f"{o}_Hz" for o in OBJECTIVES]
+    cols = [result.X[:, i] for i in range(len(GLOVE_PARAMETERS))] + [result.F[:, 0], result.F[:, 1]]
+    return outputs.to_csv(header, cols)
+
+
+def front_validation_csv(result: OptimizeResult, check: FrontValidation) -> str:
+    """``front_validation.csv``: per front row, its areas (Hz) and MuJoCo's largest relative error."""
+    return outputs.to_csv(
+        ["row", "area_palm_Hz", "area_finger_Hz", "max_rel_error"],
+        [np.arange(len(result.F)), result.F[:, 0], result.F[:, 1], check.max_rel_error],
+    )
+
+
+def validate_knee(run_result: OptimizeResult, check: Recheck) -> Validation:
+    """MuJoCo vs exact HBM for the knee design at its two peak frequencies, 100 Hz and FMAX."""
+    knee = check.knee
+    f = run_result.freq_hz
+    freqs = {knee.palm_peak_freq_hz, knee.finger_peak_freq_hz, 100.0, float(f[-1])}
+    mech = GLOVED.mechanism(run_result.parameters(run_result.knee), name="gloved-knee")
+    return validate(mech, sorted(x for x in freqs if 0 < x <= f[-1]))
+
+
+def validate_front(result: OptimizeResult, workers: int = 2) -> FrontValidation:
+    """Every front design in MuJoCo at ``DEFAULT_FREQS_HZ`` against its exact solution, spread over
+    ``workers`` processes."""
+    t0 = time.perf_counter()
+    mechs = [GLOVED.mechanism(result.parameters(i), name=f"gloved-front-{i}") for i in range(len(result.F))]
+    checks = validate_many(mechs, DEFAULT_FREQS_HZ, workers=workers)
+    return FrontValidation(
+        DEFAULT_FREQS_HZ,
+        np.array([v.max_rel_error for v in checks]),
+        TOLERANCE,
+        workers,
+        time.perf_counter() - t0,
+    )
+
+
+def run(
+    settings: OptimizeSettings = DEFAULTS,
+    *,
+    bounds: Bounds | None = None,
+    params: str | Path | Mapping[str, float] | None = None,
+    validate_knee_design: bool = False,
+    validate_front_designs: bool = False,
+    workers: int = 2,
+    progress: Callable[[Progress], None] | None = None,
+    step: Callable[[str], None] | None = None,
+) -> DesignRun:
+    """The whole design job: optimise (``settings``, ``bounds``) for the hand of ``params`` (a set
+    name, a parameter file or a mapping; default Table 1's), re-check the front, and optionally
+    validate the knee or every front design in MuJoCo (``workers`` processes). ``progress`` gets
+    every generation, ``step`` a line before each MuJoCo stage."""
+    settings.check()
+    check_integer(workers, "workers", 1)
+    hand = parameters(params)
+    result = optimize(settings, bounds=bounds, hand=hand, progress=progress)
+    check = recheck(result)
+    knee = front = None
+    if validate_knee_design:
+        if step is not None:
+            step("validate the knee design in MuJoCo")
+        knee = validate_knee(result, check)
+    if validate_front_designs:
+        if step is not None:
+            step(f"validate every front design in MuJoCo ({len(result.F)} designs, {workers} processes)")
+        front = validate_front(result, workers)
+    label = "table1" if params is None else params if isinstance(params, str) else "custom"
+    return DesignRun(result, check, str(label), knee, front)
+
+
+def write_outputs(run: DesignRun, out: str | Path) -> list[Path]:
+    """Write ``FILES`` (and ``front_validation.csv`` if the front was validated) into ``out``, all
+    or none (``havmj.outputs.output_dir``); returns the paths."""
+    from havmj.figures import plot_pareto
+
+    out = Path(out)
+    with outputs.output_dir(out) as tmp:
+        (tmp / "pareto.csv").write_text(pareto_csv(run.result))
+        (tmp / "summary.json").write_text(outputs.to_json(run.summary()))
+        plot_pareto(run.result).savefig(tmp / "pareto.png", dpi=120)
+        if run.front_validation is not None:
+            (tmp / "front_validation.csv").write_text(front_validation_csv(run.result, run.front_validation))
+        names = sorted(p.name for p in tmp.iterdir())
+    return [out / n for n in names]
