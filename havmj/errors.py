@@ -19,9 +19,18 @@ class HavmjError(ValueError):
         super().__init__(" ".join(str(message).split()))
 
 
-def check_number(value: object, where: str, unit: str, *, positive: bool = True) -> float:
-    """``value`` as a float: a real number, finite, and > 0 (``positive``) or >= 0, else a one-line
-    ``HavmjError`` naming ``where``, the unit and the value."""
+def check_number(
+    value: object,
+    where: str,
+    unit: str,
+    *,
+    positive: bool = True,
+    low: float | None = None,
+    high: float | None = None,
+) -> float:
+    """``value`` as a float: a real number, finite, and > 0 (``positive``) or >= 0, and within
+    ``[low, high]`` when given, else a one-line ``HavmjError`` naming ``where``, the unit and the
+    value."""
     if isinstance(value, bool) or not isinstance(value, Real):
         raise HavmjError(f"{where}: expected a number in {unit}, got {value!r}")
     x = float(value)
@@ -29,6 +38,10 @@ def check_number(value: object, where: str, unit: str, *, positive: bool = True)
         raise HavmjError(
             f"{where}: must be a finite number {'>' if positive else '>='} 0 {unit}, got {value!r}"
         )
+    if (low is not None and x < low) or (high is not None and x > high):
+        lo = "" if low is None else f"{low:g} "
+        hi = "" if high is None else f" {high:g}"
+        raise HavmjError(f"{where}: {value!r} {unit} is outside havmj's limits [{lo}..{hi}] {unit}")
     return x
 
 

@@ -34,6 +34,7 @@ Body order in the file is DOF order.
 from __future__ import annotations
 
 import math
+import re
 import tomllib
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -43,6 +44,7 @@ from typing import Any
 import numpy as np
 import tomli_w
 
+from havmj import outputs
 from havmj.errors import HavmjError, check_number
 
 GROUND = "ground"
@@ -57,6 +59,36 @@ ROLES = ("arm", "palm", "fingers", "palm_tissue", "finger_tissue", "handle")
 
 #: Spacing (m) of bodies laid out along x when the mechanism gives them no position.
 LAYOUT_SPACING = 0.1
+
+#: Documented limits on element values (SI). Beyond them the system matrices are so badly scaled
+#: that no solver here can be trusted in double precision (and MuJoCo refuses masses below
+#: 1e-15 kg): a value outside is refused, not computed with.
+MASS_LIMITS_KG = (1e-9, 1e6)
+STIFFNESS_MAX_N_PER_M = 1e12
+DAMPING_MAX_N_S_PER_M = 1e9
+#: Most bodies a mechanism may have (the exact solvers are O(n^3) per frequency, MuJoCo's step
+#: O(n^2) with the tendons here).
+MAX_BODIES = 100
+#: A mechanism name: letters, digits, ``_ . + -`` (no ``--``, which XML comments forbid), at most
+#: 64 characters; it names the MJCF model and its default class, so it must not be one of the
+#: class names MuJoCo and havmj use.
+NAME_PATTERN = re.compile(r"[A-Za-z0-9](?:[A-Za-z0-9_.+]|-(?!-))*")
+MAX_NAME_LENGTH = 64
+RESERVED_MODEL_NAMES = ("main", "visual")
+
+
+def check_model_name(name: object, where: str = "mechanism") -> str:
+    """A valid mechanism name (see ``NAME_PATTERN``), else a one-line ``HavmjError``."""
+    if not isinstance(name, str) or not name:
+        raise HavmjError(f"{where}: 'name' must be a non-empty string, got {name!r}")
+    if len(name) > MAX_NAME_LENGTH or not NAME_PATTERN.fullmatch(name):
+        raise HavmjError(
+            f"{where}: name {name!r} must be at most {MAX_NAME_LENGTH} letters, digits or '_ . + -' "
+            "(starting with a letter or digit, no '--'), so that it is safe in MJCF, CSV and JSON"
+        )
+    if name in RESERVED_MODEL_NAMES:
+        raise HavmjError(f"{where}: name {name!r} is reserved (MJCF default class names: main, visual)")
+    return name
 
 
 @dataclass(frozen=True)
@@ -206,11 +238,12 @@ class Mechanism:
 
     # --- validation -------------------------------------------------------------------------
     def _validate(self) -> None:
+        check_model_name(self.name)
         where = f"mechanism {self.name!r}"
-        if not isinstance(self.name, str) or not self.name:
-            raise HavmjError(f"mechanism: 'name' must be a non-empty string, got {self.name!r}")
         if not self.bodies:
             raise HavmjError(f"{where}: needs at least one [[body]]")
+        if len(self.bodies) > MAX_BODIES:
+            raise HavmjError(f"{where}: {len(self.bodies)} bodies; at most {MAX_BODIES}")
         names: set[str] = set()
         roles: dict[str, str] = {}
         for body in self.bodies:
@@ -221,7 +254,8 @@ class Mechanism:
             if body.name in names:
                 raise HavmjError(f"{where}: duplicate body name {body.name!r}")
             names.add(body.name)
-            check_number(body.mass, f"{where}: body {body.name!r}: mass", "kg", positive=True)
+            lo, hi = MASS_LIMITS_KG
+            check_number(body.mass, f"{where}: body {body.name!r}: mass", "kg", low=lo, high=hi)
             if body.role is not None:
                 if not isinstance(body.role, str) or body.role not in ROLES:
                     raise HavmjError(
@@ -251,14 +285,20 @@ class Mechanism:
                 raise HavmjError(f"{where}: duplicate element name {link.name!r}")
             link_names.add(link.name)
             for end, key in ((link.a, "from"), (link.b, "to")):
+                if not isinstance(end, str):
+                    raise HavmjError(f"{lw}: '{key}' must be a body name, 'ground' or 'base', got {end!r}")
                 if end not in names and end not in RESERVED:
                     raise HavmjError(f"{lw}: '{key}' names unknown body {end!r}")
             if link.a == link.b:
                 raise HavmjError(f"{lw}: joins {link.a!r} to itself")
             if link.a in RESERVED and link.b in RESERVED:
                 raise HavmjError(f"{lw}: joins {link.a!r} to {link.b!r}; one end must be a body")
-            k = check_number(link.stiffness, f"{lw}: stiffness", "N/m", positive=False)
-            c = check_number(link.damping, f"{lw}: damping", "N s/m", positive=False)
+            k = check_number(
+                link.stiffness, f"{lw}: stiffness", "N/m", positive=False, high=STIFFNESS_MAX_N_PER_M
+            )
+            c = check_number(
+                link.damping, f"{lw}: damping", "N s/m", positive=False, high=DAMPING_MAX_N_S_PER_M
+            )
             if k == 0 and c == 0:
                 raise HavmjError(f"{lw}: stiffness and damping are both 0")
         self._check_anchored()
@@ -384,7 +424,8 @@ class Mechanism:
         return header + tomli_w.dumps(self.to_dict())
 
     def save(self, path: str | Path) -> None:
-        Path(path).write_text(self.to_toml())
+        """Write the TOML form to ``path`` (atomically)."""
+        outputs.write_text(path, self.to_toml())
 
     @classmethod
     def from_dict(cls, data: dict[str, Any], source: str = "") -> Mechanism:
@@ -406,17 +447,27 @@ class Mechanism:
         return cls.from_dict(read_toml(path), source=str(path))
 
 
+#: Largest input file havmj reads (bytes): parameter, mechanism, bounds and population files are small.
+MAX_INPUT_BYTES = 10_000_000
+
+
 def read_toml(path: str | Path) -> dict[str, Any]:
     """Parse a TOML file, turning I/O and syntax errors into one-line ``HavmjError``."""
     p = Path(path)
     try:
-        text = p.read_text()
+        data = p.read_bytes()
     except OSError as exc:
         raise HavmjError(f"cannot read {str(p)!r}: {exc.strerror or exc}") from None
+    if len(data) > MAX_INPUT_BYTES:
+        raise HavmjError(f"{p}: {len(data)} bytes; input files may have at most {MAX_INPUT_BYTES}")
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise HavmjError(f"{p}: not UTF-8 text (byte {exc.start}); expected a TOML file") from None
     try:
         return tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
-        raise HavmjError(f"{p}: malformed TOML: {exc}") from None
+        raise HavmjError(f"{p}: malformed TOML: {' '.join(str(exc).split())}") from None
 
 
 def _tables(data: dict[str, Any], key: str, where: str) -> list[dict[str, Any]]:

@@ -21,7 +21,11 @@ writes ``ctrl = z_b(t + delay)`` at each step, so every RK4 stage reads the base
 at its own time (error O(dt^4)) instead of a value held over the step (a lag of ``w dt / 2``).
 
 Gravity and contacts are off; every geom is visual only (class ``visual``, group 2) and carries no
-mass. Bodies are laid out with ``Body.position`` when the mechanism gives one, else along x.
+mass. Bodies are laid out by ``Mechanism.layout`` (the rule rerun uses too).
+
+Importing this module turns off MuJoCo's own log (to the console and to ``MUJOCO_LOG.TXT`` in the
+working directory): havmj checks every condition MuJoCo warns about (an unstable simulation, a
+refused model) itself and reports it in one line.
 """
 
 from __future__ import annotations
@@ -35,7 +39,7 @@ import numpy as np
 
 from analytics.modes import state_matrix
 from havmj import outputs
-from havmj.errors import check_number
+from havmj.errors import HavmjError, check_number
 from havmj.hand_arm import BUILTIN, model, provenance
 from havmj.mechanism import BASE, GROUND, Body, Mechanism
 
@@ -58,6 +62,16 @@ SCENES = {
 }
 
 _NICE = (1.0, 2.0, 2.5, 4.0, 5.0, 8.0)
+
+
+def _silence_mujoco_log() -> None:
+    config = mujoco.MjLogConfig.get()
+    config.logto_console = False
+    config.logto_file = False
+    config.set()
+
+
+_silence_mujoco_log()
 
 _MATERIALS = {
     "skin": (0.87, 0.69, 0.58, 1.0),
@@ -125,7 +139,12 @@ class MjcfModel:
                 act.delay = HISTORY_DELAY_STEPS * dt
 
     def compile(self) -> mujoco.MjModel:
-        return self.spec.compile()
+        """The compiled model; MuJoCo's refusal (e.g. a mass below its minimum) as a one-line error."""
+        try:
+            return self.spec.compile()
+        except ValueError as exc:
+            reason = " ".join(str(exc).replace("Error:", "").split())
+            raise HavmjError(f"MuJoCo refused mechanism {self.mechanism.name!r}: {reason}") from None
 
     def to_xml(self) -> str:
         return self.spec.to_xml()
@@ -172,7 +191,10 @@ def _header(mech: Mechanism, provenance: str | None, dt: float) -> str:
         f"Integrator RK4, timestep {dt:g} s; gravity and contacts off; geoms are visual only.",
         "Units: SI (kg, m, s, N/m, N s/m). Do not edit: regenerate with `make models`.",
     ]
-    return "\n".join(" " + line for line in lines) + "\n"
+    text = "\n".join(" " + line for line in lines) + "\n"
+    while "--" in text:  # an XML comment may not contain "--" (a file path might)
+        text = text.replace("--", "- -")
+    return text
 
 
 def _add_visuals(body: mujoco.MjsBody, b: Body, vis: mujoco.MjsDefault) -> None:

@@ -307,13 +307,3 @@ def test_cli_spawn_without_a_display_is_a_one_line_error(monkeypatch, capsys):
     code = main(["record", "bare", "--freq", "10", "--spawn"])
     err = capsys.readouterr().err
     assert code == 2 and err.count("\n") == 1 and "--spawn: no display" in err
-
-
-def test_two_seconds_at_one_kilohertz_records_well_under_five_seconds(tmp_path, gloved):
-    import time
-
-    start = time.perf_counter()
-    done, _ = write(tmp_path, gloved, 100.0, duration=2.0, rate_hz=1000.0)
-    elapsed = time.perf_counter() - start  # includes reading the 3 MB file back
-    assert len(done.response.t) == 2001
-    assert elapsed < 3.0

@@ -1,12 +1,17 @@
 """The ``havmj`` command line. Each command lives in a module of this package with a
-``register(subparsers)`` function; ``main`` turns every ``HavmjError`` into a one-line message and
-exit code 2."""
+``register(subparsers)`` function. ``main`` turns every ``HavmjError`` into a one-line message and
+exit code 2; exit code 1 is a failed check (validation beyond its tolerance), 130 an interrupt
+(Ctrl-C), 141 a closed stdout, and 3 a defect in havmj (one line; ``HAVMJ_DEBUG=1`` shows the
+traceback)."""
 
 from __future__ import annotations
 
 import argparse
 import importlib
+import os
 import sys
+import traceback
+from pathlib import Path
 
 from havmj.errors import HavmjError
 
@@ -78,7 +83,34 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt:
         print("havmj: interrupted", file=sys.stderr)
         return 130
+    except BrokenPipeError:
+        # The reader of stdout went away (``havmj models | head -1``): stop quietly, like other
+        # Unix tools, with the status of a process ended by SIGPIPE.
+        _detach_stdout()
+        return 141
+    except Exception as exc:  # a defect in havmj, not bad input: one line, the traceback on request
+        if os.environ.get("HAVMJ_DEBUG"):
+            raise
+        where = traceback.extract_tb(exc.__traceback__)[-1]
+        print(
+            f"havmj {args.command}: internal error: {type(exc).__name__}: {' '.join(str(exc).split())} "
+            f"(at {Path(where.filename).name}:{where.lineno}; HAVMJ_DEBUG=1 shows the traceback; "
+            "please report it)",
+            file=sys.stderr,
+        )
+        return 3
+    try:
+        sys.stdout.flush()
+    except BrokenPipeError:
+        _detach_stdout()
+        return 141
     return int(code or 0)
+
+
+def _detach_stdout() -> None:
+    """Point stdout at /dev/null so that Python's exit-time flush does not fail again."""
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(devnull, sys.stdout.fileno())
 
 
 if __name__ == "__main__":

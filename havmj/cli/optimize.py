@@ -6,7 +6,7 @@ import argparse
 import sys
 
 from analytics.optimize import ALGORITHMS, BOUNDS_HELP, DEFAULTS, OptimizeSettings, load_bounds
-from havmj import design, outputs
+from havmj import outputs
 from havmj.cli import common, progress
 
 DESCRIPTION = (
@@ -69,6 +69,8 @@ def register(sub) -> None:
 
 
 def run_optimize(args: argparse.Namespace) -> int:
+    from havmj import design
+
     settings = OptimizeSettings(args.pop, args.gens, args.seed, args.fmin, args.fmax, args.df, args.algorithm)
     settings.check()
     bounds = load_bounds(args.bounds) if args.bounds is not None else None

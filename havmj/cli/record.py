@@ -12,7 +12,6 @@ from pathlib import Path
 from havmj.cli import common
 from havmj.errors import HavmjError
 from havmj.hand_arm import model
-from havmj.record import APPLICATION_ID
 
 
 def _number(text: str) -> float:
@@ -91,7 +90,7 @@ def _check(args: argparse.Namespace) -> None:
 def run_record(args: argparse.Namespace) -> int:
     import rerun as rr
 
-    from havmj.record import record
+    from havmj.record import APPLICATION_ID, record
 
     _check(args)
     mech = common.mechanism(args)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from havmj import outputs, pipeline
+from havmj import outputs
 from havmj.cli import common
 from havmj.cli.progress import Steps
 from havmj.errors import HavmjError
@@ -42,6 +42,8 @@ def register(sub) -> None:
 
 
 def run_figures(args: argparse.Namespace) -> int:
+    from havmj import pipeline
+
     if not 0 < args.dpi <= 1000:
         raise HavmjError(f"--dpi: must be in (0, 1000] dots per inch, got {args.dpi!r}")
     outputs.check_folder(args.out)
@@ -51,6 +53,8 @@ def run_figures(args: argparse.Namespace) -> int:
 
 
 def run_report(args: argparse.Namespace) -> int:
+    from havmj import pipeline
+
     outputs.check_folder(args.out)
     done = pipeline.report(args.out, Steps())
     print(f"wrote {done.out / 'report.html'}", file=sys.stderr)
@@ -58,6 +62,8 @@ def run_report(args: argparse.Namespace) -> int:
 
 
 def run_demo(args: argparse.Namespace) -> int:
+    from havmj import pipeline
+
     done = pipeline.demo(args.out, Steps())
     print("\n".join(pipeline.demo_lines(done)))
     return 0 if done.analysis.passed else 1
