@@ -105,6 +105,8 @@ def frequency_response(
     """
     s = as_system(system)
     f = check_frequencies(freq_hz)
+    if not (np.any(s.kb) or np.any(s.cb)):
+        raise HavmjError("frequency response: no link to 'base', so nothing excites the model")
     w = 2 * np.pi * f
     M, C, K = (x[..., None, :, :] for x in (s.M, s.C, s.K))
     kb, cb = (x[..., None, :] for x in (s.kb, s.cb))
@@ -118,6 +120,11 @@ def frequency_response(
             "frequency response: singular dynamic stiffness (an undamped resonance or a body "
             "with no path to ground or base)"
         ) from None
+    if not np.all(np.isfinite(Z)):
+        raise HavmjError(
+            "frequency response: the solution is not finite (the dynamic stiffness is too badly "
+            "conditioned in double precision; check the element values)"
+        )
     return FrequencyResponse(f, Z, s.dofs, s.roles)
 
 
@@ -165,6 +172,13 @@ def relative_transmissibility(
     says which of its bodies are the palm and the fingers (their roles)."""
     g = frequency_response(gloved, freq_hz)
     b = frequency_response(bare, freq_hz)
+    for role in (PALM, FINGER):
+        still = np.abs(b.role(role)) == 0
+        if np.any(still):
+            raise HavmjError(
+                f"relative transmissibility: the bare model's {role} ({b.roles[role]}) does not move at "
+                f"{float(b.freq_hz[np.argmax(still)])!r} Hz, so gloved / bare is undefined"
+            )
     return Transmissibility(
         g.freq_hz,
         np.abs(b.role(PALM)),
@@ -175,5 +189,13 @@ def relative_transmissibility(
 
 
 def area(freq_hz: np.ndarray, curve: np.ndarray) -> np.ndarray:
-    """Area under ``curve`` (shape ``(..., F)``) over ``freq_hz`` in Hz, by the trapezoid rule."""
-    return np.trapezoid(curve, freq_hz, axis=-1)
+    """Area under ``curve`` (shape ``(..., F)``) over ``freq_hz`` in Hz, by the trapezoid rule.
+    The frequencies must be strictly increasing (an unsorted grid would give a wrong, even
+    negative, area)."""
+    f = np.asarray(freq_hz, float)
+    if f.size < 2 or np.any(np.diff(f) <= 0):
+        raise HavmjError(
+            "area: needs at least two strictly increasing frequencies (sort them; no duplicates), "
+            f"got {f[:5].tolist()}{' ...' if f.size > 5 else ''}"
+        )
+    return np.trapezoid(curve, f, axis=-1)

@@ -11,6 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from havmj.errors import HavmjError
 from havmj.mechanism import Mechanism, SystemMatrices, as_system
 
 
@@ -48,9 +49,15 @@ class Modes:
 def modes(system: Mechanism | SystemMatrices) -> Modes:
     """Natural frequencies and damping ratios of one system (no batch axes)."""
     lam = np.linalg.eigvals(state_matrix(system))
+    if not np.all(np.isfinite(lam)):
+        raise HavmjError("modes: the eigenvalues are not finite (badly scaled element values)")
     keep = lam[lam.imag >= -1e-12 * np.maximum(1.0, np.abs(lam))]
     keep = keep[np.argsort(np.abs(keep), kind="stable")]
     mag = np.abs(keep)
+    if np.any(mag == 0):
+        raise HavmjError(
+            "modes: a zero eigenvalue (a body free to drift: no stiffness path to ground or base)"
+        )
     return Modes(mag / (2 * np.pi), -keep.real / mag, keep)
 
 

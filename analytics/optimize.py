@@ -44,13 +44,16 @@ from havmj.hand_arm import (
     glove_parameters,
     unit,
 )
-from havmj.mechanism import read_toml
+from havmj.mechanism import DAMPING_MAX_N_S_PER_M, MASS_LIMITS_KG, STIFFNESS_MAX_N_PER_M, read_toml
 
 #: Objective names, in the order of the columns of ``F``.
 OBJECTIVES = ("area_palm", "area_finger")
 
 #: Table 1's glove as a vector in ``GLOVE_PARAMETERS`` order (outside the bounds, ERRATA point 6).
 TABLE1_GLOVE = np.array([TABLE1[p] for p in GLOVE_PARAMETERS], float)
+
+#: Largest bound a glove parameter may have, by unit: the hub's documented limits.
+VALUE_LIMITS = {"kg": MASS_LIMITS_KG[1], "N/m": STIFFNESS_MAX_N_PER_M, "N s/m": DAMPING_MAX_N_S_PER_M}
 
 #: Algorithms ``optimize`` knows, by CLI name.
 ALGORITHMS = ("nsga2", "nsga3", "smsemoa", "spea2")
@@ -59,7 +62,7 @@ BOUNDS_HELP = """\
 Bounds file (TOML): one entry per glove parameter to change, 'name = [lower, upper]' in SI units
 (masses mg1..mg6 in kg, stiffnesses k4..k7 in N/m, dampings c4..c7 in N s/m); parameters not listed
 keep the paper's bounds. Values must be finite and >= 0 with lower <= upper (lower == upper fixes
-the parameter). Example:
+the parameter), and at most havmj's limits (1e6 kg, 1e12 N/m, 1e9 N s/m). Example:
     mg5 = [0.0, 0.0]        # no glove mass on the handle side
     k4 = [1e5, 5e5]         # N/m
 """
@@ -149,7 +152,7 @@ def bounds_from_dict(data: Mapping[str, Any], where: str = "bounds") -> Bounds:
         if not isinstance(value, list) or len(value) != 2:
             raise HavmjError(f"{where}: {name} must be [lower, upper] in {u}, got {value!r}")
         pair = [
-            check_number(v, f"{where}: {name} {label}", u, positive=False)
+            check_number(v, f"{where}: {name} {label}", u, positive=False, high=VALUE_LIMITS[u])
             for label, v in zip(("lower", "upper"), value, strict=True)
         ]
         if pair[0] > pair[1]:

@@ -38,10 +38,10 @@ def check_number(
         raise HavmjError(
             f"{where}: must be a finite number {'>' if positive else '>='} 0 {unit}, got {value!r}"
         )
-    if (low is not None and x < low) or (high is not None and x > high):
-        lo = "" if low is None else f"{low:g} "
-        hi = "" if high is None else f" {high:g}"
-        raise HavmjError(f"{where}: {value!r} {unit} is outside havmj's limits [{lo}..{hi}] {unit}")
+    if low is not None and x < low:
+        raise HavmjError(f"{where}: {value!r} {unit} is below havmj's limit of {low:g} {unit}")
+    if high is not None and x > high:
+        raise HavmjError(f"{where}: {value!r} {unit} is above havmj's limit of {high:g} {unit}")
     return x
 
 
