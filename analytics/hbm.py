@@ -43,16 +43,21 @@ def frequency_grid(fmin: float = 0.0, fmax: float = 500.0, df: float = 1.0) -> n
     return fmin + df * np.arange(n)
 
 
-def check_frequencies(freq_hz: np.ndarray | list[float] | float, *, positive: bool = False) -> np.ndarray:
+def check_frequencies(
+    freq_hz: np.ndarray | list[float] | float, *, positive: bool = False, where: str = "frequencies"
+) -> np.ndarray:
     """Frequencies as a 1-D float array in Hz; each finite and >= 0 (> 0 with ``positive``, as time
-    simulations need)."""
-    f = np.array(freq_hz, dtype=float, ndmin=1)
+    simulations need). Errors name ``where``."""
+    try:
+        f = np.array(freq_hz, dtype=float, ndmin=1)
+    except (TypeError, ValueError):
+        raise HavmjError(f"{where}: expected numbers of Hz, got {freq_hz!r}") from None
     if f.ndim != 1 or f.size == 0:
-        raise HavmjError(f"frequencies: expected a non-empty list of Hz, got shape {f.shape}")
+        raise HavmjError(f"{where}: expected a non-empty list of Hz, got shape {f.shape}")
     bad = ~np.isfinite(f) | ((f <= 0) if positive else (f < 0))
     if bad.any():
         bound = "> 0" if positive else ">= 0"
-        raise HavmjError(f"frequencies: each must be a finite number {bound} Hz, got {float(f[bad][0])!r}")
+        raise HavmjError(f"{where}: each must be a finite number {bound} Hz, got {float(f[bad][0])!r}")
     return f
 
 

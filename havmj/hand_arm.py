@@ -26,6 +26,7 @@ from havmj.errors import HavmjError, check_number
 from havmj.mechanism import (
     BASE,
     GROUND,
+    MASS_LIMITS_KG,
     Body,
     Link,
     Mechanism,
@@ -147,6 +148,15 @@ class Template:
         """The mechanism for one parameter set. A link whose spring and damper are both 0 (e.g.
         Table 1's ``k5 = c5 = 0``) is no link and is left out."""
         params = check_parameters(params)
+        low = MASS_LIMITS_KG[0]
+        for dof, terms in self.bodies:
+            mass = float(sum(params[p] for p in terms))
+            if not mass >= low:
+                values = ", ".join(f"{p} = {params[p]!r} kg" for p in terms)
+                raise HavmjError(
+                    f"parameters: body {dof!r} of model {self.name!r} weighs {' + '.join(terms)} "
+                    f"({values}); it must be at least {low:g} kg"
+                )
         bodies = tuple(
             Body(dof, float(sum(params[p] for p in terms)), self.positions.get(dof), self.roles.get(dof))
             for dof, terms in self.bodies

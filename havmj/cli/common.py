@@ -68,7 +68,7 @@ def frequencies(args: argparse.Namespace) -> np.ndarray:
             values = [float(x) for x in str(args.freqs).split(",") if x.strip()]
         except ValueError:
             raise HavmjError(f"--freqs: expected comma-separated numbers of Hz, got {args.freqs!r}") from None
-        return check_frequencies(values)
+        return check_frequencies(values, where="--freqs")
     return frequency_grid(args.fmin, args.fmax, args.df)
 
 
