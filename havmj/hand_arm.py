@@ -154,7 +154,7 @@ class Template:
             if not mass >= low:
                 values = ", ".join(f"{p} = {params[p]!r} kg" for p in terms)
                 raise HavmjError(
-                    f"parameters: body {dof!r} of model {self.name!r} weighs {' + '.join(terms)} "
+                    f"parameters: body {dof!r} of model {self.name!r} has mass {' + '.join(terms)} "
                     f"({values}); it must be at least {low:g} kg"
                 )
         bodies = tuple(

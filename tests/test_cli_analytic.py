@@ -72,7 +72,7 @@ def test_models_lists_everything(cli):
         (["frf", "bare", "--df", "0"], "--df"),
         (["frf", "bare", "--fmin", "-1"], "--fmin"),
         (["frf", "bare", "--freqs", "1,x"], "--freqs"),
-        (["frf", "bare", "--freqs", "1,nan"], "frequencies"),
+        (["frf", "bare", "--freqs", "1,nan"], "--freqs: each must be a finite number"),
         (["frf", "bare", "--params", "tabel1"], "tabel1"),
         (["transmissibility", "--params", "missing.toml"], "missing.toml"),
         (["modes", "bare", "--params", "nope"], "nope"),
