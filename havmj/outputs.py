@@ -90,14 +90,7 @@ def check_target(path: str | Path, what: str = "output") -> Path:
     p = Path(path)
     if p.is_dir():
         raise HavmjError(f"{what} {str(p)!r}: is a folder, expected a file name")
-    parent = p.parent
-    for q in (parent, *parent.parents):
-        if q.exists():
-            if not q.is_dir():
-                raise HavmjError(f"{what} {str(p)!r}: {str(q)!r} is not a folder")
-            if not os.access(q, os.W_OK | os.X_OK):
-                raise HavmjError(f"{what} {str(p)!r}: folder {str(q)!r} is not writable")
-            break
+    _check_ancestors(p, p.parent, what)
     return p
 
 
@@ -106,14 +99,19 @@ def check_folder(path: str | Path, what: str = "--out") -> Path:
     p = Path(path)
     if p.exists() and not p.is_dir():
         raise HavmjError(f"{what} {str(p)!r}: is a file, expected a folder")
-    for q in (p, *p.parents):
+    _check_ancestors(p, p, what)
+    return p
+
+
+def _check_ancestors(target: Path, folder: Path, what: str) -> None:
+    """The nearest existing one of ``folder`` and its parents must be a writable folder."""
+    for q in (folder, *folder.parents):
         if q.exists():
             if not q.is_dir():
-                raise HavmjError(f"{what} {str(p)!r}: {str(q)!r} is not a folder")
+                raise HavmjError(f"{what} {str(target)!r}: {str(q)!r} is not a folder")
             if not os.access(q, os.W_OK | os.X_OK):
-                raise HavmjError(f"{what} {str(p)!r}: folder {str(q)!r} is not writable")
-            break
-    return p
+                raise HavmjError(f"{what} {str(target)!r}: folder {str(q)!r} is not writable")
+            return
 
 
 @contextlib.contextmanager
