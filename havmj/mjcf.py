@@ -7,7 +7,10 @@ Construction (SI units: kg, m, s, N/m, N s/m):
 - a body-body link is a fixed tendon ``z_a - z_b`` (coefficients +1/-1) with the link's stiffness
   and damping, so its force on the two joints is exactly ``-(k (z_a - z_b) + c (z_a' - z_b'))``;
 - a body-ground link adds its stiffness and damping to the body's joint (a joint spring with
-  reference 0 and a joint damper are exactly a spring and damper to the fixed ground);
+  reference 0 and a joint damper are exactly a spring and damper to the fixed ground) when the
+  joint carries nothing else; a body's further ground links, and a ground link on a body that
+  also has a base link, are one-joint fixed tendons (coefficient +1 for ``body -> ground``, -1 for
+  ``ground -> body``, rest length 0), so that every link keeps its own numbers in the file;
 - a body-base link adds its stiffness and damping to the joint too, and the base motion ``z_b(t)``
   enters as the force ``k z_b(t) + c z_b'(t)`` on that joint (ERRATA point 1), through two motor
   actuators named ``<link>_spring`` (gain ``k``, ctrl ``z_b`` in m) and ``<link>_damper`` (gain
@@ -26,11 +29,22 @@ mass. Bodies are laid out by ``Mechanism.layout`` (the rule rerun uses too).
 Importing this module turns off MuJoCo's own log (to the console and to ``MUJOCO_LOG.TXT`` in the
 working directory): havmj checks every condition MuJoCo warns about (an unstable simulation, a
 refused model) itself and reports it in one line.
+
+What MuJoCo's elements cannot hold is kept in three ``<custom>`` text fields, so that
+``read(to_xml(m)) == m`` (``havmj.mjcf_read``): ``havmj.roles`` (``body:role`` pairs),
+``havmj.layout`` (the bodies placed by ``Mechanism.layout`` rather than by their own position)
+and ``havmj.links`` (every link name in mechanism order; ``name:from:to`` for the links a joint
+carries, whose ends no MuJoCo element records). They hold names only, never numbers.
+
+MuJoCo's XML writer prints numbers with 6 significant digits (``%g``); ``to_xml`` rewrites every
+number the mechanism is read from (masses, positions, stiffness, damping, rest lengths, gains,
+time step) with as many digits as its double needs, so the file carries the mechanism exactly.
 """
 
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -53,6 +67,11 @@ MODE_STEP = 0.25
 #: sample after the read time, so the delay is 3 steps; 2 steps gave 1e-2 errors at 500 Hz).
 HISTORY_SAMPLES = 8
 HISTORY_DELAY_STEPS = 3
+
+#: Names of the ``<custom>`` text fields holding what MuJoCo's elements cannot (see module docstring).
+TEXT_ROLES = "havmj.roles"
+TEXT_LAYOUT = "havmj.layout"
+TEXT_LINKS = "havmj.links"
 
 #: Scene file name per built-in model file; ``scene.xml`` shows the gloved hand.
 SCENES = {
@@ -123,6 +142,9 @@ class MjcfModel:
     tendons: dict[str, mujoco.MjsTendon] = field(default_factory=dict)
     actuators: dict[str, list[tuple[mujoco.MjsActuator, str]]] = field(default_factory=dict)
     main_class: mujoco.MjsDefault | None = None
+    #: Whether ``set_timestep`` moves the actuators' control-history delay with the step
+    #: (``HISTORY_DELAY_STEPS`` steps). False for a file simulated as it stands.
+    scale_delay: bool = True
 
     @property
     def timestep(self) -> float:
@@ -132,8 +154,10 @@ class MjcfModel:
         """Change the time step (s) and the control-history delay with it; recompile afterwards."""
         dt = check_number(dt, "timestep", "s")
         self.spec.option.timestep = dt
-        assert self.main_class is not None
-        self.main_class.actuator.delay = HISTORY_DELAY_STEPS * dt
+        if not self.scale_delay:
+            return
+        if self.main_class is not None:
+            self.main_class.actuator.delay = HISTORY_DELAY_STEPS * dt
         for acts in self.actuators.values():
             for act, _ in acts:
                 act.delay = HISTORY_DELAY_STEPS * dt
@@ -147,17 +171,77 @@ class MjcfModel:
             raise HavmjError(f"MuJoCo refused mechanism {self.mechanism.name!r}: {reason}") from None
 
     def to_xml(self) -> str:
-        return self.spec.to_xml()
+        """The MJCF text, with every number the mechanism is read from written exactly."""
+        return exact_numbers(self.spec.to_xml(), self.spec)
 
     def base_gains(self) -> np.ndarray:
-        """Per actuator (in creation = model order), ``(a_z, a_v)`` with ctrl ``= a_z z_b + a_v z_b'``:
+        """Per actuator in model (spec) order, ``(a_z, a_v)`` with ctrl ``= a_z z_b + a_v z_b'``:
         ``(1, 0)`` for a spring actuator, ``(0, 1)`` for a damper actuator. Shape ``(nu, 2)``."""
-        rows = [
-            (1.0, 0.0) if kind == "spring" else (0.0, 1.0)
-            for acts in self.actuators.values()
-            for _, kind in acts
-        ]
+        kinds = {act.name: kind for acts in self.actuators.values() for act, kind in acts}
+        rows = []
+        for act in self.spec.actuators:
+            if act.name not in kinds:
+                raise HavmjError(f"actuator {act.name!r}: not a base-excitation actuator of this model")
+            rows.append((1.0, 0.0) if kinds[act.name] == "spring" else (0.0, 1.0))
         return np.array(rows, dtype=float).reshape(-1, 2)
+
+
+def _number(v: float) -> str:
+    """``v`` as MuJoCo prints it (``%g``) when that reads back as the same double, else ``repr``."""
+    text = f"{float(v):g}"
+    return text if float(text) == float(v) else repr(float(v))
+
+
+_TAG = re.compile(r"^(\s*)<(\w+)\s(.*?)(/?>)\s*$")
+_ATTR = re.compile(r'(\w+)="([^"]*)"')
+
+
+def exact_numbers(xml: str, spec: mujoco.MjSpec) -> str:
+    """``xml`` (``spec.to_xml()``) with the mechanism's numbers rewritten exactly: body ``pos`` and
+    inertial ``mass``, joint ``stiffness``/``damping``/``springref``, fixed-tendon ``stiffness``/
+    ``damping``/``springlength``, actuator ``gainprm`` and the option ``timestep``, found by element
+    name (one element per line, as MuJoCo writes them). Other numbers (colours, geom sizes) keep
+    MuJoCo's 6 digits: they do not enter the dynamics."""
+    fields = {
+        "body": (spec.body, ("pos",)),
+        "joint": (spec.joint, ("stiffness", "damping", "springref")),
+        "fixed": (spec.tendon, ("stiffness", "damping", "springlength")),
+        "general": (spec.actuator, ("gainprm",)),
+        "motor": (spec.actuator, ("gainprm",)),
+    }
+    out = []
+    body = None
+    for line in xml.split("\n"):
+        m = _TAG.match(line)
+        if m is None:
+            out.append(line)
+            continue
+        indent, tag, attrs, end = m.groups()
+        values: dict[str, object] = {}
+        if tag == "option":
+            values = {"timestep": spec.option.timestep}
+        elif tag == "inertial" and body is not None:
+            values = {"mass": body.mass}
+        elif tag in fields:
+            name = dict(_ATTR.findall(attrs)).get("name")
+            element = fields[tag][0](name) if name is not None else None
+            if element is not None:
+                values = {a: getattr(element, a) for a in fields[tag][1]}
+                if tag == "body":
+                    body = element
+        if values:
+
+            def rewrite(a: re.Match, values=values) -> str:
+                key, text = a.groups()
+                if key not in values:
+                    return a.group(0)
+                v = np.atleast_1d(np.asarray(values[key], dtype=float))
+                n = len(text.split())
+                return f'{key}="{" ".join(_number(x) for x in v[:n])}"'
+
+            line = f"{indent}<{tag} {_ATTR.sub(rewrite, attrs)}{end}"
+        out.append(line)
+    return "\n".join(out)
 
 
 def _header(mech: Mechanism, provenance: str | None, dt: float) -> str:
@@ -171,10 +255,11 @@ def _header(mech: Mechanism, provenance: str | None, dt: float) -> str:
         f"DOFs ({mech.n_dof}, slide joints along z, m): {', '.join(mech.dofs)}.",
         "Links (spring N/m and damper N s/m in parallel, elongation z_a - z_b):",
     ]
+    on_joint = joint_links(mech)
     for link in mech.links:
         ends = (link.a, link.b)
         if GROUND in ends:
-            how = "joint stiffness/damping"
+            how = "joint stiffness/damping" if link.name in on_joint else "one-joint fixed tendon"
         elif BASE in ends:
             how = "joint stiffness/damping + base actuators"
         else:
@@ -274,15 +359,17 @@ def build(mech: Mechanism, *, timestep: float | None = None, provenance: str | N
         _add_visuals(body, b, vis)
     _add_base_geoms(spec, mech, positions, vis)
 
+    on_joint = joint_links(mech)
     for link in mech.links:
         ends = [e for e in (link.a, link.b) if e not in (GROUND, BASE)]
-        if len(ends) == 2:
+        if link.name not in on_joint:
             tendon = spec.add_tendon(name=link.name)
             tendon.stiffness[0] = link.stiffness
             tendon.damping[0] = link.damping
             tendon.springlength[0] = tendon.springlength[1] = 0.0
-            tendon.wrap_joint(link.a, 1.0)
-            tendon.wrap_joint(link.b, -1.0)
+            for end, coef in ((link.a, 1.0), (link.b, -1.0)):
+                if end != GROUND:
+                    tendon.wrap_joint(end, coef)
             mjm.tendons[link.name] = tendon
             continue
         joint = mjm.joints[ends[0]]
@@ -300,7 +387,32 @@ def build(mech: Mechanism, *, timestep: float | None = None, provenance: str | N
             mjm.actuators[link.name] = acts
 
     spec.add_key(name="home", qpos=[0.0] * mech.n_dof, ctrl=[0.0] * len(mjm.base_gains()))
+    _add_texts(spec, mech, on_joint)
     return mjm
+
+
+def joint_links(mech: Mechanism) -> set[str]:
+    """Names of the links a body's own joint carries: all its base links, or if it has none its first
+    ground link. Every other link is a fixed tendon (one joint for a further ground link)."""
+    carried: set[str] = set()
+    for b in mech.bodies:
+        mine = [link for link in mech.links if b.name in (link.a, link.b)]
+        base = [link.name for link in mine if BASE in (link.a, link.b)]
+        ground = [link.name for link in mine if GROUND in (link.a, link.b)]
+        carried |= set(base) if base else set(ground[:1])
+    return carried
+
+
+def _add_texts(spec: mujoco.MjSpec, mech: Mechanism, on_joint: set[str]) -> None:
+    """The ``<custom>`` text fields of the module docstring (names only; omitted when empty)."""
+    roles = " ".join(f"{b.name}:{b.role}" for b in mech.bodies if b.role is not None)
+    layout = " ".join(b.name for b in mech.bodies if b.position is None)
+    links = " ".join(
+        f"{link.name}:{link.a}:{link.b}" if link.name in on_joint else link.name for link in mech.links
+    )
+    for name, data in ((TEXT_ROLES, roles), (TEXT_LAYOUT, layout), (TEXT_LINKS, links)):
+        if data:
+            spec.add_text(name=name, data=data)
 
 
 def _add_base_geoms(spec: mujoco.MjSpec, mech: Mechanism, positions, vis: mujoco.MjsDefault) -> None:
@@ -319,8 +431,17 @@ def _add_base_geoms(spec: mujoco.MjSpec, mech: Mechanism, positions, vis: mujoco
 
 
 def to_xml(mech: Mechanism, *, timestep: float | None = None, provenance: str | None = None) -> str:
-    """The MJCF text of a mechanism (see ``build``)."""
+    """The MJCF text of a mechanism (see ``build``), every number of the mechanism written exactly."""
     return build(mech, timestep=timestep, provenance=provenance).to_xml()
+
+
+def read(source: str | Path | mujoco.MjSpec) -> Mechanism:
+    """The mechanism of an MJCF file (a path) or an ``MjSpec``: the inverse of ``to_xml``
+    (``read(to_xml(m)) == m``); anything outside havmj's class of models is a one-line
+    ``HavmjError`` naming the element. See ``havmj.mjcf_read``."""
+    from havmj.mjcf_read import inspect
+
+    return inspect(source).mechanism
 
 
 def scene_xml(model_file: str, name: str) -> str:

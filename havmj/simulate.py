@@ -32,7 +32,7 @@ from analytics.hbm import check_frequencies
 from analytics.modes import modes
 from havmj.errors import HavmjError, check_number
 from havmj.mechanism import Mechanism
-from havmj.mjcf import HISTORY_DELAY_STEPS, MjcfModel, build, default_timestep
+from havmj.mjcf import MjcfModel, build, default_timestep
 from havmj.signals import TimeResponse, fit_harmonics, settling_time
 
 #: Remaining fraction of the slowest transient when the fit window starts (see module docstring).
@@ -85,11 +85,19 @@ class Multisine:
 
 
 class Simulator:
-    """A mechanism's MuJoCo model, recompiled from its ``MjSpec`` when the time step changes."""
+    """A MuJoCo model recompiled from its ``MjSpec`` when the time step changes: built from a
+    mechanism (``havmj.mjcf.build``), or an ``MjcfModel`` given as it is, e.g. a file's
+    (``havmj.mjcf_read.MjcfFile.simulation_model``), whose integrator and control-history
+    settings are then used as they stand."""
 
-    def __init__(self, mech: Mechanism, timestep: float | None = None) -> None:
-        self.mechanism = mech
-        self.mjcf: MjcfModel = build(mech, timestep=timestep)
+    def __init__(self, mech: Mechanism | MjcfModel, timestep: float | None = None) -> None:
+        if isinstance(mech, MjcfModel):
+            self.mjcf: MjcfModel = mech
+            if timestep is not None:
+                self.mjcf.set_timestep(check_number(timestep, "timestep", "s"))
+        else:
+            self.mjcf = build(mech, timestep=timestep)
+        self.mechanism = self.mjcf.mechanism
         self.gains = self.mjcf.base_gains()
         self._compiled: dict[float, mujoco.MjModel] = {}
         self.steps = 0  # total simulated steps, for benchmarks
@@ -118,16 +126,20 @@ class Simulator:
         m = self.model(timestep)
         dt = m.opt.timestep
         d = mujoco.MjData(m)
-        delay = HISTORY_DELAY_STEPS * dt
+        delay = m.actuator_delay.copy()
 
         def ctrl(t: np.ndarray) -> np.ndarray:
-            z, v = excitation._terms(t + delay)
-            return np.stack([z, v], axis=-1) @ self.gains.T
+            """``u_i(t) = a_z z_b(t + delay_i) + a_v z_b'(t + delay_i)`` per actuator, ``(T, nu)``:
+            an actuator reading its history ``delay_i`` late sees the base motion at its own time."""
+            z, v = excitation._terms(np.add.outer(np.asarray(t, float), delay))
+            return z * self.gains[:, 0] + v * self.gains[:, 1]
 
         # Prefill the history with the (smooth) signal before t = 0 so that the cubic interpolation
         # at t in [0, dt] is as accurate as later on; forces before t = 0 never act.
         for i in range(m.nu):
             ns = int(m.actuator_history[i, 0])
+            if ns == 0:
+                continue
             th = -dt * np.arange(ns)[::-1]
             mujoco.mj_initCtrlHistory(m, d, i, th.copy(), np.ascontiguousarray(ctrl(th)[:, [i]]))
         x = np.empty(mujoco.mj_stateSize(m, _STATE))
@@ -290,6 +302,7 @@ def steady_state(
     max_window: float = MAX_WINDOW,
     simulator: Simulator | None = None,
     progress: Callable[[int, int], None] | None = None,
+    exact_timestep: bool = False,
 ) -> SteadyState:
     """Steady-state complex amplitudes per unit base amplitude from MuJoCo, shape ``(F, n)``.
 
@@ -302,7 +315,11 @@ def steady_state(
         of a run (then shortened so that the fit window is a whole number of steps).
     tolerance : remaining fraction of the slowest transient at the start of the fit.
     max_window : longest multisine fit window in s.
+    simulator : the model to run (default ``Simulator(mech)``), e.g. a file's.
     progress : called as ``progress(done_runs, total_runs)``.
+    exact_timestep : run at exactly ``timestep`` (a file's own step) instead of shortening it to a
+        whole number of steps per window; the fit window is then the whole steps that cover it,
+        fitted by least squares (``fit_harmonics``) when that is not whole periods.
     """
     f_in = check_frequencies(freq_hz, positive=True)
     if method not in ("multisine", "sine"):
@@ -324,9 +341,16 @@ def steady_state(
     for done, (idx, window) in enumerate(runs):
         fr = f[idx]
         dt0 = timestep or default_timestep(mech, float(fr.max()))
-        dt = window / math.ceil(window / dt0 - 1e-9)
+        if exact_timestep:
+            if timestep is None:
+                raise HavmjError("exact_timestep: needs a timestep")
+            dt = float(timestep)
+            n_win = math.ceil(window / dt - 1e-9)
+            window = n_win * dt
+        else:
+            dt = window / math.ceil(window / dt0 - 1e-9)
+            n_win = round(window / dt)
         dts.append(dt)
-        n_win = round(window / dt)
         n_start = math.ceil(t_settle / window - 1e-9) * n_win
         excitation = Multisine.schroeder(fr) if fr.size > 1 else Multisine.sine(float(fr[0]))
         cycles = fr * window

@@ -11,6 +11,7 @@ from __future__ import annotations
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -55,6 +56,7 @@ class Validation:
     runs: int = 0
     mujoco_seconds: float = 0.0
     solve_ivp_seconds: float = 0.0
+    integrator: str = "RK4"
 
     @property
     def max_rel_error(self) -> float:
@@ -80,7 +82,7 @@ class Validation:
             "tolerance": self.tolerance,
             "passed": self.passed,
             "mujoco": {
-                "integrator": "RK4",
+                "integrator": self.integrator,
                 "timestep_s": self.timestep,
                 "settling_time_s": self.settling_time,
                 "steps": self.steps,
@@ -103,7 +105,8 @@ class Validation:
             head += f"  {'ivp_max':>9}"
         lines = [
             f"model {self.model}: relative error |Z_mujoco - Z_hbm| / |Z_hbm| per DOF "
-            f"(RK4, dt = {self.timestep:g} s, settling {self.settling_time:.3g} s, {self.steps} steps)",
+            f"({self.integrator}, dt = {self.timestep:g} s, settling {self.settling_time:.3g} s, "
+            f"{self.steps} steps)",
             head,
         ]
         for j, f in enumerate(self.freq_hz):
@@ -172,10 +175,27 @@ def validate(
     )
 
 
+def validate_one(
+    item: Mechanism | str | Path, freq_hz: np.ndarray | list[float], **kwargs: Any
+) -> Validation:
+    """``validate`` for a mechanism; for an MJCF file path, the file as it stands (its own time step,
+    integrator and control history; ``havmj.mjcf_validate.validate_as_is``)."""
+    if isinstance(item, Mechanism):
+        return validate(item, freq_hz, **kwargs)
+    from havmj.mjcf_validate import validate_as_is
+
+    return validate_as_is(item, freq_hz, **kwargs)
+
+
 def validate_many(
-    mechs: Sequence[Mechanism], freq_hz: np.ndarray | list[float], *, workers: int = 1, **kwargs: Any
+    mechs: Sequence[Mechanism | str | Path],
+    freq_hz: np.ndarray | list[float],
+    *,
+    workers: int = 1,
+    **kwargs: Any,
 ) -> list[Validation]:
-    """``validate`` for many mechanisms (e.g. every design of a Pareto front), in input order.
+    """``validate`` for many mechanisms (e.g. every design of a Pareto front), in input order; an
+    item that is a path is an MJCF file, validated as it stands (``validate_one``).
 
     With ``workers > 1`` the mechanisms are spread over that many processes with dask (each MuJoCo
     run is single-threaded, so processes, not threads, scale). ``kwargs`` go to ``validate``
@@ -185,8 +205,8 @@ def validate_many(
     if "progress" in kwargs:
         raise HavmjError("validate_many: progress callbacks are not supported")
     if workers == 1 or len(mechs) < 2:
-        return [validate(m, freq_hz, **kwargs) for m in mechs]
+        return [validate_one(m, freq_hz, **kwargs) for m in mechs]
     import dask
 
-    tasks = [dask.delayed(validate)(m, freq_hz, **kwargs) for m in mechs]
+    tasks = [dask.delayed(validate_one)(m, freq_hz, **kwargs) for m in mechs]
     return list(dask.compute(*tasks, scheduler="processes", num_workers=min(workers, len(mechs))))

@@ -63,8 +63,9 @@ def check_read_back(m: mujoco.MjModel, mech: Mechanism) -> None:
         np.testing.assert_array_equal(m.body_ipos[b], 0.0)
     assert np.isclose(m.body_mass.sum(), sum(b.mass for b in mech.bodies), rtol=1e-14)
     n_tendons = 0
+    on_joint = mjcf.joint_links(mech)
     for link in mech.links:
-        if GROUND in (link.a, link.b) or BASE in (link.a, link.b):
+        if link.name in on_joint:
             body = link.b if link.a in (GROUND, BASE) else link.a
             k_joint[body] += link.stiffness
             c_joint[body] += link.damping
@@ -86,9 +87,10 @@ def check_read_back(m: mujoco.MjModel, mech: Mechanism) -> None:
         assert m.tendon_damping[t] == pytest.approx(link.damping, rel=1e-14)
         np.testing.assert_array_equal(m.tendon_lengthspring[t], 0.0)
         adr, num = m.tendon_adr[t], m.tendon_num[t]
-        assert num == 2
         wraps = {int(m.wrap_objid[adr + i]): float(m.wrap_prm[adr + i]) for i in range(num)}
-        assert wraps == {_id(m, obj.mjOBJ_JOINT, link.a): 1.0, _id(m, obj.mjOBJ_JOINT, link.b): -1.0}
+        ends = {end: coef for end, coef in ((link.a, 1.0), (link.b, -1.0)) if end != GROUND}
+        assert num == len(ends) and BASE not in ends  # a ground link off the joint: one-joint tendon
+        assert wraps == {_id(m, obj.mjOBJ_JOINT, end): coef for end, coef in ends.items()}
     assert m.ntendon == n_tendons
     assert m.nu == len(base_gain)
     for dof in mech.dofs:
@@ -113,7 +115,8 @@ def test_non_chain_mechanism_reads_back():
     check_read_back(m, mech)
     # Handles were kept for every element created.
     assert set(model.joints) == set(mech.dofs)
-    assert set(model.tendons) == {"kab", "kbc", "kca", "cd", "bd"}
+    # ka0 shares body a with the base links ka1, ka2: it is a one-joint tendon, not the joint's spring.
+    assert set(model.tendons) == {"ka0", "kab", "kbc", "kca", "cd", "bd"}
     assert [kind for _, kind in model.actuators["ka2"]] == ["spring"]
 
 

@@ -93,6 +93,11 @@
     <general name="ks_damper" class="bare" joint="zH" gainprm="79"/>
   </actuator>
 
+  <custom>
+    <text name="havmj.roles" data="z0:arm zf:fingers zp:palm zH:handle"/>
+    <text name="havmj.links" data="k0:z0:ground kw k1 k2 k3 ks:zH:base"/>
+  </custom>
+
   <keyframe>
     <key name="home"/>
   </keyframe>

@@ -67,7 +67,7 @@
       <geom name="zp_palm" class="visual" size="0.03 0.045 0.04" type="box" material="skin"/>
     </body>
     <body name="ztp" childclass="gloved-paper-optimum" pos="-0.045 0 0">
-      <inertial pos="0 0 0" mass="0.0437" diaginertia="1.748e-06 1.748e-06 1.748e-06"/>
+      <inertial pos="0 0 0" mass="0.043699999999999996" diaginertia="1.748e-06 1.748e-06 1.748e-06"/>
       <joint name="ztp"/>
       <geom name="ztp_palm_tissue" class="visual" size="0.008 0.04 0.03" type="ellipsoid" material="tissue"/>
     </body>
@@ -122,6 +122,11 @@
     <general name="ks_spring" class="gloved-paper-optimum" joint="zH" gainprm="940"/>
     <general name="ks_damper" class="gloved-paper-optimum" joint="zH" gainprm="79"/>
   </actuator>
+
+  <custom>
+    <text name="havmj.roles" data="z0:arm zf:fingers zp:palm ztp:palm_tissue ztf:finger_tissue zH:handle"/>
+    <text name="havmj.links" data="k0:z0:ground kw k1 k2 k3 k4 k5 k6 k7 ks:zH:base"/>
+  </custom>
 
   <keyframe>
     <key name="home"/>

@@ -76,7 +76,7 @@
       <geom name="ztf_finger_tissue" class="visual" size="0.008 0.04 0.03" type="ellipsoid" material="tissue"/>
     </body>
     <body name="zH" childclass="gloved">
-      <inertial pos="0 0 0" mass="3.001" diaginertia="0.00012004 0.00012004 0.00012004"/>
+      <inertial pos="0 0 0" mass="3.0010000000000003" diaginertia="0.00012004 0.00012004 0.00012004"/>
       <joint name="zH" stiffness="940" damping="79"/>
       <geom name="zH_handle" class="visual" size="0.018 0.07" quat="0.707107 0.707107 0 0" type="cylinder" material="metal"/>
     </body>
@@ -117,6 +117,11 @@
     <general name="ks_spring" class="gloved" joint="zH" gainprm="940"/>
     <general name="ks_damper" class="gloved" joint="zH" gainprm="79"/>
   </actuator>
+
+  <custom>
+    <text name="havmj.roles" data="z0:arm zf:fingers zp:palm ztp:palm_tissue ztf:finger_tissue zH:handle"/>
+    <text name="havmj.links" data="k0:z0:ground kw k1 k2 k3 k4 k6 k7 ks:zH:base"/>
+  </custom>
 
   <keyframe>
     <key name="home"/>
