@@ -42,6 +42,7 @@ import numpy as np
 
 from analytics.hbm import check_frequencies, frequency_response
 from analytics.modes import modes, state_matrix
+from havmj import outputs
 from havmj.errors import HavmjError, check_number
 from havmj.mechanism import Mechanism
 from havmj.mjcf import nice_step
@@ -546,3 +547,155 @@ def _check_fix(f: MjcfFile, text: str, dt: float, where: str) -> None:
         act.delay = float(f"{act.delay:.12g}")
     if got.to_xml() != expected.to_xml():
         raise HavmjError(f"{where}: editing the text changed more than the time step and control history")
+
+
+# --- families -----------------------------------------------------------------------------------
+#: A family with at least this many members is validated on dask (``validate_many``) by default.
+DASK_MIN_MEMBERS = 4
+
+
+@dataclass(frozen=True)
+class MemberResult:
+    """One family member's verdict: largest relative error and where (DOF, Hz), or why it did not
+    run; ``modes_match``: the file's natural frequencies are the manifest's (to 1e-9)."""
+
+    member: str
+    file: str
+    passed: bool
+    max_rel_error: float | None
+    worst_dof: str
+    worst_freq_hz: float | None
+    reason: str
+    modes_match: bool
+
+
+@dataclass(frozen=True)
+class FamilyValidation:
+    """Result of ``validate_family``: one ``MemberResult`` per manifest row, in order."""
+
+    directory: str
+    tolerance: float
+    workers: int
+    results: tuple[MemberResult, ...]
+    wall_time: float
+
+    @property
+    def passed(self) -> bool:
+        return all(r.passed for r in self.results)
+
+    @property
+    def n_failed(self) -> int:
+        return sum(not r.passed for r in self.results)
+
+    def to_csv(self) -> str:
+        """``member, file, passed, max_rel_error, worst_dof, worst_freq_hz, modes_match, reason``."""
+        rs = self.results
+        header = [
+            "member",
+            "file",
+            "passed",
+            "max_rel_error",
+            "worst_dof",
+            "worst_freq_hz",
+            "modes_match",
+            "reason",
+        ]
+        columns = [
+            [r.member for r in rs],
+            [r.file for r in rs],
+            [r.passed for r in rs],
+            ["" if r.max_rel_error is None else r.max_rel_error for r in rs],
+            [r.worst_dof for r in rs],
+            ["" if r.worst_freq_hz is None else r.worst_freq_hz for r in rs],
+            [r.modes_match for r in rs],
+            [r.reason for r in rs],
+        ]
+        return outputs.to_csv(header, columns)
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "directory": self.directory,
+            "tolerance": self.tolerance,
+            "workers": self.workers,
+            "wall_time_s": self.wall_time,
+            "passed": self.passed,
+            "failed": self.n_failed,
+            "members": [r.__dict__ for r in self.results],
+        }
+
+    def table(self) -> str:
+        width = max(len(r.member) for r in self.results)
+        lines = [
+            f"family {self.directory}: {len(self.results)} members, tolerance {self.tolerance:g}, "
+            f"{self.workers} worker(s), {self.wall_time:.1f} s"
+        ]
+        for r in self.results:
+            if r.max_rel_error is None:
+                what = f"not run: {r.reason}"
+            else:
+                what = f"{r.max_rel_error:.3e} at {r.worst_dof}, {r.worst_freq_hz:g} Hz"
+                if r.reason:
+                    what += f" ({r.reason})"
+            lines.append(f"  {r.member:<{width}}  {'PASSED' if r.passed else 'FAILED'}  {what}")
+        lines.append(
+            f"{len(self.results) - self.n_failed} of {len(self.results)} passed: "
+            + ("PASSED" if self.passed else "FAILED")
+        )
+        return "\n".join(lines) + "\n"
+
+
+def validate_family(
+    directory: str | Path,
+    freq_hz: np.ndarray | list[float],
+    *,
+    tolerance: float = TOLERANCE,
+    workers: int | None = None,
+) -> FamilyValidation:
+    """Validate every member file of a family folder (``havmj.variants.write_family``) as it stands.
+
+    The manifest lists the members; each file is read back (its natural frequencies must be the
+    manifest's, else the member fails: the file was edited after it was written) and validated
+    with ``havmj.validate.validate_many`` on ``workers`` dask processes (default: 1 below
+    ``DASK_MIN_MEMBERS`` members, else the machine's cores).
+    """
+    import os
+    import time
+
+    from analytics.modes import natural_frequencies
+    from havmj.validate import validate_many
+    from havmj.variants import read_manifest
+
+    tol = _check_tolerance(tolerance)
+    freq = check_frequencies(freq_hz, positive=True)
+    rows = read_manifest(directory)
+    for row in rows:
+        if not row.file.is_file():
+            raise HavmjError(
+                f"family folder {str(directory)!r}: member {row.member!r}: no file {str(row.file)!r}"
+            )
+    if workers is None:
+        workers = 1 if len(rows) < DASK_MIN_MEMBERS else max(1, min(os.cpu_count() or 1, len(rows)))
+    t0 = time.perf_counter()
+    match = []
+    for row in rows:
+        f = np.asarray(natural_frequencies(inspect(row.file).mechanism))
+        ref = np.asarray(row.frequencies_hz)
+        match.append(bool(f.shape == ref.shape and np.allclose(f, ref, rtol=1e-9, atol=0)))
+    checks = validate_many([str(r.file) for r in rows], freq, workers=workers, tolerance=tol)
+    results = []
+    for row, ok, check in zip(rows, match, checks, strict=True):
+        v = check.validation
+        reason = (
+            check.reason if v is None else ("" if ok else "natural frequencies differ from the manifest's")
+        )
+        if v is None:
+            results.append(MemberResult(row.member, row.file.name, False, None, "", None, reason, ok))
+            continue
+        j, i = np.unravel_index(np.argmax(v.mujoco_error), v.mujoco_error.shape)
+        results.append(
+            MemberResult(
+                row.member, row.file.name, bool(v.passed and ok), v.max_rel_error, v.dofs[i],
+                float(v.freq_hz[j]), reason, ok,
+            )
+        )  # fmt: skip
+    return FamilyValidation(str(directory), tol, workers, tuple(results), time.perf_counter() - t0)

@@ -175,11 +175,10 @@ def validate(
     )
 
 
-def validate_one(
-    item: Mechanism | str | Path, freq_hz: np.ndarray | list[float], **kwargs: Any
-) -> Validation:
-    """``validate`` for a mechanism; for an MJCF file path, the file as it stands (its own time step,
-    integrator and control history; ``havmj.mjcf_validate.validate_as_is``)."""
+def validate_one(item: Mechanism | str | Path, freq_hz: np.ndarray | list[float], **kwargs: Any) -> Any:
+    """``validate`` for a mechanism (a ``Validation``); for an MJCF file path, the file as it stands,
+    with its own time step, integrator and control history (a ``FileValidation``, see
+    ``havmj.mjcf_validate.validate_as_is``)."""
     if isinstance(item, Mechanism):
         return validate(item, freq_hz, **kwargs)
     from havmj.mjcf_validate import validate_as_is
@@ -193,9 +192,10 @@ def validate_many(
     *,
     workers: int = 1,
     **kwargs: Any,
-) -> list[Validation]:
+) -> list[Any]:
     """``validate`` for many mechanisms (e.g. every design of a Pareto front), in input order; an
-    item that is a path is an MJCF file, validated as it stands (``validate_one``).
+    item that is a path is an MJCF file, validated as it stands (``validate_one``: a
+    ``FileValidation`` instead of a ``Validation``).
 
     With ``workers > 1`` the mechanisms are spread over that many processes with dask (each MuJoCo
     run is single-threaded, so processes, not threads, scale). ``kwargs`` go to ``validate``

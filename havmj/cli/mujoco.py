@@ -9,6 +9,7 @@ from pathlib import Path
 from havmj.cli import common
 from havmj.errors import HavmjError
 from havmj.hand_arm import MODELS, provenance
+from havmj.variants import FAMILY_FORMAT
 
 
 def register(sub) -> None:
@@ -18,8 +19,11 @@ def register(sub) -> None:
         "write the MuJoCo MJCF model of a mechanism (SI units, RK4, base excitation by actuators)",
         run_mjcf,
         description="Write the MuJoCo MJCF model of MODEL to -o FILE (or stdout), or with --all DIR "
-        "every built-in model file and its scene.xml (what `make models` runs).",
+        "every built-in model file and its scene.xml (what `make models` runs), or with --family "
+        "FILE.toml -o DIR one MJCF file per family member and manifest.csv (member, overrides, file, "
+        "n_dof, natural frequencies f1_hz, f2_hz, ... in Hz) and family.json into DIR.\n\n" + FAMILY_FORMAT,
     )
+    p.formatter_class = _RawDefaults
     p.add_argument(
         "model", metavar="MODEL", nargs="?", default=None,
         help="'bare' (4 DOF), 'gloved' (6 DOF) or the path of a mechanism TOML file",
@@ -30,6 +34,10 @@ def register(sub) -> None:
     )
     p.add_argument("-o", "--output", metavar="FILE", default=None, help="write to FILE instead of stdout")
     p.add_argument("--all", metavar="DIR", default=None, help="write every built-in model and scene into DIR")
+    p.add_argument(
+        "--family", metavar="FILE.toml", default=None,
+        help="write every member of a variant family (format below) into the folder -o DIR",
+    )  # fmt: skip
 
     p = common.add_command(
         sub,
@@ -37,8 +45,22 @@ def register(sub) -> None:
         "compare MuJoCo's steady-state complex amplitudes with the exact HBM solution for every DOF; "
         "exit 1 when the relative error exceeds the tolerance",
         run_validate,
+        description="Compare MuJoCo's steady-state complex amplitudes with the exact HBM solution for "
+        "every DOF and frequency; exit 1 when the relative error exceeds the tolerance. MODEL may be "
+        "an MJCF file (FILE.xml) of havmj's class: it is read back into a mechanism, run as it stands "
+        "(its own timestep, integrator and actuator control history) against that mechanism's exact "
+        "solution, and the report says what limits the error (integrator order, |lambda| dt and "
+        "stability, the forcing interpolation) and the largest time step that passes, found by runs. "
+        "With --fix -o OUT.xml that step and havmj's control history (8 samples, cubic, delay 3 "
+        "steps) are written to OUT.xml, nothing else changed. With --family DIR every member listed "
+        "in DIR/manifest.csv (havmj mjcf --family) is validated as it stands, on dask processes "
+        "when there are many.",
     )
-    common.add_model(p)
+    p.add_argument(
+        "model", metavar="MODEL", nargs="?", default=None,
+        help="'bare' (4 DOF), 'gloved' (6 DOF), a mechanism TOML file or an MJCF file (.xml)",
+    )  # fmt: skip
+    common.add_params(p)
     common.add_grid(p, fmin=5.0, fmax=500.0, df=5.0)
     p.add_argument("--tolerance", type=float, default=1e-4, help="largest relative error |dZ|/|Z| allowed")
     p.add_argument(
@@ -49,7 +71,23 @@ def register(sub) -> None:
         "--timestep", type=float, default=None, help="RK4 time step in s (default: from the modes)"
     )
     p.add_argument("--solve-ivp", action="store_true", help="also compare scipy solve_ivp with HBM (slower)")
-    common.add_output(p, ("table", "json"))
+    p.add_argument(
+        "--fix", action="store_true",
+        help="MJCF file only: write it with the suggested time step and havmj's control history "
+        "to -o OUT.xml",
+    )  # fmt: skip
+    p.add_argument("--family", metavar="DIR", default=None, help="validate every member of a family folder")
+    p.add_argument(
+        "--workers", type=int, default=None,
+        help="--family: dask processes (default: 1 below 4 members, else the number of cores)",
+    )  # fmt: skip
+    p.add_argument(
+        "--format", choices=("table", "json", "csv"), default="table", help="output format (csv: --family)"
+    )
+    p.add_argument(
+        "-o", "--output", metavar="FILE", default=None,
+        help="write the report to FILE instead of stdout; with --fix, the fixed MJCF file",
+    )  # fmt: skip
 
 
 def run_mjcf(args: argparse.Namespace) -> int:
@@ -61,8 +99,22 @@ def run_mjcf(args: argparse.Namespace) -> int:
         for path in mjcf.write_all(args.all):
             print(f"wrote {path}", file=sys.stderr)
         return 0
+    if args.family is not None:
+        if args.model is not None or args.params is not None or args.timestep is not None:
+            raise HavmjError(
+                "--family FILE.toml: the family file names its base; give no MODEL, --params or --timestep"
+            )
+        if args.output is None:
+            raise HavmjError("--family: give the output folder with -o DIR")
+        from havmj.variants import load_family, write_family
+
+        written = write_family(load_family(args.family), args.output)
+        print(f"wrote {len(written.files)} members and {written.manifest}", file=sys.stderr)
+        return 0
     if args.model is None:
-        raise HavmjError("MODEL: give a model (bare, gloved or a mechanism TOML file) or --all DIR")
+        raise HavmjError(
+            "MODEL: give a model (bare, gloved or a mechanism TOML file), --all DIR or --family FILE"
+        )
     mech = common.mechanism(args)
     source = provenance(args.params) if args.model in MODELS else f"mechanism file {Path(args.model).name}"
     common.emit(mjcf.to_xml(mech, timestep=args.timestep, provenance=source), args.output)
@@ -72,6 +124,20 @@ def run_mjcf(args: argparse.Namespace) -> int:
 def run_validate(args: argparse.Namespace) -> int:
     from havmj.validate import validate
 
+    if args.family is not None:
+        return _validate_family(args)
+    if args.fix and (args.model is None or not args.model.endswith(".xml")):
+        raise HavmjError("--fix: applies to an MJCF file (MODEL.xml)")
+    if args.workers is not None:
+        raise HavmjError("--workers: applies to --family")
+    if args.model is not None and args.model.endswith(".xml"):
+        return _validate_file(args)
+    if args.model is None:
+        raise HavmjError(
+            "MODEL: give a model (bare, gloved, a mechanism TOML or an MJCF file) or --family DIR"
+        )
+    if args.format == "csv":
+        raise HavmjError("--format csv: applies to --family")
     mech = common.mechanism(args)
     freqs = common.frequencies(args)
     with _progress() as progress:
@@ -87,6 +153,70 @@ def run_validate(args: argparse.Namespace) -> int:
     text = common.to_json(result.to_dict()) if args.format == "json" else result.table()
     common.emit(text, args.output)
     return 0 if result.passed else 1
+
+
+def _validate_file(args: argparse.Namespace) -> int:
+    from havmj import outputs
+    from havmj.mjcf_validate import fixed_text, validate_file
+
+    for flag, given in (
+        ("--params", args.params is not None),
+        ("--timestep", args.timestep is not None),
+        ("--solve-ivp", args.solve_ivp),
+        ("--method sine", args.method != "multisine"),
+        ("--format csv", args.format == "csv"),
+    ):
+        if given:
+            raise HavmjError(f"{flag}: not for an MJCF file, which runs as it stands (its own timestep)")
+    if args.fix:
+        if args.output is None:
+            raise HavmjError("--fix: give the fixed file's name with -o OUT.xml")
+        outputs.check_target(args.output, "-o")
+    result = validate_file(args.model, common.frequencies(args), tolerance=args.tolerance)
+    text = common.to_json(result.to_dict()) if args.format == "json" else result.table()
+    if not args.fix:
+        common.emit(text, args.output)
+        return 0 if result.passed else 1
+    sys.stdout.write(text)
+    s = result.suggestion
+    if s is None or s.timestep is None or not s.confirmed:
+        print(
+            f"havmj validate: --fix: no confirmed time step ({s.note if s else 'none'}); nothing written",
+            file=sys.stderr,
+        )
+        return 1
+    path = outputs.write_text(args.output, fixed_text(args.model, s.timestep), what="-o")
+    print(f"wrote {path} (timestep {s.timestep:g} s, havmj's control history)", file=sys.stderr)
+    return 0
+
+
+def _validate_family(args: argparse.Namespace) -> int:
+    from havmj.mjcf_validate import validate_family
+
+    for flag, given in (
+        ("MODEL", args.model is not None),
+        ("--params", args.params is not None),
+        ("--timestep", args.timestep is not None),
+        ("--solve-ivp", args.solve_ivp),
+        ("--fix", args.fix),
+    ):
+        if given:
+            raise HavmjError(f"{flag}: not with --family, whose members run as they stand")
+    if args.workers is not None and args.workers < 1:
+        raise HavmjError(f"--workers: must be an integer >= 1, got {args.workers}")
+    result = validate_family(
+        args.family, common.frequencies(args), tolerance=args.tolerance, workers=args.workers
+    )
+    if args.format == "json":
+        text = common.to_json(result.to_dict())
+    else:
+        text = result.to_csv() if args.format == "csv" else result.table()
+    common.emit(text, args.output)
+    return 0 if result.passed else 1
+
+
+class _RawDefaults(argparse.RawDescriptionHelpFormatter, argparse.ArgumentDefaultsHelpFormatter):
+    """Keeps the family format's layout in ``--help`` and shows defaults."""
 
 
 class _progress:
