@@ -192,6 +192,7 @@ def _number(v: float) -> str:
     return text if float(text) == float(v) else repr(float(v))
 
 
+_TOKENS = {"pos": 3, "springlength": 2}
 _TAG = re.compile(r"^(\s*)<(\w+)\s(.*?)(/?>)\s*$")
 _ATTR = re.compile(r'(\w+)="([^"]*)"')
 
@@ -239,7 +240,13 @@ def exact_numbers(xml: str, spec: mujoco.MjSpec) -> str:
                 n = len(text.split())
                 return f'{key}="{" ".join(_number(x) for x in v[:n])}"'
 
-            line = f"{indent}<{tag} {_ATTR.sub(rewrite, attrs)}{end}"
+            attrs = _ATTR.sub(rewrite, attrs)
+            present = set(dict(_ATTR.findall(attrs)))
+            for key, value in values.items():
+                v = np.atleast_1d(np.asarray(value, dtype=float))[: _TOKENS.get(key, 1)]
+                if key not in present and np.any(v != 0):  # MuJoCo drops values it deems 0
+                    attrs += f' {key}="{" ".join(_number(x) for x in v)}"'
+            line = f"{indent}<{tag} {attrs}{end}"
         out.append(line)
     return "\n".join(out)
 

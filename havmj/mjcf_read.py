@@ -169,6 +169,17 @@ def inspect(source: str | Path | mujoco.MjSpec) -> MjcfFile:
         spec, where = source, f"MJCF spec {source.modelname!r}"
     else:
         spec, where = load_spec(source), f"MJCF {str(source)!r}"
+    kinds = {
+        mujoco.mjtJoint.mjJNT_FREE: "free",
+        mujoco.mjtJoint.mjJNT_BALL: "ball",
+        mujoco.mjtJoint.mjJNT_HINGE: "hinge",
+    }
+    for j in spec.joints:  # before compiling: MuJoCo's own message for these is less direct
+        if j.type in kinds:
+            raise HavmjError(
+                f"{where}: joint {j.name or '(unnamed)'!r} is a {kinds[j.type]} joint; "
+                "havmj reads slide joints only"
+            )
     try:
         m = spec.compile()
     except Exception as exc:
