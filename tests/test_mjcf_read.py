@@ -226,7 +226,8 @@ REFUSED = {
         _edit(
             '</body>\n    <body name="zp"',
             '<body name="zq"><joint name="zq" type="slide"/>'
-            '<inertial pos="0 0 0" mass="1" diaginertia="1e-4 1e-4 1e-4"/></body>\n    </body>\n    <body name="zp"',
+            '<inertial pos="0 0 0" mass="1" diaginertia="1e-4 1e-4 1e-4"/></body>'
+            '\n    </body>\n    <body name="zp"',
         ),
         "body 'zq' is inside body 'zf'",
     ),
