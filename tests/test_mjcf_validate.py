@@ -175,7 +175,7 @@ def test_bad_input(tmp_path, cli):
         (["validate", str(tmp_path / "nosuch.xml")], "cannot read"),
     ):
         code, out, err = cli(*argv)
-        assert code == 2 and err.count("\n") == 1 and needle in err, err
+        assert code == 2 and out == "" and err.count("\n") == 1 and needle in err, err
     with pytest.raises(HavmjError, match="includes"):
         scene = ROOT / "models" / "mjcf" / "scene.xml"
         fixed_text(scene, 1e-5)
