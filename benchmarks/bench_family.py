@@ -67,9 +67,8 @@ def main() -> None:
         t_loop *= 50 / n
         print(f"havmj mjcf --family, 50 members (process, start-up included): {t_cli:6.2f} s")
         print(f"write_family in-process, 50 members:                          {t_lib:6.2f} s")
-        print(
-            f"baseline: 50 x `havmj mjcf --params` {'' if full else '(5 run, scaled)'}:        {t_loop:6.2f} s"
-        )
+        how = "all 50 run" if full else "5 run, scaled"
+        print(f"baseline: 50 x `havmj mjcf --params` ({how}):            {t_loop:6.2f} s")
         print(f"ratio baseline / family command: {t_loop / t_cli:.1f}x")
         if full:
             t = _havmj("validate", "--family", str(folder / "family"), "--workers", "2")
