@@ -32,7 +32,8 @@ What MuJoCo's elements cannot hold comes from havmj's ``<custom>`` text fields (
 with the names and ends of joint-carried links. Without them (a file havmj did not write): no
 roles, every body's position is its ``pos``, a joint's ground remainder is named
 ``<body>_ground`` and written ``body -> ground``, base links ``body -> base``, and the links come in
-file order (per body its ground link then its base links, then the tendons). A field that names an
+file order (per body its ground link then its base links, then the tendons), and a file without
+``<mujoco model="...">`` takes its file name's stem as the mechanism's name. A field that names an
 element the file lacks is an error (edit or delete the field).
 """
 
@@ -47,7 +48,7 @@ import mujoco
 import numpy as np
 
 from havmj.errors import HavmjError
-from havmj.mechanism import BASE, GROUND, ROLES, Body, Link, Mechanism
+from havmj.mechanism import BASE, GROUND, MAX_INPUT_BYTES, ROLES, Body, Link, Mechanism
 from havmj.mjcf import (
     HISTORY_DELAY_STEPS,
     HISTORY_SAMPLES,
@@ -71,6 +72,9 @@ INTERP = {0: "zoh", 1: "linear", 2: "cubic"}
 HAVMJ_HISTORY = (HISTORY_SAMPLES, 2, HISTORY_DELAY_STEPS)
 #: Relative size below which a joint's remainder after its base actuators is round-off.
 ROUNDOFF = 1e-12
+
+#: The model name MuJoCo gives a file without ``<mujoco model="...">``.
+DEFAULT_MODEL_NAME = "MuJoCo Model"
 
 _ACTUATOR_NAME = re.compile(r"^(?P<link>.+)_(?P<kind>spring|damper)$")
 _DSBL = mujoco.mjtDisableBit
@@ -150,6 +154,10 @@ def load_spec(source: str | Path) -> mujoco.MjSpec:
         head = p.read_bytes()
     except OSError as exc:
         raise HavmjError(f"MJCF {str(p)!r}: cannot read: {exc.strerror or exc}") from None
+    if len(head) > MAX_INPUT_BYTES:
+        raise HavmjError(
+            f"MJCF {str(p)!r}: {len(head)} bytes; input files may have at most {MAX_INPUT_BYTES}"
+        )
     if b"\0" in head[:4096] or p.suffix.lower() == ".mjb":
         raise HavmjError(f"MJCF {str(p)!r}: a binary file (e.g. a compiled .mjb), expected MJCF XML text")
     try:
@@ -535,7 +543,13 @@ class _Reader:
         given = [
             Body(n, mass[n], None if n in laid_out else pos[n], texts["roles"].get(n)) for n, _ in bodies
         ]
-        mech = Mechanism(self.spec.modelname, tuple(given), tuple(links), source=self.source)
+        name = self.spec.modelname
+        if name == DEFAULT_MODEL_NAME:  # no model="..." attribute: the file's stem
+            name = Path(self.source).stem if self.source else "mjcf"
+        try:
+            mech = Mechanism(name, tuple(given), tuple(links), source=self.source)
+        except HavmjError as exc:
+            raise self.fail(str(exc)) from None
         if laid_out:
             layout = mech.layout()
             moved = [n for n in laid_out if not np.allclose(layout[n], pos[n], rtol=0, atol=1e-9)]

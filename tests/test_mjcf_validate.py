@@ -15,6 +15,7 @@ from analytics.hbm import frequency_grid, frequency_response
 from havmj import mjcf
 from havmj.errors import HavmjError
 from havmj.hand_arm import model
+from havmj.mechanism import Mechanism
 from havmj.mjcf_validate import fixed_text, largest_stable_timestep, spectral_radius, validate_file
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -176,6 +177,11 @@ def test_bad_input(tmp_path, cli):
     ):
         code, out, err = cli(*argv)
         assert code == 2 and out == "" and err.count("\n") == 1 and needle in err, err
-    with pytest.raises(HavmjError, match="includes"):
-        scene = ROOT / "models" / "mjcf" / "scene.xml"
+    scene = tmp_path / "scene.xml"
+    scene.write_text(f'<mujoco model="gloved-scene">\n  <include file="{GLOVED_XML}"/>\n</mujoco>\n')
+    g = model("gloved")
+    assert mjcf.read(scene) == Mechanism("gloved-scene", g.bodies, g.links)
+    with pytest.raises(HavmjError, match="includes another file"):
         fixed_text(scene, 1e-5)
+    with pytest.raises(HavmjError, match=r"MJCF .*scene.xml'.*name 'gloved scene'"):
+        mjcf.read(ROOT / "models" / "mjcf" / "scene.xml")  # a space is no mechanism name
