@@ -18,6 +18,7 @@ from havmj.errors import HavmjError
 #: Command modules, in the order ``havmj --help`` lists them.
 COMMAND_MODULES = (
     "havmj.cli.analytic",
+    "havmj.cli.iso",
     "havmj.cli.mujoco",
     "havmj.cli.optimize",
     "havmj.cli.record",
