@@ -124,7 +124,9 @@ def bands(first_hz: float, last_hz: float) -> Bands:
     """The bands with nominal centres ``first_hz .. last_hz`` (nominal labels, Hz)."""
     lo, hi = band_number(first_hz), band_number(last_hz)
     if lo is None or hi is None or lo > hi:
-        raise HavmjError(f"bands: {first_hz!r}-{last_hz!r} Hz is not a range of nominal one-third-octave centres")
+        raise HavmjError(
+            f"bands: {first_hz!r}-{last_hz!r} Hz is not a range of nominal one-third-octave centres"
+        )
     return Bands(tuple(range(lo, hi + 1)))
 
 
@@ -360,7 +362,8 @@ class Iso10819:
             "TR = band rms of |Z_tp/Z_H| (skin side of the palm glove over the handle), ISO 10819 reading.",
             "TR finger = |Z_tf/Z_H|, not part of ISO 10819. Relative = the paper's gloved/bare "
             "transmissibility of palm and finger bone (base-referenced).",
-            f"{'band_hz':>8} {'center_hz':>10} {'TR':>7} {'TR finger':>10} {'rel palm':>9} {'rel finger':>10}",
+            f"{'band_hz':>8} {'center_hz':>10} {'TR':>7} {'TR finger':>10} {'rel palm':>9} "
+            f"{'rel finger':>10}",
         ]
         for i in range(len(b)):
             mark = " *" if b.extrapolated[i] else ""
@@ -378,7 +381,9 @@ class Iso10819:
 
     def _single(self, what: str) -> None:
         if np.ndim(self.tr) != 1:
-            raise HavmjError(f"Iso10819.{what}: one design only, got a batch of shape {np.shape(self.tr)[:-1]}")
+            raise HavmjError(
+                f"Iso10819.{what}: one design only, got a batch of shape {np.shape(self.tr)[:-1]}"
+            )
 
 
 def iso10819(
@@ -408,9 +413,12 @@ def iso10819(
     _check_roles(b, BARE_ROLES, "bare")
     values, n, change = converged_band_rms(_model_curves(g, b), ISO10819_BANDS, nodes_per_band)
     return Iso10819(
-        ISO10819_BANDS, *(values[..., i, :] for i in range(4)), nodes_per_band=n, quadrature_change=change,
+        ISO10819_BANDS,
+        *(values[..., i, :] for i in range(4)),
+        nodes_per_band=n,
+        quadrature_change=change,
         label=label,
-    )  # fmt: skip
+    )
 
 
 def band_transmissibility(
@@ -446,7 +454,9 @@ def w_h_polynomials() -> tuple[np.ndarray, np.ndarray]:
     ``H_t = (s + w3) w4^2 / ((s^2 + w4 s/Q4 + w4^2) w3)``, ``w_i = 2 pi f_i``."""
     w1, w2, w3, w4 = (2 * math.pi * f for f in (WH_F1, WH_F2, WH_F3, WH_F4))
     num = np.polymul([w2**2, 0.0, 0.0], [w4**2 / w3, w4**2])
-    den = np.polymul(np.polymul([1.0, w1 / WH_Q12, w1**2], [1.0, w2 / WH_Q12, w2**2]), [1.0, w4 / WH_Q4, w4**2])
+    den = np.polymul(
+        np.polymul([1.0, w1 / WH_Q12, w1**2], [1.0, w2 / WH_Q12, w2**2]), [1.0, w4 / WH_Q4, w4**2]
+    )
     return num, den
 
 
@@ -518,7 +528,9 @@ def read_tool_spectrum(path: str | Path, name: str | None = None, illustrative: 
     if not rows:
         raise HavmjError(f"{where}: empty; expected a header row '{expected}' and one row per band")
     if tuple(rows[0][1]) != TOOL_COLUMNS:
-        raise HavmjError(f"{where}: line {rows[0][0]}: header must be '{expected}', got {','.join(rows[0][1])!r}")
+        raise HavmjError(
+            f"{where}: line {rows[0][0]}: header must be '{expected}', got {','.join(rows[0][1])!r}"
+        )
     if len(rows) == 1:
         raise HavmjError(f"{where}: empty spectrum (a header row but no bands)")
     found: dict[int, float] = {}
@@ -535,8 +547,9 @@ def read_tool_spectrum(path: str | Path, name: str | None = None, illustrative: 
             )
         if n in found:
             raise HavmjError(f"{at}: band_hz {row[0]!r} appears twice")
-        found[n] = check_number(_float(row[1], f"{at}: accel_m_s2", "m/s^2"), f"{at}: accel_m_s2", "m/s^2",
-                                positive=False)  # fmt: skip
+        found[n] = check_number(
+            _float(row[1], f"{at}: accel_m_s2", "m/s^2"), f"{at}: accel_m_s2", "m/s^2", positive=False
+        )
     numbers = tuple(sorted(found))
     accel = np.array([found[n] for n in numbers])
     if not np.any(accel > 0):
@@ -677,14 +690,18 @@ def weighted_exposure(spectrum: ToolSpectrum, tr: np.ndarray, hours: float) -> E
     if tr.shape[-1:] != (len(spectrum.bands),):
         raise HavmjError(f"tr: expected last axis of length {len(spectrum.bands)}, got shape {tr.shape}")
     w = w_h(spectrum.bands.center_hz)
-    return Exposure(spectrum.name, check_hours(hours), spectrum.bands, spectrum.accel_m_s2, w, tr,
-                    spectrum.illustrative)  # fmt: skip
+    return Exposure(
+        spectrum.name, check_hours(hours), spectrum.bands, spectrum.accel_m_s2, w, tr, spectrum.illustrative
+    )
 
 
 def exposure(
-    gloved: Mechanism | SystemMatrices, spectrum: ToolSpectrum, hours: float,
-    *, nodes_per_band: int = NODES_PER_BAND,
-) -> Exposure:  # fmt: skip
+    gloved: Mechanism | SystemMatrices,
+    spectrum: ToolSpectrum,
+    hours: float,
+    *,
+    nodes_per_band: int = NODES_PER_BAND,
+) -> Exposure:
     """Exposure to ``spectrum`` for ``hours`` per day, without and with the glove of ``gloved``
     (a batch of designs, ``(..., n, n)``): the model's converged ``TR_b`` in the spectrum's bands."""
     h = check_hours(hours)

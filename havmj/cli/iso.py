@@ -71,9 +71,7 @@ def register(sub) -> None:
     p.add_argument(
         "--tool", required=True, metavar="FILE|NAME", help="tool spectrum: a built-in name or a CSV file"
     )
-    p.add_argument(
-        "--hours", required=True, metavar="H", help="daily exposure time in hours (> 0, <= 24)"
-    )
+    p.add_argument("--hours", required=True, metavar="H", help="daily exposure time in hours (> 0, <= 24)")
     common.add_params(p)
     common.add_output(p, ("table", "json"))
 
