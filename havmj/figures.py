@@ -9,14 +9,31 @@ backend to choose), so they render the same on a machine without a screen.
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
+from textwrap import fill
 
 import matplotlib
 import numpy as np
 from matplotlib.figure import Figure
 
 from analytics.hbm import FINGER, PALM, frequency_grid, frequency_response, relative_transmissibility
+from analytics.iso import (
+    CRITERIA,
+    EXTRAPOLATION_CAVEAT,
+    ISO10819_BANDS,
+    MODEL_CAVEAT,
+    ONE_AXIS_NOTE,
+    TR_H_BANDS,
+    TR_M_BANDS,
+    Bands,
+    Exposure,
+    Iso10819,
+    builtin_tools,
+    exposure,
+    glove_iso10819,
+    tool_spectrum,
+)
 from havmj import outputs
 from havmj.hand_arm import (
     BARE,
@@ -24,8 +41,10 @@ from havmj.hand_arm import (
     GLOVE_PARAMETERS,
     GLOVE_UPPER,
     GLOVED,
+    PAPER_OPTIMUM,
     REFERENCE_GLOVE_RULE,
     TABLE1,
+    glove_parameters,
     model,
     unit,
 )
@@ -351,4 +370,176 @@ def plot_pareto(result) -> Figure:
     )
     ax.grid(alpha=0.3)
     ax.legend(fontsize=8)
+    return fig
+
+
+# --- ISO 10819 band chart and the exposure table ------------------------------------------------
+def default_iso_gloves() -> dict[str, dict[str, float]]:
+    """Table 1's glove and the paper's optimum, as glove parameter mappings."""
+    return {
+        "Table 1 glove (Dong et al.)": {p: TABLE1[p] for p in GLOVE_PARAMETERS},
+        "paper's optimum": dict(zip(GLOVE_PARAMETERS, PAPER_OPTIMUM.tolist(), strict=True)),
+    }
+
+
+@dataclass(frozen=True)
+class IsoBands:
+    """ISO 10819 band values of named gloves (model-based estimates): ``results`` maps each label to
+    an ``analytics.iso.Iso10819`` of one design (``tr`` (18,) over ``bands``, ``tr_m``, ``tr_h``,
+    ``passes``)."""
+
+    bands: Bands
+    results: dict[str, Iso10819]
+
+
+def iso10819_data(gloves: Mapping[str, Mapping[str, float]] | None = None) -> IsoBands:
+    """ISO 10819 band transmissibility ``|Z_tp/Z_H|`` of each glove (glove parameter mappings on
+    Table 1's hand; default Table 1's glove and the paper's optimum)."""
+    gloves = default_iso_gloves() if gloves is None else gloves
+    results = {label: glove_iso10819({**TABLE1, **glove}) for label, glove in gloves.items()}
+    return IsoBands(ISO10819_BANDS, results)
+
+
+def plot_iso10819(data: IsoBands) -> Figure:
+    """Band chart of TR with the two criteria (TR_M <= 0.90 over 25-200 Hz, TR_H <= 0.60 over
+    200-1250 Hz), each glove's TR_M and TR_H, and the extrapolated bands above 500 Hz shaded."""
+    fig = Figure(figsize=(9, 5), layout="constrained")
+    ax = fig.subplots()
+    b = data.bands
+    lo, hi = b.lower_hz, b.upper_hz
+    ext = b.extrapolated
+    ax.axvspan(lo[ext][0], hi[-1], color="0.92", zorder=0, label="above 500 Hz: model extrapolated")
+    m = (b.nominal_hz >= TR_M_BANDS[0]) & (b.nominal_hz <= TR_M_BANDS[1])
+    h = (b.nominal_hz >= TR_H_BANDS[0]) & (b.nominal_hz <= TR_H_BANDS[1])
+    ax.hlines(CRITERIA["tr_m"], lo[m][0], hi[m][-1], colors="k", lw=2.2, label="criterion TR_M ≤ 0.90")
+    ax.hlines(
+        CRITERIA["tr_h"], lo[h][0], hi[h][-1], colors="k", lw=2.2, ls="--", label="criterion TR_H ≤ 0.60"
+    )
+    for i, (label, r) in enumerate(data.results.items()):
+        color = f"C{i}"
+        verdict = "meets both" if bool(r.passes) else "fails"
+        ax.stairs(
+            r.tr,
+            np.r_[lo, hi[-1]],
+            color=color,
+            lw=1.6,
+            label=f"{label}: TR_M {float(r.tr_m):.2f}, TR_H {float(r.tr_h):.2f} ({verdict})",
+        )
+        ax.plot(b.center_hz, r.tr, "o", color=color, ms=3.5)
+        ax.hlines(float(r.tr_m), lo[m][0], hi[m][-1], colors=color, lw=0.9, ls=":")
+        ax.hlines(float(r.tr_h), lo[h][0], hi[h][-1], colors=color, lw=0.9, ls=":")
+    ax.set_xscale("log")
+    ax.set_xlim(lo[0], hi[-1])
+    ax.set_xticks(b.center_hz, [f"{v:g}" for v in b.nominal_hz], rotation=60, fontsize=8)
+    ax.minorticks_off()
+    ax.set_xlabel("one-third-octave band (nominal centre, Hz)")
+    ax.set_ylabel("band transmissibility TR = rms |Z_tp / Z_H| (-)")
+    ax.set_title(
+        "ISO 10819 glove transmissibility from the model (model-based estimate, not a certification)",
+        fontsize=10,
+    )
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7.5, loc="lower left")
+    return fig
+
+
+@dataclass(frozen=True)
+class ExposureTable:
+    """Exposure to each tool without and with each glove (model-based estimates): ``exposures[tool]``
+    maps each glove label to an ``analytics.iso.Exposure`` for ``hours`` per day."""
+
+    hours: float
+    exposures: dict[str, dict[str, Exposure]]
+
+    @property
+    def header(self) -> list[str]:
+        return [
+            "tool",
+            "glove",
+            "a_hw without glove (m/s^2)",
+            "a_hw with glove (m/s^2)",
+            "TR_w (-)",
+            f"A(8) for {self.hours:g} h with glove (m/s^2)",
+            "hours to EAV 2.5 m/s^2 without / with",
+            "hours to ELV 5 m/s^2 without / with",
+        ]
+
+    def rows(self) -> list[list[str]]:
+        """One row per tool and glove, numbers formatted for a table."""
+        out = []
+        for tool, by_glove in self.exposures.items():
+            for glove, e in by_glove.items():
+                d = e.to_dict()
+
+                def both(key: str, d=d) -> str:
+                    return f"{float(d[key]['without_glove']):.2f} / {float(d[key]['with_glove']):.2f}"
+
+                out.append(
+                    [
+                        tool,
+                        glove,
+                        f"{d['a_hw']['without_glove']:.2f}",
+                        f"{float(d['a_hw']['with_glove']):.2f}",
+                        f"{float(d['tr_w']):.3f}",
+                        f"{float(d['a8']['with_glove']):.2f}",
+                        both("hours_to_eav"),
+                        both("hours_to_elv"),
+                    ]
+                )
+        return out
+
+    def to_markdown(self) -> str:
+        """The table in Markdown, with the caveats under it."""
+        lines = ["| " + " | ".join(self.header) + " |", "|" + "---|" * len(self.header)]
+        lines += ["| " + " | ".join(r) + " |" for r in self.rows()]
+        return "\n".join(lines) + "\n\n" + EXPOSURE_CAVEAT + "\n"
+
+
+#: The caveat under every exposure table.
+EXPOSURE_CAVEAT = (
+    f"{MODEL_CAVEAT} The tool spectra are illustrative shapes, not measurements. {ONE_AXIS_NOTE} "
+    f"{EXTRAPOLATION_CAVEAT}"
+)
+
+
+def exposure_table_data(
+    gloves: Mapping[str, Mapping[str, float]] | None = None,
+    tools: Sequence[str] | None = None,
+    hours: float = 8.0,
+) -> ExposureTable:
+    """Exposure to each tool (default: the built-in illustrative spectra) for ``hours`` per day,
+    without and with each glove (glove parameter mappings on Table 1's hand; default Table 1's glove
+    and the paper's optimum). One batched evaluation of every glove per tool."""
+    gloves = default_iso_gloves() if gloves is None else gloves
+    tools = list(builtin_tools()) if tools is None else list(tools)
+    labels = list(gloves)
+    X = np.array([[{**TABLE1, **gloves[g]}[p] for p in GLOVE_PARAMETERS] for g in labels])
+    system = GLOVED.matrices(glove_parameters(X))
+    table: dict[str, dict[str, Exposure]] = {}
+    for tool in tools:
+        e = exposure(system, tool_spectrum(tool), hours)
+        table[tool] = {g: replace(e, tr=e.tr[i]) for i, g in enumerate(labels)}
+    return ExposureTable(float(hours), table)
+
+
+def plot_exposure_table(data: ExposureTable) -> Figure:
+    """The exposure table drawn as a figure, with the caveats under it."""
+    rows = data.rows()
+    fig = Figure(figsize=(13, 1.8 + 0.36 * (len(rows) + 2)))
+    ax = fig.subplots()
+    ax.axis("off")
+    header = [
+        h.replace(" (m/s^2)", "\n(m/s²)").replace(" without / with", "\nwithout / with") for h in data.header
+    ]
+    ax.set_position((0.01, 0.2, 0.98, 0.7))
+    t = ax.table(cellText=rows, colLabels=header, cellLoc="center", bbox=(0, 0, 1, 1))
+    t.auto_set_font_size(False)
+    t.set_fontsize(8)
+    for (r, _), cell in t.get_celld().items():
+        if r == 0:
+            cell.set_facecolor("#f0f0f0")
+    ax.set_title(
+        f"W_h-weighted exposure for {data.hours:g} h per day, without and with the glove", fontsize=10
+    )
+    fig.text(0.01, 0.02, fill(EXPOSURE_CAVEAT, 190), fontsize=7.5, va="bottom")
     return fig

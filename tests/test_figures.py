@@ -46,3 +46,40 @@ def test_figures_render_to_png_and_svg(tmp_path, make, assert_real_png):
     png, svg = figures.save(make(), tmp_path, "fig")
     assert_real_png(png)
     assert svg.read_text().lstrip().startswith("<?xml") and "<svg" in svg.read_text()
+
+
+def test_iso10819_chart_data_and_render(tmp_path, assert_real_png):
+    from analytics.iso import glove_iso10819
+
+    data = figures.iso10819_data()
+    assert list(data.results) == ["Table 1 glove (Dong et al.)", "paper's optimum"]
+    np.testing.assert_allclose(
+        data.results["paper's optimum"].tr, glove_iso10819("paper-optimum").tr, rtol=1e-14
+    )
+    np.testing.assert_allclose(
+        data.results["Table 1 glove (Dong et al.)"].tr, glove_iso10819().tr, rtol=1e-14
+    )
+    fig = figures.plot_iso10819(data)
+    text = " ".join(t.get_text() for t in fig.axes[0].get_legend().get_texts()) + fig.axes[0].get_title()
+    assert "extrapolated" in text and "model-based estimate" in text and "0.90" in text and "0.60" in text
+    (png,) = figures.save(fig, tmp_path, "iso", ("png",))
+    assert_real_png(png)
+
+
+def test_exposure_table_is_the_batched_exposure_of_each_glove(tmp_path, assert_real_png):
+    from analytics.iso import tool_exposure
+
+    data = figures.exposure_table_data(tools=["rotary-illustrative", "grinder-illustrative"], hours=4.0)
+    assert len(data.rows()) == 4 and data.hours == 4.0
+    for tool, params, label in (
+        ("rotary-illustrative", "paper-optimum", "paper's optimum"),
+        ("grinder-illustrative", "table1", "Table 1 glove (Dong et al.)"),
+    ):
+        want = tool_exposure(tool, 4.0, params).to_dict()
+        got = data.exposures[tool][label].to_dict()
+        assert float(got["a8"]["with_glove"]) == pytest.approx(float(want["a8"]["with_glove"]), rel=1e-12)
+        assert float(got["tr_w"]) == pytest.approx(float(want["tr_w"]), rel=1e-12)
+    md = data.to_markdown()
+    assert "illustrative shapes, not measurements" in md and "Model-based estimate" in md and "500 Hz" in md
+    (png,) = figures.save(figures.plot_exposure_table(data), tmp_path, "exposure", ("png",))
+    assert_real_png(png)
