@@ -426,3 +426,20 @@ def test_help_states_units(cli, capsys):
         cli("exposure", "--help")
     text = capsys.readouterr().out
     assert "m/s^2" in text and "hours" in text
+
+
+def test_fast_iso_objectives_equal_the_library():
+    rng = np.random.default_rng(11)
+    X = np.vstack([GLOVE_LOWER + rng.random((6, 14)) * (GLOVE_UPPER - GLOVE_LOWER), PAPER_OPTIMUM])
+    S = GLOVED.matrices(glove_parameters(X))
+    tools = {n: iso.tool_spectrum(n) for n in ("percussive-illustrative", "grinder-illustrative")}
+    fast = iso.FastIso(tools)
+    tr, n_fallback = fast.band_tr(S)
+    r = iso.iso10819(S, BARE.matrices(TABLE1))
+    np.testing.assert_allclose(fast.tr_m(tr), r.tr_m, rtol=1e-9)
+    np.testing.assert_allclose(fast.tr_h(tr), r.tr_h, rtol=1e-9)
+    for name, spec in tools.items():
+        np.testing.assert_allclose(fast.a8(tr, name), iso.exposure(S, spec, 8.0).a_hw_with, rtol=1e-9)
+    only_iso = iso.FastIso()
+    assert len(only_iso.bands) == 18 and n_fallback == 0
+    np.testing.assert_allclose(only_iso.tr_h(only_iso.band_tr(S)[0]), r.tr_h, rtol=1e-9)
