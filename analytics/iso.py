@@ -289,6 +289,12 @@ class Iso10819:
         return self.tr[..., _mask(self.bands, TR_H_BANDS)].mean(axis=-1)
 
     @property
+    def tr_h_fitted(self) -> np.ndarray:
+        """Mean of the band values 200-500 Hz only (5 bands, the paper's fitted range), ``(...)``: a
+        sensitivity check on the extrapolation, not an ISO 10819 quantity."""
+        return self.tr[..., _mask(self.bands, (TR_H_BANDS[0], FITTED_UP_TO_HZ))].mean(axis=-1)
+
+    @property
     def passes_m(self) -> np.ndarray:
         return self.tr_m <= CRITERIA["tr_m"]
 
@@ -374,6 +380,8 @@ class Iso10819:
         lines += [
             f"* {EXTRAPOLATION_CAVEAT}",
             self.verdict(),
+            f"Without the extrapolated bands, the mean over 200-500 Hz (not an ISO 10819 quantity) is "
+            f"{float(self.tr_h_fitted):.3f}.",
             f"(Gauss-Legendre, {self.nodes_per_band} nodes per band; halving them changes a band value "
             f"by at most {self.quadrature_change:.1e})",
         ]

@@ -443,3 +443,9 @@ def test_fast_iso_objectives_equal_the_library():
     only_iso = iso.FastIso()
     assert len(only_iso.bands) == 18 and n_fallback == 0
     np.testing.assert_allclose(only_iso.tr_h(only_iso.band_tr(S)[0]), r.tr_h, rtol=1e-9)
+
+
+def test_tr_h_over_the_fitted_bands_only():
+    r = iso.glove_iso10819("paper-optimum")
+    assert float(r.tr_h_fitted) == pytest.approx(np.mean(r.tr[9:14]), rel=1e-14)  # 200-500 Hz
+    assert "200-500 Hz" in r.to_table()
