@@ -9,6 +9,12 @@ c4..c7 [N s/m]}`` within the paper's bounds (or a bounds file). The paper used M
 eigendecomposition and a closed-form pole-residue evaluation (``analytics.fast_response``). The
 bare hand does not depend on the glove, so its response is solved once, exactly.
 
+Other objectives (``OptimizeSettings.objectives``, any two of ``OBJECTIVE_KINDS``): the ISO 10819
+figures ``tr_m`` and ``tr_h`` and ``exposure:TOOL``, the glove's daily exposure A(8) for a tool used
+8 h a day (``analytics.iso``; model-based estimates, TR_H extrapolated above 500 Hz). They run on the
+same batched fast path (``analytics.iso.FastIso``: pole-residue magnitudes of the palm tissue and
+the handle at fixed Gauss-Legendre nodes in each one-third-octave band).
+
 The paper's reported optimum and Table 1's glove are comparison points (ERRATA points 6 and 9):
 Table 1's glove lies outside the bounds, and :func:`optimize` counts how many front designs
 dominate the paper's optimum.
@@ -29,6 +35,7 @@ from pymoo.operators.crossover.sbx import SBX
 from pymoo.operators.mutation.pm import PM
 from pymoo.optimize import minimize
 
+from analytics import iso
 from analytics.fast_response import output_magnitude
 from analytics.hbm import FINGER, PALM, frequency_grid, frequency_response, relative_transmissibility
 from analytics.modes import modes
@@ -46,8 +53,50 @@ from havmj.hand_arm import (
 )
 from havmj.mechanism import DAMPING_MAX_N_S_PER_M, MASS_LIMITS_KG, STIFFNESS_MAX_N_PER_M, read_toml
 
-#: Objective names, in the order of the columns of ``F``.
+#: The default objectives (the paper's pair), in the order of the columns of ``F``.
 OBJECTIVES = ("area_palm", "area_finger")
+
+#: The objectives ``optimize`` knows (any two, both minimised) and their units. ``exposure:TOOL``
+#: is the glove's A(8) for TOOL (a built-in spectrum name or a CSV file, see ``analytics.iso``)
+#: used 8 h a day, i.e. its W_h-weighted acceleration with the glove.
+OBJECTIVE_KINDS = {"area_palm": "Hz", "area_finger": "Hz", "tr_m": "-", "tr_h": "-", "exposure:TOOL": "m/s^2"}
+AREAS = ("area_palm", "area_finger")
+ISO_FIGURES = ("tr_m", "tr_h")
+EXPOSURE = "exposure:"
+
+
+def objective_unit(name: str) -> str:
+    """Unit of an objective: Hz (areas), - (TR_M, TR_H), m/s^2 (exposure)."""
+    return OBJECTIVE_KINDS["exposure:TOOL" if name.startswith(EXPOSURE) else name]
+
+
+def objective_label(name: str, freq_hz: np.ndarray | None = None) -> str:
+    """Axis label of an objective, with its unit (and the caveats of the ISO figures)."""
+    span = "" if freq_hz is None else f", {freq_hz[0]:g}-{freq_hz[-1]:g} Hz"
+    if name in AREAS:
+        part = "palm" if name == "area_palm" else "finger"
+        return f"area under relative {part} transmissibility{span} (Hz)"
+    if name == "tr_m":
+        return "ISO 10819 TR_M, 25-200 Hz (-), model-based estimate"
+    if name == "tr_h":
+        return "ISO 10819 TR_H, 200-1250 Hz (-), model-based estimate, extrapolated above 500 Hz"
+    return f"A(8) with the glove, {name[len(EXPOSURE) :]} 8 h a day (m/s^2), model-based estimate"
+
+
+def parse_objectives(spec: str | tuple[str, ...] | list[str]) -> tuple[str, str]:
+    """Two distinct objective names from ``"A,B"`` (or a sequence); a one-line error otherwise."""
+    names = [n.strip() for n in spec.split(",")] if isinstance(spec, str) else [str(n).strip() for n in spec]
+    known = ", ".join(OBJECTIVE_KINDS)
+    if len(names) != 2 or not all(names):
+        raise HavmjError(f"objectives: expected two names 'A,B' from {known}, got {spec!r}")
+    for n in names:
+        if n not in OBJECTIVE_KINDS or n == "exposure:TOOL":
+            if not (n.startswith(EXPOSURE) and len(n) > len(EXPOSURE)):
+                raise HavmjError(f"objectives: unknown objective {n!r} (choose two of {known})")
+    if names[0] == names[1]:
+        raise HavmjError(f"objectives: the two objectives must differ, got {spec!r}")
+    return names[0], names[1]
+
 
 #: Table 1's glove as a vector in ``GLOVE_PARAMETERS`` order (outside the bounds, ERRATA point 6).
 TABLE1_GLOVE = np.array([TABLE1[p] for p in GLOVE_PARAMETERS], float)
@@ -75,7 +124,8 @@ class OptimizeSettings:
 
     ``pop`` and ``gens``: population size and number of generations (``pop * gens`` evaluations at
     most); ``seed``: the same seed gives the same front; ``fmin, fmax, df``: the frequency grid of
-    the areas in Hz; ``algorithm``: one of ``ALGORITHMS``.
+    the areas in Hz; ``algorithm``: one of ``ALGORITHMS``; ``objectives``: two of
+    ``OBJECTIVE_KINDS`` (default the paper's areas).
     """
 
     pop: int = 100
@@ -85,6 +135,7 @@ class OptimizeSettings:
     fmax: float = 500.0
     df: float = 1.0
     algorithm: str = "nsga2"
+    objectives: tuple[str, ...] = OBJECTIVES
 
     def check(self) -> OptimizeSettings:
         """One-line ``HavmjError`` for impossible settings, before any work starts; returns self."""
@@ -95,7 +146,17 @@ class OptimizeSettings:
                 f"algorithm: unknown algorithm {self.algorithm!r} (choose from {', '.join(ALGORITHMS)})"
             )
         self.grid()
+        parse_objectives(self.objectives)
+        self.tools()
         return self
+
+    def tools(self) -> dict[str, iso.ToolSpectrum]:
+        """The tool spectra of the ``exposure:TOOL`` objectives, by TOOL (read and checked)."""
+        return {
+            o[len(EXPOSURE) :]: iso.tool_spectrum(o[len(EXPOSURE) :])
+            for o in self.objectives
+            if o.startswith(EXPOSURE)
+        }
 
     def grid(self) -> np.ndarray:
         """The frequency grid of the areas, Hz, shape ``(F,)``."""
@@ -106,6 +167,7 @@ class OptimizeSettings:
         return (
             f"{self.algorithm}, pop {self.pop}, {self.gens} generations, seed {self.seed}, "
             f"{self.fmin:g}-{self.fmax:g} Hz every {self.df:g} Hz"
+            + ("" if tuple(self.objectives) == OBJECTIVES else f", objectives {','.join(self.objectives)}")
         )
 
 
@@ -179,16 +241,21 @@ def trapezoid_weights(freq_hz: np.ndarray) -> np.ndarray:
 
 
 class GloveProblem(Problem):
-    """pymoo problem: 14 glove parameters -> (area under relative palm curve, same for fingers), Hz.
+    """pymoo problem: 14 glove parameters -> two objectives (default: the areas under the relative
+    palm and finger curves, Hz).
 
     Parameters
     ----------
-    freq_hz : frequency grid in Hz, ``(F,)``; default 0-500 Hz every 1 Hz.
+    freq_hz : frequency grid of the areas in Hz, ``(F,)``; default 0-500 Hz every 1 Hz.
     bounds : box bounds (default: the paper's).
     hand : the 18 hand parameters and anything else of ``TABLE1`` (default: Table 1's).
+    objectives : two of ``OBJECTIVE_KINDS`` (see ``parse_objectives``); default ``OBJECTIVES``.
 
-    ``_evaluate`` receives the population ``x`` ``(N, 14)`` and fills ``out["F"]`` ``(N, 2)``.
-    ``n_evals`` counts designs evaluated, ``n_fallback`` those that needed the plain solve.
+    ``_evaluate`` receives the population ``x`` ``(N, 14)`` and fills ``out["F"]`` ``(N, 2)``: one
+    batched assembly, then the area outputs (``zp``, ``zf``) and/or the ISO outputs (``ztp``,
+    ``zH`` at the band nodes) on the pole-residue fast path; no Python loop over designs or
+    frequencies. ``n_evals`` counts designs evaluated, ``n_fallback`` those that needed the plain
+    solve.
     """
 
     def __init__(
@@ -196,7 +263,9 @@ class GloveProblem(Problem):
         freq_hz: np.ndarray | None = None,
         bounds: Bounds | None = None,
         hand: Mapping[str, float] | None = None,
+        objectives: tuple[str, ...] | list[str] | str = OBJECTIVES,
     ) -> None:
+        self.objectives = parse_objectives(objectives)
         self.glove_bounds = bounds or paper_bounds()
         self.freq_hz = frequency_grid() if freq_hz is None else np.asarray(freq_hz, float)
         self.hand = dict(TABLE1 if hand is None else hand)
@@ -208,29 +277,65 @@ class GloveProblem(Problem):
         #: The gloved model's palm and finger DOFs (``zp``, ``zf``).
         self.outputs = tuple(GLOVED.role_dofs[r] for r in (PALM, FINGER))
         self._weights_over_bare = self.weights / self.bare_magnitude
+        self.tools = {
+            o[len(EXPOSURE) :]: iso.tool_spectrum(o[len(EXPOSURE) :])
+            for o in self.objectives
+            if o.startswith(EXPOSURE)
+        }
+        needs_iso = any(o in ISO_FIGURES for o in self.objectives) or bool(self.tools)
+        #: The ISO fast path (band nodes, W_h-weighted tool spectra), if an objective needs it.
+        self.iso = iso.FastIso(self.tools) if needs_iso else None
         self.n_evals = 0
         self.n_fallback = 0
         super().__init__(
             n_var=len(GLOVE_PARAMETERS), n_obj=2, xl=self.glove_bounds.lower, xu=self.glove_bounds.upper
         )
 
-    def relative(self, x: np.ndarray) -> np.ndarray:
-        """Relative transmissibility of palm and fingers, ``(N, 2, F)``, for designs ``x`` ``(N, 14)``."""
-        system = GLOVED.matrices(glove_parameters(np.atleast_2d(x), self.hand))
-        mag, n_fallback = output_magnitude(system, self.freq_hz, self.outputs)
-        self.n_fallback += n_fallback
-        return mag / self.bare_magnitude
+    def _system(self, x: np.ndarray):
+        return GLOVED.matrices(glove_parameters(np.atleast_2d(x), self.hand))
 
-    def areas(self, x: np.ndarray) -> np.ndarray:
-        """Objectives ``(N, 2)`` in Hz (area palm, area finger) for designs ``x`` ``(N, 14)``:
-        ``sum_f |Z_gloved| * w_f / |Z_bare|`` with the trapezoid weights ``w_f`` (Hz)."""
-        system = GLOVED.matrices(glove_parameters(np.atleast_2d(x), self.hand))
+    def _area_columns(self, system) -> np.ndarray:
         mag, n_fallback = output_magnitude(system, self.freq_hz, self.outputs)
         self.n_fallback += n_fallback
         return np.einsum("nkf,kf->nk", mag, self._weights_over_bare)
 
+    def relative(self, x: np.ndarray) -> np.ndarray:
+        """Relative transmissibility of palm and fingers, ``(N, 2, F)``, for designs ``x`` ``(N, 14)``."""
+        mag, n_fallback = output_magnitude(self._system(x), self.freq_hz, self.outputs)
+        self.n_fallback += n_fallback
+        return mag / self.bare_magnitude
+
+    def areas(self, x: np.ndarray) -> np.ndarray:
+        """Areas ``(N, 2)`` in Hz (area palm, area finger) for designs ``x`` ``(N, 14)``:
+        ``sum_f |Z_gloved| * w_f / |Z_bare|`` with the trapezoid weights ``w_f`` (Hz)."""
+        return self._area_columns(self._system(x))
+
+    def objective_values(self, x: np.ndarray) -> np.ndarray:
+        """The objectives ``(N, 2)`` (``self.objectives``, units ``objective_unit``) of designs ``x``
+        ``(N, 14)``."""
+        system = self._system(x)
+        values: dict[str, np.ndarray] = {}
+        if any(o in AREAS for o in self.objectives):
+            a = self._area_columns(system)
+            values.update(area_palm=a[:, 0], area_finger=a[:, 1])
+        if self.iso is not None:
+            tr, n_fallback = self.iso.band_tr(system)
+            self.n_fallback += n_fallback
+            values.update(tr_m=self.iso.tr_m(tr), tr_h=self.iso.tr_h(tr))
+            values.update({f"{EXPOSURE}{t}": self.iso.a8(tr, t) for t in self.tools})
+        return np.stack([values[o] for o in self.objectives], axis=-1)
+
+    def ref_point(self) -> np.ndarray:
+        """``(2,)``: each objective's value for a glove that changes nothing (relative and band
+        transmissibility 1 everywhere): ``fmax - fmin`` Hz for an area, 1 for TR_M and TR_H, the
+        tool's A(8) without a glove for an exposure."""
+        f = self.freq_hz
+        ref = {"area_palm": f[-1] - f[0], "area_finger": f[-1] - f[0], "tr_m": 1.0, "tr_h": 1.0}
+        ref.update({f"{EXPOSURE}{t}": self.iso.a8(np.ones(len(self.iso.bands)), t) for t in self.tools})
+        return np.array([ref[o] for o in self.objectives], float)
+
     def _evaluate(self, x, out, *args, **kwargs):
-        out["F"] = self.areas(x)
+        out["F"] = self.objective_values(x)
         self.n_evals += len(x)
 
 
@@ -283,7 +388,7 @@ class Progress:
     generation: int
     generations: int
     n_evals: int
-    best: np.ndarray  # (2,) lowest area_palm and area_finger so far on the front, Hz
+    best: np.ndarray  # (2,) lowest value of each objective so far on the front (objective_unit)
     hypervolume: float  # Hz^2, w.r.t. the run's reference point
 
 
@@ -292,9 +397,10 @@ class OptimizeResult:
     """A Pareto front and how it was found.
 
     ``X`` ``(P, 14)`` glove designs (SI units, ``GLOVE_PARAMETERS`` order) and ``F`` ``(P, 2)``
-    their areas in Hz (``OBJECTIVES``), sorted by ascending ``area_palm``. ``ref_point`` (Hz) is
-    the area of a glove with relative transmissibility 1 at every frequency, ``fmax - fmin`` for
-    both objectives; ``hypervolume`` (Hz^2) is measured from it.
+    their objectives (``objectives``, default the areas in Hz), sorted by ascending first objective.
+    ``ref_point`` is each objective's value for a glove that changes nothing
+    (``GloveProblem.ref_point``: ``fmax - fmin`` Hz for the areas); ``hypervolume`` (product of the
+    objectives' units) is measured from it.
     """
 
     X: np.ndarray
@@ -328,6 +434,11 @@ class OptimizeResult:
     def seed(self) -> int:
         return self.settings.seed
 
+    @property
+    def objectives(self) -> tuple[str, str]:
+        """The two objectives, in the order of the columns of ``F``."""
+        return parse_objectives(self.settings.objectives)
+
     def parameters(self, row: int) -> dict[str, float]:
         """Every model parameter of front row ``row``: the hand with that glove (SI units)."""
         return {**self.hand, **self.design(row)}
@@ -348,8 +459,12 @@ class OptimizeResult:
 
     @property
     def extremes(self) -> dict[str, int]:
-        """Rows of the designs with the lowest palm and the lowest finger area."""
-        return {"best_palm": int(np.argmin(self.F[:, 0])), "best_finger": int(np.argmin(self.F[:, 1]))}
+        """Rows of the designs with the lowest value of each objective: ``best_palm`` and
+        ``best_finger`` for the areas, ``best_<objective>`` otherwise."""
+        names = {"area_palm": "best_palm", "area_finger": "best_finger"}
+        return {
+            names.get(o, f"best_{o}"): int(np.argmin(self.F[:, i])) for i, o in enumerate(self.objectives)
+        }
 
     def design(self, row: int) -> dict[str, float]:
         """Glove parameters of front row ``row`` as ``{name: value}`` (SI units)."""
@@ -414,8 +529,8 @@ def optimize(
     algo = _algorithm(algorithm, int(pop))
     t0 = time.perf_counter()
     f = settings.grid()
-    problem = GloveProblem(f, bounds, hand)
-    ref = np.full(2, f[-1] - f[0])
+    problem = GloveProblem(f, bounds, hand, settings.objectives)
+    ref = problem.ref_point()
     monitor = _Monitor(problem, int(gens), ref, progress)
     res = minimize(problem, algo, ("n_gen", int(gens)), seed=int(seed), callback=monitor, verbose=False)
     wall = time.perf_counter() - t0
@@ -434,8 +549,8 @@ def optimize(
         wall_time_s=wall,
         ref_point=ref,
         hypervolume=hypervolume(F, ref),
-        paper_optimum_F=problem.areas(PAPER_OPTIMUM)[0],
-        table1_F=problem.areas(TABLE1_GLOVE)[0],
+        paper_optimum_F=problem.objective_values(PAPER_OPTIMUM)[0],
+        table1_F=problem.objective_values(TABLE1_GLOVE)[0],
         hypervolume_history=np.array(monitor.history),
         hand=dict(problem.hand),
     )
@@ -474,29 +589,117 @@ class KneeCheck:
         return {f.name: getattr(self, f.name) for f in fields(self)}
 
 
+def plain_objectives(
+    X: np.ndarray, objectives: tuple[str, ...], freq_hz: np.ndarray, hand: Mapping[str, float] | None = None
+) -> np.ndarray:
+    """Objectives ``(N, 2)`` of designs ``X`` ``(N, 14)`` by the plain solver, independent of the
+    fast path: areas by ``plain_areas``; TR_M and TR_H by ``analytics.iso.iso10819`` (batched
+    ``np.linalg.solve``, band integration converged); exposures by ``analytics.iso.exposure``."""
+    names = parse_objectives(objectives)
+    params = glove_parameters(np.atleast_2d(X), hand)
+    gloved, bare = GLOVED.matrices(params), BARE.matrices(params)
+    values: dict[str, np.ndarray] = {}
+    if any(o in AREAS for o in names):
+        t = relative_transmissibility(gloved, bare, freq_hz)
+        values.update(area_palm=t.area_palm, area_finger=t.area_finger)
+    if any(o in ISO_FIGURES for o in names):
+        r = iso.iso10819(gloved, bare)
+        values.update(tr_m=r.tr_m, tr_h=r.tr_h)
+    for o in names:
+        if o.startswith(EXPOSURE):
+            values[o] = iso.exposure(gloved, iso.tool_spectrum(o[len(EXPOSURE) :]), 8.0).a_hw_with
+    return np.stack([values[o] for o in names], axis=-1)
+
+
+@dataclass(frozen=True)
+class FrontIso:
+    """ISO 10819 figures of every front design by the plain solver (``analytics.iso.iso10819``,
+    converged band integration), whatever the objectives: ``tr_m``, ``tr_h`` ``(P,)`` (-).
+    Model-based estimates; TR_H is extrapolated above 500 Hz."""
+
+    tr_m: np.ndarray
+    tr_h: np.ndarray
+    objectives: tuple[str, ...] = OBJECTIVES
+
+    @property
+    def passes(self) -> np.ndarray:
+        """``(P,)``: the design meets both criteria (TR_M <= 0.90 and TR_H <= 0.60)."""
+        return (self.tr_m <= iso.CRITERIA["tr_m"]) & (self.tr_h <= iso.CRITERIA["tr_h"])
+
+    @property
+    def n_pass(self) -> int:
+        return int(self.passes.sum())
+
+    def sentence(self) -> str:
+        """What the front says about ISO 10819, in one sentence."""
+        crit = f"TR_M <= {iso.CRITERIA['tr_m']:.2f} and TR_H <= {iso.CRITERIA['tr_h']:.2f}"
+        best = f"best on the front: TR_M {self.tr_m.min():.3f}, TR_H {self.tr_h.min():.3f}"
+        if self.n_pass:
+            return (
+                f"{self.n_pass} of {self.tr_m.size} front designs meet both ISO 10819 criteria ({crit}) "
+                "in the model (model-based estimates; TR_H is extrapolated above 500 Hz)."
+            )
+        if set(self.objectives) == set(ISO_FIGURES):
+            return (
+                f"No glove within the bounds passes ISO 10819 in the model: the whole TR_M-TR_H front "
+                f"misses {crit} ({best}; model-based estimates)."
+            )
+        return (
+            f"None of the {self.tr_m.size} front designs meets both ISO 10819 criteria ({crit}; {best}); "
+            f"this front minimises {' and '.join(self.objectives)}, not TR_M and TR_H."
+        )
+
+    def to_dict(self) -> dict[str, Any]:
+        return {
+            "criteria": dict(iso.CRITERIA),
+            "n_pass_iso10819": self.n_pass,
+            "passing_rows": np.flatnonzero(self.passes),
+            "tr_m": self.tr_m,
+            "tr_h": self.tr_h,
+            "verdict": self.sentence(),
+            "caveat": f"{iso.MODEL_CAVEAT} {iso.EXTRAPOLATION_CAVEAT}",
+        }
+
+
+def front_iso10819(result: OptimizeResult) -> FrontIso:
+    """:class:`FrontIso` of a front (one batched plain evaluation of every design)."""
+    params = glove_parameters(result.X, result.hand)
+    r = iso.iso10819(GLOVED.matrices(params), BARE.matrices(params))
+    return FrontIso(np.atleast_1d(r.tr_m), np.atleast_1d(r.tr_h), result.objectives)
+
+
 @dataclass(frozen=True)
 class Recheck:
-    """A front re-checked with independent computations: ``max_rel_area_error`` is the largest
-    relative difference between the front's areas and the plain solver's over every design."""
+    """A front re-checked with independent computations: ``max_rel_objective_error`` is the largest
+    relative difference between the front's objectives and the plain solver's over every design;
+    ``iso10819`` the ISO 10819 figures of every front design."""
 
-    max_rel_area_error: float
+    max_rel_objective_error: float
     knee: KneeCheck
+    iso10819: FrontIso
+
+    @property
+    def max_rel_area_error(self) -> float:
+        """``max_rel_objective_error`` under its name for the default (area) objectives."""
+        return self.max_rel_objective_error
 
 
 def recheck(result: OptimizeResult) -> Recheck:
-    """Re-check a front: every design's areas by the plain solver, and the knee (see ``KneeCheck``)."""
+    """Re-check a front: every design's objectives by the plain solver, the knee (see
+    ``KneeCheck``), and every design's ISO 10819 figures (``FrontIso``)."""
     f = result.freq_hz
-    plain = plain_areas(result.X, f, result.hand)
+    plain = plain_objectives(result.X, result.objectives, f, result.hand)
     err = float(np.max(np.abs(plain - result.F) / np.abs(plain)))
     k = result.knee
     m = modes(GLOVED.mechanism(result.parameters(k)))
     params = glove_parameters(result.X[k], result.hand)
     t = relative_transmissibility(GLOVED.matrices(params), BARE.matrices(params), f)
     fine = frequency_grid(f[0], f[-1], (f[1] - f[0]) / 2)
+    full = np.array([t.area_palm, t.area_finger])
     half = plain_areas(result.X[k], fine, result.hand)[0]
     jp, jf = int(np.argmax(t.relative_palm)), int(np.argmax(t.relative_finger))
     return Recheck(
-        max_rel_area_error=err,
+        max_rel_objective_error=err,
         knee=KneeCheck(
             row=k,
             natural_freq_hz=m.freq_hz,
@@ -505,6 +708,7 @@ def recheck(result: OptimizeResult) -> Recheck:
             palm_peak_freq_hz=float(f[jp]),
             finger_peak_relative_transmissibility=float(t.relative_finger[jf]),
             finger_peak_freq_hz=float(f[jf]),
-            area_rel_change_half_step=np.abs(half - result.F[k]) / result.F[k],
+            area_rel_change_half_step=np.abs(half - full) / full,
         ),
+        iso10819=front_iso10819(result),
     )

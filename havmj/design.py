@@ -19,14 +19,15 @@ from typing import Any
 import numpy as np
 
 from analytics.optimize import (
+    AREAS,
     DEFAULTS,
-    OBJECTIVES,
     TABLE1_GLOVE,
     Bounds,
     OptimizeResult,
     OptimizeSettings,
     Progress,
     Recheck,
+    objective_unit,
     optimize,
     recheck,
 )
@@ -43,9 +44,19 @@ UNIT_TAGS = {"kg": "kg", "N/m": "N_per_m", "N s/m": "N_s_per_m"}
 FILES = ("pareto.csv", "summary.json", "pareto.png")
 
 
+#: Column-name suffix of each objective unit in ``pareto.csv`` (the ISO figures are ratios).
+OBJECTIVE_TAGS = {"Hz": "_Hz", "-": "", "m/s^2": "_m_per_s2"}
+
+
 def column(name: str) -> str:
     """``pareto.csv`` column of a glove parameter, e.g. ``k4_N_per_m``."""
     return f"{name}_{UNIT_TAGS[unit(name)]}"
+
+
+def objective_column(name: str) -> str:
+    """``pareto.csv`` column of an objective: ``area_palm_Hz``, ``tr_m``,
+    ``exposure:grinder-illustrative_m_per_s2``."""
+    return name + OBJECTIVE_TAGS[objective_unit(name)]
 
 
 @dataclass(frozen=True)
@@ -96,14 +107,20 @@ class DesignRun:
         return GLOVED.mechanism(r.parameters(r.knee), name="gloved-knee")
 
     def summary(self) -> dict[str, Any]:
-        """The ``summary.json`` content (areas in Hz, hypervolume in Hz^2, parameters in SI units)."""
+        """The ``summary.json`` content (areas in Hz, the ISO figures TR_M and TR_H as ratios,
+        exposures in m/s^2, hypervolume in the product of the objectives' units, parameters in SI
+        units)."""
         r = self.result
         f = r.freq_hz
+        names = r.objectives
         knee = {**_design(r, r.knee), **{k: v for k, v in self.recheck.knee.to_dict().items() if k != "row"}}
+        units = {o: objective_unit(o) for o in names}
+        front_iso = self.recheck.iso10819
         out = {
             "units": {
                 "area": "Hz (integral of relative transmissibility over frequency)",
-                "hypervolume": "Hz^2",
+                "objectives": units,
+                "hypervolume": " x ".join(units.values()),
                 "params": {p: unit(p) for p in GLOVE_PARAMETERS},
             },
             "settings": {
@@ -123,21 +140,21 @@ class DesignRun:
             "wall_time_s": r.wall_time_s,
             "n_evals": r.n_evals,
             "n_fallback_plain_solve": r.n_fallback,
-            "objectives": list(OBJECTIVES),
+            "objectives": list(names),
+            "pareto_csv_columns": [objective_column(o) for o in names],
             "hypervolume": {
                 "value": r.hypervolume,
                 "ref_point": r.ref_point,
-                "ref_point_meaning": "areas of a glove with relative transmissibility 1 at every frequency",
+                "ref_point_meaning": "objectives of a glove that changes nothing (relative and band "
+                "transmissibility 1 at every frequency)",
             },
             "n_front": len(r.F),
             "paper_optimum": {
-                "area_palm": r.paper_optimum_F[0],
-                "area_finger": r.paper_optimum_F[1],
+                **dict(zip(names, r.paper_optimum_F, strict=True)),
                 "params": dict(zip(GLOVE_PARAMETERS, PAPER_OPTIMUM.tolist(), strict=True)),
             },
             "table1_glove": {
-                "area_palm": r.table1_F[0],
-                "area_finger": r.table1_F[1],
+                **dict(zip(names, r.table1_F, strict=True)),
                 "params": dict(zip(GLOVE_PARAMETERS, TABLE1_GLOVE.tolist(), strict=True)),
                 "note": "outside the optimisation bounds (ERRATA point 6)",
             },
@@ -145,11 +162,20 @@ class DesignRun:
             "dominating_rows": np.flatnonzero(r.dominating),
             "extremes": {name: _design(r, row) for name, row in r.extremes.items()},
             "knee": knee,
-            "recheck": {"max_rel_area_error_vs_plain_solve": self.recheck.max_rel_area_error},
+            "recheck": self._recheck_summary(),
+            "n_pass_iso10819": front_iso.n_pass,
+            "iso10819": front_iso.to_dict(),
             "knee_validation": None if self.knee_validation is None else self.knee_validation.to_dict(),
         }
         if self.front_validation is not None:
             out["front_validation"] = self.front_validation.to_dict()
+        return out
+
+    def _recheck_summary(self) -> dict[str, float]:
+        err = self.recheck.max_rel_objective_error
+        out = {"max_rel_objective_error_vs_plain_solve": err}
+        if all(o in AREAS for o in self.result.objectives):
+            out["max_rel_area_error_vs_plain_solve"] = err
         return out
 
 
@@ -157,23 +183,23 @@ def _design(result: OptimizeResult, row: int) -> dict[str, Any]:
     return {
         "row": row,
         "params": result.design(row),
-        "area_palm": result.F[row, 0],
-        "area_finger": result.F[row, 1],
+        **dict(zip(result.objectives, result.F[row], strict=True)),
     }
 
 
 def pareto_csv(result: OptimizeResult) -> str:
-    """``pareto.csv``: one row per front design (ascending ``area_palm``): the 14 parameters, SI
-    unit in the column name, then ``area_palm`` and ``area_finger`` in Hz."""
-    header = [column(p) for p in GLOVE_PARAMETERS] + [f"{o}_Hz" for o in OBJECTIVES]
+    """``pareto.csv``: one row per front design (ascending first objective): the 14 parameters, SI
+    unit in the column name, then the two objectives (``objective_column``: ``area_palm_Hz``,
+    ``area_finger_Hz`` by default)."""
+    header = [column(p) for p in GLOVE_PARAMETERS] + [objective_column(o) for o in result.objectives]
     cols = [result.X[:, i] for i in range(len(GLOVE_PARAMETERS))] + [result.F[:, 0], result.F[:, 1]]
     return outputs.to_csv(header, cols)
 
 
 def front_validation_csv(result: OptimizeResult, check: FrontValidation) -> str:
-    """``front_validation.csv``: per front row, its areas (Hz) and MuJoCo's largest relative error."""
+    """``front_validation.csv``: per front row, its objectives and MuJoCo's largest relative error."""
     return outputs.to_csv(
-        ["row", "area_palm_Hz", "area_finger_Hz", "max_rel_error"],
+        ["row", *(objective_column(o) for o in result.objectives), "max_rel_error"],
         [np.arange(len(result.F)), result.F[:, 0], result.F[:, 1], check.max_rel_error],
     )
 

@@ -338,8 +338,11 @@ def plot_validation_errors(results: Sequence) -> Figure:
 
 # --- the Pareto front --------------------------------------------------------------------------
 def plot_pareto(result) -> Figure:
-    """The front of an ``analytics.optimize.OptimizeResult`` (areas in Hz), with the paper's optimum,
-    Table 1's glove, the knee and the designs dominating the paper's optimum marked."""
+    """The front of an ``analytics.optimize.OptimizeResult`` (its two objectives, by default the
+    areas in Hz), with the paper's optimum, Table 1's glove, the knee and the designs dominating the
+    paper's optimum marked; with TR_M or TR_H as an objective, its ISO 10819 criterion is drawn."""
+    from analytics.optimize import objective_label
+
     fig = Figure(figsize=(7, 5), layout="constrained")
     ax = fig.subplots()
     F = result.F
@@ -355,16 +358,26 @@ def plot_pareto(result) -> Figure:
         zorder=2,
     )
     po, t1, k = result.paper_optimum_F, result.table1_F, F[result.knee]
-    ax.scatter(
-        *po, marker="X", s=90, color="tab:red", label=f"paper's optimum ({po[0]:.1f}, {po[1]:.1f})", zorder=3
-    )
-    ax.scatter(
-        *t1, marker="s", s=60, color="tab:orange", label=f"Table 1 glove ({t1[0]:.1f}, {t1[1]:.1f})", zorder=3
-    )
-    ax.scatter(*k, marker="*", s=160, color="black", label=f"knee ({k[0]:.1f}, {k[1]:.1f})", zorder=4)
-    f = result.freq_hz
-    ax.set_xlabel(f"area under relative palm transmissibility, {f[0]:g}-{f[-1]:g} Hz (Hz)")
-    ax.set_ylabel(f"area under relative finger transmissibility, {f[0]:g}-{f[-1]:g} Hz (Hz)")
+
+    def at(p) -> str:
+        return ", ".join(f"{v:.1f}" if abs(v) >= 10 else f"{v:.3g}" for v in p)
+
+    ax.scatter(*po, marker="X", s=90, color="tab:red", label=f"paper's optimum ({at(po)})", zorder=3)
+    ax.scatter(*t1, marker="s", s=60, color="tab:orange", label=f"Table 1 glove ({at(t1)})", zorder=3)
+    ax.scatter(*k, marker="*", s=160, color="black", label=f"knee ({at(k)})", zorder=4)
+    names = result.objectives
+    for axis, name in enumerate(names):
+        if name in CRITERIA:
+            line = ax.axvline if axis == 0 else ax.axhline
+            line(
+                CRITERIA[name],
+                color="k",
+                ls="--",
+                lw=1,
+                label=f"ISO 10819: {name.upper()} ≤ {CRITERIA[name]:.2f}",
+            )
+    ax.set_xlabel(objective_label(names[0], result.freq_hz))
+    ax.set_ylabel(objective_label(names[1], result.freq_hz))
     ax.set_title(
         f"Pareto front: {result.algorithm}, pop {result.pop}, {result.gens} generations, seed {result.seed}"
     )

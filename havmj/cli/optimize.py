@@ -5,7 +5,15 @@ from __future__ import annotations
 import argparse
 import sys
 
-from analytics.optimize import ALGORITHMS, BOUNDS_HELP, DEFAULTS, OptimizeSettings, load_bounds
+from analytics.optimize import (
+    ALGORITHMS,
+    BOUNDS_HELP,
+    DEFAULTS,
+    OptimizeSettings,
+    load_bounds,
+    objective_unit,
+    parse_objectives,
+)
 from havmj import outputs
 from havmj.cli import common, progress
 
@@ -23,6 +31,16 @@ over FMIN..FMAX Hz, on Table 1's hand (or the hand of --params), with pymoo. Wri
   pareto.png    the front with the paper's optimum, Table 1's glove and the knee marked
 The files are replaced together only when the run succeeds. Same seed, same front. Progress goes
 to stderr.
+
+Objectives (--objectives A,B, any two, all minimised; default area_palm,area_finger):
+  area_palm, area_finger  areas under the relative palm / finger transmissibility, FMIN..FMAX (Hz)
+  tr_m, tr_h              ISO 10819 TR_M (25-200 Hz) and TR_H (200-1250 Hz) of the glove (-),
+                          band rms of |Z_tp/Z_H|; model-based estimates, TR_H extrapolated above
+                          500 Hz (the paper fitted its models up to 500 Hz)
+  exposure:TOOL           the glove's A(8) (m/s^2) for TOOL used 8 h a day (a built-in spectrum,
+                          e.g. grinder-illustrative, or a CSV file band_hz,accel_m_s2)
+pareto.csv and summary.json name the objectives; summary.json also gives n_pass_iso10819, how many
+front designs meet both ISO 10819 criteria (TR_M <= 0.90, TR_H <= 0.60), and a sentence saying so.
 
 """
     + BOUNDS_HELP
@@ -45,6 +63,12 @@ def register(sub) -> None:
     p.add_argument("--pop", type=int, default=d.pop, help=f"population size ({d.pop})")
     p.add_argument("--gens", type=int, default=d.gens, help=f"number of generations ({d.gens})")
     p.add_argument("--seed", type=int, default=d.seed, help=f"random seed ({d.seed})")
+    p.add_argument(
+        "--objectives",
+        metavar="A,B",
+        default=",".join(d.objectives),
+        help=f"the two objectives ({','.join(d.objectives)}); see below",
+    )
     p.add_argument("--fmin", type=float, default=d.fmin, help=f"first frequency of the grid, Hz ({d.fmin:g})")
     p.add_argument("--fmax", type=float, default=d.fmax, help=f"last frequency of the grid, Hz ({d.fmax:g})")
     p.add_argument("--df", type=float, default=d.df, help=f"grid step, Hz ({d.df:g})")
@@ -68,10 +92,20 @@ def register(sub) -> None:
     p.add_argument("-q", "--quiet", action="store_true", help="no progress display")
 
 
+def _short(objective: str, value: float) -> str:
+    """``palm 317.4 Hz``, ``tr_m 0.7365``: an objective's value for the progress line."""
+    name = {"area_palm": "palm", "area_finger": "finger"}.get(objective, objective)
+    unit = objective_unit(objective)
+    return f"{name} {value:.4g}" + ("" if unit == "-" else f" {unit}")
+
+
 def run_optimize(args: argparse.Namespace) -> int:
     from havmj import design
 
-    settings = OptimizeSettings(args.pop, args.gens, args.seed, args.fmin, args.fmax, args.df, args.algorithm)
+    objectives = parse_objectives(args.objectives)
+    settings = OptimizeSettings(
+        args.pop, args.gens, args.seed, args.fmin, args.fmax, args.df, args.algorithm, objectives
+    )
     settings.check()
     bounds = load_bounds(args.bounds) if args.bounds is not None else None
     outputs.check_folder(args.out)
@@ -85,18 +119,22 @@ def run_optimize(args: argparse.Namespace) -> int:
             workers=args.workers,
             progress=lambda p: update(
                 p.generation,
-                f"evals {p.n_evals}  best palm {p.best[0]:.1f} Hz  best finger {p.best[1]:.1f} Hz  "
-                f"HV {p.hypervolume:.0f} Hz^2",
+                f"evals {p.n_evals}  "
+                + "  ".join(f"best {_short(o, v)}" for o, v in zip(objectives, p.best, strict=True))
+                + f"  HV {p.hypervolume:.4g}",
             ),
         )
     written = design.write_outputs(run, args.out)
     r = run.result
     if not args.quiet:
+        po = ", ".join(
+            f"{o} {v:.4g} {objective_unit(o)}" for o, v in zip(objectives, r.paper_optimum_F, strict=True)
+        )
         print(
-            f"{len(r.F)} designs on the front, {r.n_dominating} dominate the paper's optimum "
-            f"({r.paper_optimum_F[0]:.2f}, {r.paper_optimum_F[1]:.2f}) Hz; hypervolume "
-            f"{r.hypervolume:.1f} Hz^2; {r.n_evals} evaluations in {r.wall_time_s:.2f} s",
+            f"{len(r.F)} designs on the front, {r.n_dominating} dominate the paper's optimum ({po}); "
+            f"hypervolume {r.hypervolume:.6g}; {r.n_evals} evaluations in {r.wall_time_s:.2f} s",
             file=sys.stderr,
         )
+        print(run.recheck.iso10819.sentence(), file=sys.stderr)
         print(f"wrote {', '.join(str(p) for p in written)}", file=sys.stderr)
     return 0
