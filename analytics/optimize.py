@@ -117,6 +117,18 @@ the parameter), and at most havmj's limits (1e6 kg, 1e12 N/m, 1e9 N s/m). Exampl
 """
 
 
+def objective_tools(objectives: tuple[str, ...]) -> dict[str, iso.ToolSpectrum]:
+    """The tool spectra of the ``exposure:TOOL`` objectives, by TOOL (read and checked)."""
+    tools = {}
+    for o in objectives:
+        if o.startswith(EXPOSURE):
+            try:
+                tools[o[len(EXPOSURE) :]] = iso.tool_spectrum(o[len(EXPOSURE) :])
+            except HavmjError as exc:
+                raise HavmjError(f"objectives: {o}: {exc}") from None
+    return tools
+
+
 # --- settings -----------------------------------------------------------------------------------
 @dataclass(frozen=True)
 class OptimizeSettings:
@@ -152,11 +164,7 @@ class OptimizeSettings:
 
     def tools(self) -> dict[str, iso.ToolSpectrum]:
         """The tool spectra of the ``exposure:TOOL`` objectives, by TOOL (read and checked)."""
-        return {
-            o[len(EXPOSURE) :]: iso.tool_spectrum(o[len(EXPOSURE) :])
-            for o in self.objectives
-            if o.startswith(EXPOSURE)
-        }
+        return objective_tools(self.objectives)
 
     def grid(self) -> np.ndarray:
         """The frequency grid of the areas, Hz, shape ``(F,)``."""
@@ -277,11 +285,7 @@ class GloveProblem(Problem):
         #: The gloved model's palm and finger DOFs (``zp``, ``zf``).
         self.outputs = tuple(GLOVED.role_dofs[r] for r in (PALM, FINGER))
         self._weights_over_bare = self.weights / self.bare_magnitude
-        self.tools = {
-            o[len(EXPOSURE) :]: iso.tool_spectrum(o[len(EXPOSURE) :])
-            for o in self.objectives
-            if o.startswith(EXPOSURE)
-        }
+        self.tools = objective_tools(self.objectives)
         needs_iso = any(o in ISO_FIGURES for o in self.objectives) or bool(self.tools)
         #: The ISO fast path (band nodes, W_h-weighted tool spectra), if an objective needs it.
         self.iso = iso.FastIso(self.tools) if needs_iso else None

@@ -450,3 +450,127 @@ def test_tr_h_over_the_fitted_bands_only():
     r = iso.glove_iso10819("paper-optimum")
     assert float(r.tr_h_fitted) == pytest.approx(np.mean(r.tr[9:14]), rel=1e-14)  # 200-500 Hz
     assert "200-500 Hz" in r.to_table()
+
+
+# --- the optimiser's ISO objectives -----------------------------------------------------------------
+from analytics.optimize import (  # noqa: E402
+    GloveProblem,
+    OptimizeSettings,
+    bounds_from_dict,
+    parse_objectives,
+    plain_objectives,
+)
+from havmj import design  # noqa: E402
+
+TR_SETTINGS = OptimizeSettings(pop=16, gens=6, seed=3, objectives=("tr_m", "tr_h"))
+
+
+@pytest.fixture(scope="module")
+def tr_run():
+    return design.run(TR_SETTINGS)
+
+
+def test_tr_front_passing_designs_rechecked_by_the_plain_solver(tr_run):
+    r, s = tr_run.result, tr_run.summary()
+    assert s["objectives"] == ["tr_m", "tr_h"] and s["units"]["objectives"] == {"tr_m": "-", "tr_h": "-"}
+    # every front design, by the plain solver with converged band integration
+    plain = iso.iso10819(GLOVED.matrices(glove_parameters(r.X)), BARE.matrices(TABLE1))
+    np.testing.assert_allclose(r.F, np.stack([plain.tr_m, plain.tr_h], -1), rtol=1e-9)
+    passing = plain.passes
+    assert s["n_pass_iso10819"] == int(passing.sum()) > 0
+    np.testing.assert_array_equal(s["iso10819"]["passing_rows"], np.flatnonzero(passing))
+    assert np.all(plain.tr_m[passing] <= 0.90) and np.all(plain.tr_h[passing] <= 0.60)
+    assert "meet both ISO 10819 criteria" in s["iso10819"]["verdict"]
+    np.testing.assert_array_equal(s["hypervolume"]["ref_point"], [1.0, 1.0])
+    assert s["paper_optimum"]["tr_m"] == pytest.approx(
+        float(iso.glove_iso10819("paper-optimum").tr_m), rel=1e-9
+    )
+    assert s["recheck"]["max_rel_objective_error_vs_plain_solve"] < 1e-9
+    assert "max_rel_area_error_vs_plain_solve" not in s["recheck"]
+
+
+def test_tr_front_outputs_name_their_objectives(tr_run, tmp_path):
+    paths = design.write_outputs(tr_run, tmp_path / "o")
+    with (tmp_path / "o" / "pareto.csv").open() as fh:
+        rows = list(csv.reader(fh))
+    assert rows[0][-2:] == ["tr_m", "tr_h"] and len(rows) == len(tr_run.result.F) + 1
+    assert {p.name for p in paths} == set(design.FILES)
+    s = json.loads((tmp_path / "o" / "summary.json").read_text())
+    assert s["pareto_csv_columns"] == ["tr_m", "tr_h"] and "n_pass_iso10819" in s
+
+
+def test_no_passing_glove_is_said_in_one_sentence():
+    stiff = bounds_from_dict({"k7": [1e6, 1e6]})  # a rigid palm-glove link cannot isolate
+    run = design.run(OptimizeSettings(pop=12, gens=4, seed=1, objectives=("tr_m", "tr_h")), bounds=stiff)
+    s = run.summary()
+    assert s["n_pass_iso10819"] == 0 and len(s["iso10819"]["passing_rows"]) == 0
+    sentence = s["iso10819"]["verdict"]
+    assert sentence.startswith("No glove within the bounds passes ISO 10819") and sentence.count(". ") == 0
+    plain = iso.iso10819(GLOVED.matrices(glove_parameters(run.result.X)), BARE.matrices(TABLE1))
+    assert not np.any(plain.passes) and plain.tr_m.min() > 0.9
+
+
+def test_mixed_and_exposure_objectives_equal_the_plain_solver():
+    rng = np.random.default_rng(2)
+    X = GLOVE_LOWER + rng.random((5, 14)) * (GLOVE_UPPER - GLOVE_LOWER)
+    f = np.arange(0.0, 201.0, 2.0)
+    for objectives in (("area_palm", "tr_h"), ("tr_m", "exposure:grinder-illustrative")):
+        problem = GloveProblem(f, objectives=objectives)
+        np.testing.assert_allclose(problem.objective_values(X), plain_objectives(X, objectives, f), rtol=1e-9)
+    spec = iso.tool_spectrum("grinder-illustrative")
+    problem = GloveProblem(f, objectives=("exposure:grinder-illustrative", "area_finger"))
+    a_hw = iso.weighted_exposure(spec, np.ones(24), 8.0).a_hw_without
+    np.testing.assert_allclose(problem.ref_point(), [a_hw, 200.0], rtol=1e-14)
+
+
+def test_exposure_objective_run_and_its_column(tmp_path):
+    settings = OptimizeSettings(pop=8, gens=2, objectives=("tr_h", "exposure:percussive-illustrative"))
+    run = design.run(settings)
+    assert (
+        design.pareto_csv(run.result)
+        .splitlines()[0]
+        .endswith(",tr_h,exposure:percussive-illustrative_m_per_s2")
+    )
+    assert run.summary()["units"]["objectives"]["exposure:percussive-illustrative"] == "m/s^2"
+    assert run.recheck.max_rel_objective_error < 1e-9
+    spec = iso.tool_spectrum("percussive-illustrative")
+    plain = iso.exposure(GLOVED.matrices(glove_parameters(run.result.X)), spec, 8.0).a_hw_with
+    np.testing.assert_allclose(run.result.F[:, 1], plain, rtol=1e-9)
+
+
+@pytest.mark.parametrize(
+    ("spec", "match"),
+    [
+        ("tr_m", "two names"),
+        ("tr_m,tr_m", "must differ"),
+        ("tr_m,area", "unknown objective 'area'"),
+        ("exposure:,tr_h", "unknown objective"),
+        ("tr_m,tr_h,area_palm", "two names"),
+    ],
+)
+def test_bad_objectives(spec, match):
+    with pytest.raises(HavmjError, match=match):
+        parse_objectives(spec)
+
+
+def test_unknown_exposure_tool_is_an_error_before_any_work():
+    with pytest.raises(HavmjError, match="objectives: exposure:drill: tool: unknown tool 'drill'"):
+        OptimizeSettings(objectives=("tr_m", "exposure:drill")).check()
+
+
+@pytest.mark.parametrize(
+    ("value", "needle"), [("tr_m", "--objectives"), ("tr_m,nope", "nope"), ("tr_h,exposure:drill", "drill")]
+)
+def test_cli_bad_objectives_one_line(cli, tmp_path, value, needle):
+    code, _, err = cli("optimize", "--objectives", value, "--out", str(tmp_path / "o"), "-q")
+    assert code == 2 and needle in err and err.count("\n") == 1 and not (tmp_path / "o").exists()
+
+
+def test_cli_optimize_tr_objectives(cli, tmp_path):
+    out = tmp_path / "o"
+    code, _, err = cli(
+        "optimize", "--objectives", "tr_m,tr_h", "--pop", "8", "--gens", "2", "--out", str(out)
+    )
+    assert code == 0 and "ISO 10819" in err and "best tr_m" in err
+    s = json.loads((out / "summary.json").read_text())
+    assert s["objectives"] == ["tr_m", "tr_h"] and isinstance(s["n_pass_iso10819"], int)
