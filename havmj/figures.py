@@ -514,6 +514,17 @@ EXPOSURE_CAVEAT = (
     f"{EXTRAPOLATION_CAVEAT}"
 )
 
+#: Captions for the report and ``havmj figures`` (each with the caveats).
+ISO10819_CAPTION = (
+    "ISO 10819 band transmissibility TR = rms |Z_tp/Z_H| (skin side of the palm glove over the handle) "
+    "in the 18 one-third-octave bands 25-1250 Hz, with the criteria TR_M <= 0.90 (25-200 Hz) and "
+    f"TR_H <= 0.60 (200-1250 Hz). {MODEL_CAVEAT} {EXTRAPOLATION_CAVEAT}"
+)
+EXPOSURE_CAPTION = (
+    "W_h-weighted acceleration, A(8) and hours to the EU action (2.5 m/s^2) and limit (5 m/s^2) values "
+    f"for the example tools, without and with each glove. {EXPOSURE_CAVEAT}"
+)
+
 
 def exposure_table_data(
     gloves: Mapping[str, Mapping[str, float]] | None = None,

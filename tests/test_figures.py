@@ -83,3 +83,9 @@ def test_exposure_table_is_the_batched_exposure_of_each_glove(tmp_path, assert_r
     assert "illustrative shapes, not measurements" in md and "Model-based estimate" in md and "500 Hz" in md
     (png,) = figures.save(figures.plot_exposure_table(data), tmp_path, "exposure", ("png",))
     assert_real_png(png)
+
+
+def test_iso_captions_carry_the_caveats():
+    for caption in (figures.ISO10819_CAPTION, figures.EXPOSURE_CAPTION):
+        assert "Model-based estimate" in caption and "extrapolated" in caption and "500 Hz" in caption
+    assert "illustrative shapes, not measurements" in figures.EXPOSURE_CAPTION
