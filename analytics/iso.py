@@ -589,9 +589,11 @@ def tool_spectrum(tool: str | Path) -> ToolSpectrum:
 # --- exposure -------------------------------------------------------------------------------------
 def check_hours(hours: object) -> float:
     """Daily exposure time in hours: a finite number > 0 and <= 24 (a string is parsed)."""
-    if isinstance(hours, str):
-        hours = _float(hours.strip(), "hours", "h")
-    h = check_number(hours, "hours", "h", positive=True)
+    value = _float(hours.strip(), "hours", "h") if isinstance(hours, str) else hours
+    try:
+        h = check_number(value, "hours", "h", positive=True)
+    except HavmjError:
+        raise HavmjError(f"hours: must be a finite number > 0 h, got {hours!r}") from None
     if h > 24:
         raise HavmjError(f"hours: a daily exposure time must be <= 24 h, got {hours!r}")
     return h

@@ -70,6 +70,15 @@ def objective_unit(name: str) -> str:
     return OBJECTIVE_KINDS["exposure:TOOL" if name.startswith(EXPOSURE) else name]
 
 
+def hypervolume_unit(objectives: tuple[str, ...]) -> str:
+    """Unit of the hypervolume of two objectives: ``Hz^2`` for the areas, ``-`` for TR_M and TR_H,
+    ``Hz m/s^2`` for an area and an exposure, ..."""
+    units = [u for u in (objective_unit(o) for o in objectives) if u != "-"]
+    if not units:
+        return "-"
+    return f"{units[0]}^2" if len(units) == 2 and units[0] == units[1] else " ".join(units)
+
+
 def objective_label(name: str, freq_hz: np.ndarray | None = None) -> str:
     """Axis label of an objective, with its unit (and the caveats of the ISO figures)."""
     span = "" if freq_hz is None else f", {freq_hz[0]:g}-{freq_hz[-1]:g} Hz"

@@ -27,6 +27,7 @@ from analytics.optimize import (
     OptimizeSettings,
     Progress,
     Recheck,
+    hypervolume_unit,
     objective_unit,
     optimize,
     recheck,
@@ -120,7 +121,7 @@ class DesignRun:
             "units": {
                 "area": "Hz (integral of relative transmissibility over frequency)",
                 "objectives": units,
-                "hypervolume": " x ".join(units.values()),
+                "hypervolume": hypervolume_unit(names),
                 "params": {p: unit(p) for p in GLOVE_PARAMETERS},
             },
             "settings": {

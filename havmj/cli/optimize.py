@@ -10,6 +10,7 @@ from analytics.optimize import (
     BOUNDS_HELP,
     DEFAULTS,
     OptimizeSettings,
+    hypervolume_unit,
     load_bounds,
     objective_unit,
     parse_objectives,
@@ -127,12 +128,11 @@ def run_optimize(args: argparse.Namespace) -> int:
     written = design.write_outputs(run, args.out)
     r = run.result
     if not args.quiet:
-        po = ", ".join(
-            f"{o} {v:.4g} {objective_unit(o)}" for o, v in zip(objectives, r.paper_optimum_F, strict=True)
-        )
+        po = ", ".join(_short(o, v) for o, v in zip(objectives, r.paper_optimum_F, strict=True))
         print(
             f"{len(r.F)} designs on the front, {r.n_dominating} dominate the paper's optimum ({po}); "
-            f"hypervolume {r.hypervolume:.6g}; {r.n_evals} evaluations in {r.wall_time_s:.2f} s",
+            f"hypervolume {r.hypervolume:.6g} {hypervolume_unit(objectives)}; "
+            f"{r.n_evals} evaluations in {r.wall_time_s:.2f} s",
             file=sys.stderr,
         )
         print(run.recheck.iso10819.sentence(), file=sys.stderr)
