@@ -45,7 +45,6 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import scipy.signal
 
 from analytics.fast_response import output_magnitude
 from analytics.hbm import frequency_response
@@ -471,6 +470,8 @@ def w_h_polynomials() -> tuple[np.ndarray, np.ndarray]:
 def w_h(freq_hz: np.ndarray | float) -> np.ndarray:
     """``|W_h|`` (-), the ISO 8041-1 frequency weighting for hand-transmitted vibration, at
     ``freq_hz`` (Hz, any shape; the result has the same shape)."""
+    import scipy.signal  # only here: it is slow to import, and the CLI starts without it
+
     f = np.asarray(freq_hz, float)
     num, den = w_h_polynomials()
     _, h = scipy.signal.freqs(num, den, worN=2 * np.pi * f.ravel())
