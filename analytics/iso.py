@@ -51,7 +51,7 @@ from analytics.hbm import frequency_response
 from havmj import outputs
 from havmj.errors import HavmjError, check_number
 from havmj.hand_arm import BARE, GLOVED, parameters
-from havmj.mechanism import Mechanism, SystemMatrices, as_system, role_dof
+from havmj.mechanism import MAX_INPUT_BYTES, Mechanism, SystemMatrices, as_system, role_dof
 
 MODEL_CAVEAT = (
     "Model-based estimate from the paper's lumped hand-arm model, not a laboratory measurement "
@@ -516,6 +516,9 @@ def read_tool_spectrum(path: str | Path, name: str | None = None, illustrative: 
     p = Path(path)
     where = f"tool file {str(p)!r}"
     try:
+        size = p.stat().st_size
+        if size > MAX_INPUT_BYTES:
+            raise HavmjError(f"{where}: {size} bytes; input files may have at most {MAX_INPUT_BYTES}")
         data = p.read_bytes()
     except OSError as exc:
         raise HavmjError(f"{where}: cannot read: {exc.strerror or exc}") from None

@@ -311,6 +311,14 @@ def test_bad_tool_files(tmp_path, content, needle):
     assert "\n" not in str(exc.value)
 
 
+def test_oversized_tool_file(tmp_path, monkeypatch):
+    monkeypatch.setattr(iso, "MAX_INPUT_BYTES", 30)
+    path = tmp_path / "big.csv"
+    path.write_text("band_hz,accel_m_s2\n" + "100,1\n" * 10)
+    with pytest.raises(HavmjError, match="at most 30"):
+        iso.read_tool_spectrum(path)
+
+
 @pytest.mark.parametrize("hours", [0, -1, float("nan"), float("inf"), 25, "abc", "nan", True])
 def test_bad_hours(hours):
     with pytest.raises(HavmjError, match="hours"):
