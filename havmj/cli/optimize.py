@@ -21,10 +21,12 @@ from havmj.cli import common, progress
 DESCRIPTION = (
     """\
 Find the Pareto front of the 14 glove parameters {mg1..mg6 (kg), k4..k7 (N/m), c4..c7 (N s/m)}
-minimising the areas (Hz) under the palm (zp) and finger (zf) relative transmissibility curves
-over FMIN..FMAX Hz, on Table 1's hand (or the hand of --params), with pymoo. Writes into --out:
+minimising two objectives, by default the areas (Hz) under the palm (zp) and finger (zf) relative
+transmissibility curves over FMIN..FMAX Hz (see Objectives below), on Table 1's hand (or the hand
+of --params), with pymoo. Writes into --out:
   pareto.csv    one row per non-dominated design: the 14 parameters (SI unit in each column
-                name, e.g. k4_N_per_m) and area_palm_Hz, area_finger_Hz
+                name, e.g. k4_N_per_m) and the objectives (area_palm_Hz, area_finger_Hz, tr_m,
+                tr_h, exposure:TOOL_m_per_s2)
   summary.json  settings, seed, wall time, evaluations, hypervolume and its reference point (Hz),
                 the areas of the paper's optimum and of Table 1's glove, how many front designs
                 dominate the paper's optimum, the extreme and knee designs, and a re-check of the
