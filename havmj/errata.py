@@ -37,8 +37,7 @@ ERRATA: tuple[tuple[str, str, str], ...] = (
     ),
     (
         "Reference glove",
-        f"Table 1 lists half of the glove; the rest follows {RULE_TEXT}. Table 1's k5 = c5 = 0 is "
-        "no link.",
+        f"Table 1 lists half of the glove; the rest follows {RULE_TEXT}. Table 1's k5 = c5 = 0 is no link.",
         "havmj.hand_arm.REFERENCE_GLOVE_RULE, TABLE1",
     ),
     (
