@@ -36,11 +36,14 @@ Step = Callable[[str], None]
 class Analysis:
     """What the figures and the report are made of: MuJoCo vs HBM on ``DEFAULT_FREQS_HZ``
     (``dense``) and MuJoCo and solve_ivp vs HBM on ``SPARSE_HZ`` (``sparse``) for every built-in
-    model, and the default design run."""
+    model, the default design run, and the ISO 10819 bands and tool exposures of Table 1's glove,
+    the paper's optimum and the knee of the front (model-based estimates)."""
 
     dense: tuple[Validation, ...]
     sparse: tuple[Validation, ...]
     design: design.DesignRun
+    iso: fig.IsoBands
+    exposure: fig.ExposureTable
 
     @property
     def validations(self) -> tuple[Validation, ...]:
@@ -70,7 +73,9 @@ def analyse(step: Step, *, validate_front: bool = False, workers: int = 2) -> An
     dense, sparse = run_validations(builtin_models(), step)
     step(f"optimise the glove ({design.DEFAULTS.describe()})")
     run = design.run(validate_front_designs=validate_front, workers=workers, step=step)
-    return Analysis(dense, sparse, run)
+    step("ISO 10819 bands and tool exposures of Table 1's glove, the paper's optimum and the knee")
+    gloves = {**fig.default_iso_gloves(), "knee of havmj's front": run.result.design(run.result.knee)}
+    return Analysis(dense, sparse, run, fig.iso10819_data(gloves), fig.exposure_table_data(gloves))
 
 
 def render_figures(
@@ -118,6 +123,9 @@ def render_figures(
         "and the knee of havmj's Pareto front (0-500 Hz, linear axis: the objectives are the areas "
         "under these curves).",
     )
+    step("figure: ISO 10819 bands, and the exposure table")
+    put("iso10819_bands", fig.plot_iso10819(analysis.iso), fig.ISO10819_CAPTION)
+    put("exposure_table", fig.plot_exposure_table(analysis.exposure), fig.EXPOSURE_CAPTION)
     step("figure: the Pareto front")
     put(
         "pareto_front",
@@ -140,7 +148,12 @@ def write_report(path: Path, analysis: Analysis, figures: dict[str, tuple[Path, 
 
     knee = {"gloved (havmj knee design)": analysis.design.knee_mechanism()}
     html = report.render(
-        figures=figures, validation=analysis.validations, design=analysis.design, extra_models=knee
+        figures=figures,
+        validation=analysis.validations,
+        design=analysis.design,
+        extra_models=knee,
+        iso=analysis.iso,
+        exposure=analysis.exposure,
     )
     return outputs.write_text(path, html)
 

@@ -20,6 +20,7 @@ from analytics.modes import modes
 from havmj import __version__
 from havmj.design import DesignRun
 from havmj.errata import ERRATA
+from havmj.figures import EXPOSURE_CAVEAT, ExposureTable, IsoBands
 from havmj.hand_arm import (
     BUILTIN,
     GLOVE_PARAMETERS,
@@ -244,18 +245,50 @@ def figure_html(path: Path, caption: str) -> str:
     )
 
 
+def iso_section(iso: IsoBands, exposure: ExposureTable | None, design: DesignRun | None) -> str:
+    """ISO 10819 verdicts of the compared gloves, the front's ISO sentence, the exposure table."""
+    rows = [
+        [
+            _e(label),
+            _num(r.tr_m, ".3f"),
+            _num(r.tr_h, ".3f"),
+            f"<span class={'pass' if r.passes else 'fail'}>{'meets both' if r.passes else 'fails'}</span>",
+        ]
+        for label, r in iso.results.items()
+    ]
+    parts = [
+        "<p>ISO 10819 asks of an anti-vibration glove TR_M &le; 0.90 (bands 25-200 Hz) and TR_H &le; "
+        "0.60 (bands 200-1250 Hz). Here TR is the band rms of |Z_tp / Z_H| of the gloved model: the "
+        "skin side of the palm glove over the handle. These are model-based estimates, not a "
+        "certification; the paper's models were fitted up to 500 Hz, so TR_H is extrapolated.</p>",
+        table(["glove", "TR_M (-)", "TR_H (-)", "ISO 10819 in the model"], rows),
+    ]
+    if design is not None:
+        parts.append(f"<p>{_e(design.recheck.iso10819.sentence())}</p>")
+    if exposure is not None:
+        parts += [
+            "<h3>Daily exposure for example tools (ISO 5349-1 W_h, A(8))</h3>",
+            table(exposure.header, exposure.rows(), left=2),
+            f"<p>{_e(EXPOSURE_CAVEAT)}</p>",
+        ]
+    return "".join(parts)
+
+
 def render(
     *,
     figures: Mapping[str, tuple[Path, str]] | None = None,
     validation: Sequence[Validation] = (),
     design: DesignRun | None = None,
     extra_models: Mapping[str, Mechanism] | None = None,
+    iso: IsoBands | None = None,
+    exposure: ExposureTable | None = None,
 ) -> str:
     """The report as one HTML document.
 
     ``figures`` maps a key to ``(png path, caption)``; ``validation`` holds ``havmj.validate``
     results; ``design`` is a design run (``havmj.design``); ``extra_models`` adds models (e.g. the
-    knee design) to the tables.
+    knee design) to the tables; ``iso`` and ``exposure`` (``havmj.figures``) add the ISO 10819 and
+    ISO 5349 section.
     """
     models = {f"{name} ({params})": model(m, params) for name, (m, params) in BUILTIN.items()}
     models.update(extra_models or {})
@@ -286,6 +319,8 @@ def render(
         ]
     if design is not None:
         sections += ["<h2>Pareto optimisation of the glove</h2>", optimisation_section(design)]
+    if iso is not None:
+        sections += ["<h2>ISO 10819 and ISO 5349 from the model</h2>", iso_section(iso, exposure, design)]
     if figures:
         sections.append("<h2>Figures</h2>")
         sections += [figure_html(p, c) for p, c in figures.values()]

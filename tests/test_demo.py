@@ -24,6 +24,8 @@ FIGURES = (
     "fig5_relative_transmissibility",
     "pareto_front",
     "validation_error",
+    "iso10819_bands",
+    "exposure_table",
 )
 
 
@@ -118,6 +120,12 @@ def test_report_is_complete_and_self_contained(demo):
         "Errata adopted",
         "Rayleigh dissipation",
         "N s/m",
+        "ISO 10819 and ISO 5349 from the model",
+        "model-based estimates",
+        "extrapolated",
+        "0.974",  # Table 1's glove TR_M (READINGS.md: 0.97, fails)
+        "0.299",  # the paper's optimum TR_H (READINGS.md: 0.30, passes)
+        "grinder",
     ):
         assert needle in text, needle
     assert "FAIL" not in text and text.count("pass") >= 6
