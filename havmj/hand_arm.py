@@ -169,6 +169,12 @@ class Template:
         return Mechanism(name or self.name, bodies, links, source=self.description)
 
 
+#: The roles in the order they lie on the models' one axis, Fig. 1's clamp: the arm, the palm,
+#: the palm tissue (skin side of the palm's glove material), the handle, the finger tissue, the
+#: fingers. ``+z`` points from the palm side toward the finger side, so a link between two of these
+#: bodies is compressed when the lower one moves up relative to the upper one.
+AXIS_ORDER = ("arm", "palm", "palm_tissue", "handle", "finger_tissue", "fingers")
+
 #: What each DOF of the paper's models is (ERRATA points 3-4).
 DOF_ROLES = {
     "z0": "arm",
@@ -323,3 +329,78 @@ def glove_parameters(x: np.ndarray, hand: Mapping[str, float] | None = None) -> 
     base = dict(TABLE1 if hand is None else hand)
     base.update({p: x[..., i] for i, p in enumerate(GLOVE_PARAMETERS)})
     return base
+
+
+#: The illustrative glove stiffening law shipped with havmj (NOT measured; see the file).
+GLOVE_STIFFENING_FILE = Path(__file__).parent / "data" / "glove_stiffening.toml"
+
+
+@dataclass(frozen=True)
+class GloveLaw:
+    """A stiffening law for glove links, relative to each link's linear stiffness ``k`` (N/m):
+    once the material carries ``force[i]`` N its tangent stiffness grows by ``ratio[i] * k``.
+    ``links`` are the link names it applies to; ``source`` says where it comes from."""
+
+    links: tuple[str, ...]
+    force: tuple[float, ...]
+    ratio: tuple[float, ...]
+    source: str = ""
+
+    def breakpoints(self, stiffness: float) -> tuple[tuple[float, float], ...]:
+        """``((x_i m, k_i N/m), ...)`` for a link of linear stiffness ``stiffness`` N/m (> 0):
+        ``x_1 = F_1 / k`` and ``x_{i+1} = x_i + (F_{i+1} - F_i) / (k (1 + r_1 + ... + r_i))``, so
+        that the link's force at ``x_i`` is ``F_i``; ``k_i = r_i k``."""
+        k = check_number(stiffness, "glove law: link stiffness", "N/m")
+        out, x, total, prev = [], 0.0, 1.0, 0.0
+        for F, r in zip(self.force, self.ratio, strict=True):
+            x += (F - prev) / (k * total)
+            out.append((x, r * k))
+            total += r
+            prev = F
+        return tuple(out)
+
+
+def load_glove_law(path: str | Path | None = None) -> GloveLaw:
+    """A glove law TOML file (``links``, ``force`` N, ``ratio``); default: the illustrative one."""
+    p = GLOVE_STIFFENING_FILE if path is None else Path(path)
+    data = read_toml(p)
+    where = f"glove law {p.name}"
+    unknown = set(data) - {"links", "force", "ratio"}
+    if unknown:
+        raise HavmjError(f"{where}: unknown key {sorted(unknown)[0]!r}")
+    for key in ("links", "force", "ratio"):
+        if key not in data or not isinstance(data[key], list) or not data[key]:
+            raise HavmjError(f"{where}: {key!r} must be a non-empty list")
+    links = data["links"]
+    if not all(isinstance(x, str) for x in links):
+        raise HavmjError(f"{where}: 'links' must be link names, got {links!r}")
+    if len(data["force"]) != len(data["ratio"]):
+        raise HavmjError(f"{where}: 'force' and 'ratio' must have the same length")
+    force = [check_number(v, f"{where}: force[{i}]", "N") for i, v in enumerate(data["force"])]
+    ratio = [
+        check_number(v, f"{where}: ratio[{i}]", "(-)", positive=False) for i, v in enumerate(data["ratio"])
+    ]
+    for i in range(1, len(force)):
+        if force[i] <= force[i - 1]:
+            raise HavmjError(
+                f"{where}: force[{i}] = {force[i]!r} N must exceed force[{i - 1}] (strictly increasing)"
+            )
+    return GloveLaw(tuple(links), tuple(force), tuple(ratio), str(p))
+
+
+def glove_stiffening(mech: Mechanism, law: GloveLaw | str | Path | None = None) -> Mechanism:
+    """``mech`` with the glove law (default: the illustrative one, NOT measured) on its glove links."""
+    from dataclasses import replace
+
+    law = law if isinstance(law, GloveLaw) else load_glove_law(law)
+    names = [link.name for link in mech.links]
+    for name in law.links:
+        if name not in names:
+            raise HavmjError(
+                f"glove law: mechanism {mech.name!r} has no link {name!r} (links: {', '.join(names)})"
+            )
+    links = tuple(
+        replace(link, stiffening=law.breakpoints(link.stiffness)) if link.name in law.links else link
+        for link in mech.links
+    )
+    return replace(mech, links=links)

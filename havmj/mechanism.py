@@ -27,8 +27,22 @@ The TOML form (SI units)::
     to = "ground"           # a body name, "ground" or "base"
     stiffness = 7567.0      # N/m
     damping = 106.0         # N s/m
+    stiffening = [[0.5e-3, 2.0e5], [1.0e-3, 6.0e5]]   # optional: [elongation m, extra N/m]
+    [[force]]               # optional: a constant static force on a body
+    name = "grip_palm"
+    body = "zp"
+    force = 30.0            # N along +z
 
 Body order in the file is DOF order.
+
+Nonlinear links and static forces. A link may carry a piecewise-linear stiffening law on top of its
+linear spring: breakpoints ``x_i`` (m) and extra stiffnesses ``k_i`` (N/m); wherever the
+elongation ``e`` has ``|e| > x_i`` the link adds ``k_i (|e| - x_i)`` against the elongation, the
+same in tension and compression (``stiffening_force``, the one force law every solver uses). A
+``[[force]]`` table is a constant force (N, along +z) on one body, e.g. the grip and push of ISO
+10819. Without stiffening and forces a mechanism is the linear one of the paper; ``matrices()`` is
+always the linear part (the tangent model about a preloaded equilibrium is
+``analytics.static.equilibrium(mech).tangent``).
 """
 
 from __future__ import annotations
@@ -66,6 +80,11 @@ LAYOUT_SPACING = 0.1
 MASS_LIMITS_KG = (1e-9, 1e6)
 STIFFNESS_MAX_N_PER_M = 1e12
 DAMPING_MAX_N_S_PER_M = 1e9
+#: Stiffening laws: at most this many breakpoints per link, each at most this elongation (m); their
+#: extra stiffnesses obey ``STIFFNESS_MAX_N_PER_M``. Static forces at most this large (N).
+MAX_BREAKPOINTS = 32
+BREAKPOINT_MAX_M = 10.0
+FORCE_MAX_N = 1e9
 #: Most bodies a mechanism may have (the exact solvers are O(n^3) per frequency, MuJoCo's step
 #: O(n^2) with the tendons here).
 MAX_BODIES = 100
@@ -113,8 +132,11 @@ class Body:
 class Link:
     """A spring and a damper in parallel between ``a`` and ``b`` (body names, ``ground`` or ``base``).
 
-    The link's elongation is ``z_a - z_b``; ``stiffness`` in N/m and ``damping`` in N·s/m, both
-    finite and >= 0, not both 0.
+    The link's elongation is ``z_a - z_b`` (plus the base motion for a link to ``base``);
+    ``stiffness`` in N/m and ``damping`` in N·s/m, both finite and >= 0, not both 0 unless the
+    link stiffens. ``stiffening`` is ``((x_1, k_1), (x_2, k_2), ...)``: breakpoints ``x_i`` in m,
+    finite, > 0 and strictly increasing, and extra stiffnesses ``k_i`` in N/m, finite and >= 0
+    (see ``stiffening_force``). Empty for a linear link.
     """
 
     name: str
@@ -122,6 +144,113 @@ class Link:
     b: str
     stiffness: float
     damping: float
+    stiffening: tuple[tuple[float, float], ...] = ()
+
+    def __post_init__(self) -> None:
+        try:
+            object.__setattr__(self, "stiffening", tuple(tuple(pair) for pair in self.stiffening))
+        except TypeError:
+            pass  # left as given; Mechanism validation reports it in one line
+
+    @property
+    def breakpoints(self) -> np.ndarray:
+        """Stiffening breakpoints ``x_i`` in m, shape ``(P,)``."""
+        return np.array([x for x, _ in self.stiffening], dtype=float)
+
+    @property
+    def extra_stiffness(self) -> np.ndarray:
+        """Extra stiffnesses ``k_i`` in N/m, shape ``(P,)``."""
+        return np.array([k for _, k in self.stiffening], dtype=float)
+
+    def spring_force(self, elongation: np.ndarray | float) -> np.ndarray:
+        """Elastic force of the link in N (linear spring plus stiffening) at ``elongation`` (m), of
+        the shape of ``elongation``; positive when the link is elongated (``e > 0``)."""
+        e = np.asarray(elongation, dtype=float)
+        return self.stiffness * e + stiffening_force(
+            e[..., None], self.breakpoints, self.extra_stiffness
+        ).sum(-1)
+
+    def tangent_stiffness(self, elongation: np.ndarray | float) -> np.ndarray:
+        """``d spring_force / d elongation`` in N/m at ``elongation`` (m)."""
+        e = np.asarray(elongation, dtype=float)
+        extra = stiffening_stiffness(e[..., None], self.breakpoints, self.extra_stiffness).sum(-1)
+        return self.stiffness + extra
+
+
+def stiffening_force(elongation: np.ndarray, breakpoints: np.ndarray, stiffness: np.ndarray) -> np.ndarray:
+    """The stiffening law, the one place every solver (static, harmonic balance, solve_ivp) reads.
+
+    Each breakpoint ``x`` (m) with extra stiffness ``k`` (N/m) acts as a spring with a deadband
+    ``[-x, x]``: force ``k (e - clip(e, -x, x))`` = ``k sign(e) max(|e| - x, 0)`` N, positive for a
+    positive elongation ``e`` (m). That is exactly a MuJoCo tendon spring with
+    ``springlength = (-x, x)``. Shapes broadcast: ``elongation (..., B)`` against
+    ``breakpoints, stiffness (B,)``; returns ``(..., B)``.
+    """
+    e = np.asarray(elongation, dtype=float)
+    x = np.asarray(breakpoints, dtype=float)
+    return np.asarray(stiffness, dtype=float) * (e - np.clip(e, -x, x))
+
+
+def stiffening_stiffness(
+    elongation: np.ndarray, breakpoints: np.ndarray, stiffness: np.ndarray
+) -> np.ndarray:
+    """``d stiffening_force / d elongation`` in N/m: ``k`` where ``|e| > x``, else 0 (the one-sided
+    value ``|e| = x`` is taken as inside the deadband). Shapes as ``stiffening_force``."""
+    e = np.asarray(elongation, dtype=float)
+    return np.where(np.abs(e) > np.asarray(breakpoints, dtype=float), np.asarray(stiffness, dtype=float), 0.0)
+
+
+@dataclass(frozen=True)
+class StaticForce:
+    """A constant force ``force`` (N, along +z, either sign) on the body ``body``."""
+
+    name: str
+    body: str
+    force: float
+
+
+@dataclass(frozen=True)
+class Stiffening:
+    """Every stiffening branch (one per link breakpoint) of a mechanism, for vectorised solvers.
+
+    ``G`` ``(B, n)`` and ``beta`` ``(B,)`` give branch ``b``'s elongation ``e_b = G_b z + beta_b z_b``
+    (m, with ``z_b`` the base motion); ``x`` ``(B,)`` m and ``k`` ``(B,)`` N/m are its breakpoint
+    and extra stiffness; ``link`` names its link. The generalised restoring force on the DOFs is
+    ``G^T stiffening_force(e, x, k)``: the equations of motion are
+    ``M z'' + C z' + K z + G^T f(e) = kb z_b + cb z_b' + F_static``.
+    """
+
+    G: np.ndarray
+    beta: np.ndarray
+    x: np.ndarray
+    k: np.ndarray
+    link: tuple[str, ...]
+
+    @property
+    def n_branch(self) -> int:
+        return self.x.size
+
+    def elongation(self, z: np.ndarray, zb: np.ndarray | float = 0.0) -> np.ndarray:
+        """Branch elongations in m, ``(..., B)``, for DOF displacements ``z`` ``(..., n)`` m and base
+        displacement ``zb`` (m, broadcasting against ``z[..., 0]``)."""
+        return np.asarray(z, float) @ self.G.T + np.multiply.outer(np.asarray(zb, float), self.beta)
+
+    def branch_force(self, e: np.ndarray) -> np.ndarray:
+        """Stiffening force of each branch in N, ``(..., B)`` (``stiffening_force``)."""
+        return stiffening_force(e, self.x, self.k)
+
+    def branch_stiffness(self, e: np.ndarray) -> np.ndarray:
+        """Tangent stiffness of each branch in N/m, ``(..., B)``."""
+        return stiffening_stiffness(e, self.x, self.k)
+
+    def force(self, z: np.ndarray, zb: np.ndarray | float = 0.0) -> np.ndarray:
+        """Generalised stiffening force on the DOFs in N, ``(..., n)`` (the left-hand side term)."""
+        return self.branch_force(self.elongation(z, zb)) @ self.G
+
+    def stiffness(self, z: np.ndarray, zb: np.ndarray | float = 0.0) -> np.ndarray:
+        """Its Jacobian ``d force / d z`` in N/m, ``(..., n, n)``."""
+        kt = self.branch_stiffness(self.elongation(z, zb))
+        return np.einsum("bi,...b,bj->...ij", self.G, kt, self.G)
 
 
 @dataclass(frozen=True)
@@ -223,17 +352,20 @@ class Mechanism:
     """Bodies and links of a lumped model; validated on construction.
 
     ``bodies`` are in DOF order. Every body must be connected, through links, to ``ground`` or
-    ``base``, so that the stiffness or damping matrix makes the system well posed.
+    ``base``, so that the stiffness or damping matrix makes the system well posed. ``forces`` are
+    constant static forces on bodies (N, along +z); links may stiffen (``Link.stiffening``).
     """
 
     name: str
     bodies: tuple[Body, ...]
     links: tuple[Link, ...]
+    forces: tuple[StaticForce, ...] = ()
     source: str = field(default="", compare=False)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "bodies", tuple(self.bodies))
         object.__setattr__(self, "links", tuple(self.links))
+        object.__setattr__(self, "forces", tuple(self.forces))
         self._validate()
 
     # --- validation -------------------------------------------------------------------------
@@ -299,8 +431,31 @@ class Mechanism:
             c = check_number(
                 link.damping, f"{lw}: damping", "N s/m", positive=False, high=DAMPING_MAX_N_S_PER_M
             )
-            if k == 0 and c == 0:
+            _check_stiffening(link.stiffening, lw)
+            if k == 0 and c == 0 and not link.stiffening:
                 raise HavmjError(f"{lw}: stiffness and damping are both 0")
+        for i, force in enumerate(self.forces):
+            fw = f"{where}: force[{i}]"
+            if not isinstance(force, StaticForce):
+                raise HavmjError(f"{fw}: expected a StaticForce, got {force!r}")
+            if not isinstance(force.name, str) or not force.name.isidentifier():
+                raise HavmjError(f"{fw}: name must be an identifier, got {force.name!r}")
+            fw = f"{where}: force {force.name!r}"
+            if force.name in link_names or force.name in names:
+                raise HavmjError(f"{where}: duplicate element name {force.name!r}")
+            link_names.add(force.name)
+            if force.body not in names:
+                raise HavmjError(
+                    f"{fw}: 'body' names unknown body {force.body!r} (bodies: {', '.join(self.dofs)})"
+                )
+            if isinstance(force.force, bool) or not isinstance(force.force, (int, float)):
+                raise HavmjError(f"{fw}: force: expected a number in N, got {force.force!r}")
+            if not math.isfinite(force.force):
+                raise HavmjError(f"{fw}: force: must be a finite number of N, got {force.force!r}")
+            if abs(force.force) > FORCE_MAX_N:
+                raise HavmjError(
+                    f"{fw}: force: {force.force!r} N is beyond havmj's limit of +-{FORCE_MAX_N:g} N"
+                )
         self._check_anchored()
 
     def _check_anchored(self) -> None:
@@ -381,8 +536,45 @@ class Mechanism:
         """``(G, beta)``: link-body incidence ``(L, n)`` and base coefficients ``(L,)``."""
         return incidence([(link.a, link.b) for link in self.links], self.dofs)
 
+    @property
+    def is_linear(self) -> bool:
+        """True when no link stiffens (static forces alone keep a mechanism linear)."""
+        return not any(link.stiffening for link in self.links)
+
+    @property
+    def stiffening_links(self) -> tuple[str, ...]:
+        """Names of the links that stiffen."""
+        return tuple(link.name for link in self.links if link.stiffening)
+
+    def static_force(self) -> np.ndarray:
+        """Sum of the static forces on each DOF in N, shape ``(n,)``."""
+        F = np.zeros(self.n_dof)
+        for force in self.forces:
+            F[self.index(force.body)] += force.force
+        return F
+
+    def stiffening(self) -> Stiffening:
+        """Every stiffening branch of the mechanism as arrays (``Stiffening``)."""
+        G, beta = self.incidence()
+        rows = [(i, x, k) for i, link in enumerate(self.links) for x, k in link.stiffening]
+        idx = np.array([r[0] for r in rows], dtype=int)
+        return Stiffening(
+            G[idx].reshape(len(rows), self.n_dof),
+            beta[idx],
+            np.array([r[1] for r in rows], dtype=float),
+            np.array([r[2] for r in rows], dtype=float),
+            tuple(self.links[i].name for i in idx),
+        )
+
+    def link_elongation(self, z: np.ndarray, zb: np.ndarray | float = 0.0) -> np.ndarray:
+        """Elongation ``z_a - z_b`` (plus the base motion) of every link in m, ``(..., L)``, for DOF
+        displacements ``z`` ``(..., n)`` m and base displacement ``zb`` m."""
+        G, beta = self.incidence()
+        return np.asarray(z, float) @ G.T + np.multiply.outer(np.asarray(zb, float), beta)
+
     def matrices(self) -> SystemMatrices:
-        """Mass, damping, stiffness matrices ``(n, n)`` and base-forcing vectors ``(n,)``."""
+        """Mass, damping, stiffness matrices ``(n, n)`` and base-forcing vectors ``(n,)`` of the
+        linear part (stiffening and static forces are not in them)."""
         G, beta = self.incidence()
         return assemble(
             G,
@@ -405,15 +597,18 @@ class Mechanism:
                 entry["role"] = b.role
             out["body"].append(entry)
         for link in self.links:
-            out["link"].append(
-                {
-                    "name": link.name,
-                    "from": link.a,
-                    "to": link.b,
-                    "stiffness": link.stiffness,
-                    "damping": link.damping,
-                }
-            )
+            entry = {
+                "name": link.name,
+                "from": link.a,
+                "to": link.b,
+                "stiffness": link.stiffness,
+                "damping": link.damping,
+            }
+            if link.stiffening:
+                entry["stiffening"] = [[float(x), float(k)] for x, k in link.stiffening]
+            out["link"].append(entry)
+        if self.forces:
+            out["force"] = [{"name": f.name, "body": f.body, "force": f.force} for f in self.forces]
         return out
 
     def to_toml(self) -> str:
@@ -421,6 +616,8 @@ class Mechanism:
             f"# havmj mechanism {self.name!r}: masses in kg, stiffness in N/m, damping in N s/m,\n"
             "# positions in m (display only). Body order is DOF order.\n"
         )
+        if not self.is_linear or self.forces:
+            header += "# stiffening: [breakpoint m, extra stiffness N/m] pairs; force: N along +z.\n"
         return header + tomli_w.dumps(self.to_dict())
 
     def save(self, path: str | Path) -> None:
@@ -432,14 +629,15 @@ class Mechanism:
         where = f"mechanism file {source}" if source else "mechanism"
         if not isinstance(data, dict):
             raise HavmjError(f"{where}: expected a table at the top level")
-        unknown = set(data) - {"name", "body", "link"}
+        unknown = set(data) - {"name", "body", "link", "force"}
         if unknown:
             raise HavmjError(f"{where}: unknown key {sorted(unknown)[0]!r} at top level")
         if "name" not in data:
             raise HavmjError(f"{where}: missing field 'name'")
         bodies = [_body_from(entry, i, where) for i, entry in enumerate(_tables(data, "body", where))]
         links = [_link_from(entry, i, where) for i, entry in enumerate(_tables(data, "link", where))]
-        return cls(data["name"], tuple(bodies), tuple(links), source=source)
+        forces = [_force_from(entry, i, where) for i, entry in enumerate(_tables(data, "force", where))]
+        return cls(data["name"], tuple(bodies), tuple(links), tuple(forces), source=source)
 
     @classmethod
     def load(cls, path: str | Path) -> Mechanism:
@@ -499,9 +697,57 @@ def _body_from(entry: dict[str, Any], i: int, where: str) -> Body:
 
 def _link_from(entry: dict[str, Any], i: int, where: str) -> Link:
     label = f"{where}: link[{i}]" + (f" {entry['name']!r}" if "name" in entry else "")
-    _require(entry, ("name", "from", "to"), ("stiffness", "damping"), label)
-    if "stiffness" not in entry and "damping" not in entry:
+    _require(entry, ("name", "from", "to"), ("stiffness", "damping", "stiffening"), label)
+    if "stiffness" not in entry and "damping" not in entry and "stiffening" not in entry:
         raise HavmjError(f"{label}: needs 'stiffness' (N/m) or 'damping' (N s/m)")
+    stiffening = entry.get("stiffening", [])
+    if not isinstance(stiffening, list) or not all(isinstance(p, list) for p in stiffening):
+        raise HavmjError(
+            f"{label}: stiffening must be a list of [breakpoint m, extra stiffness N/m] pairs, "
+            f"got {stiffening!r}"
+        )
     return Link(
-        entry["name"], entry["from"], entry["to"], entry.get("stiffness", 0.0), entry.get("damping", 0.0)
+        entry["name"],
+        entry["from"],
+        entry["to"],
+        entry.get("stiffness", 0.0),
+        entry.get("damping", 0.0),
+        tuple(tuple(p) for p in stiffening),
     )
+
+
+def _force_from(entry: dict[str, Any], i: int, where: str) -> StaticForce:
+    label = f"{where}: force[{i}]" + (f" {entry['name']!r}" if "name" in entry else "")
+    _require(entry, ("name", "body", "force"), (), label)
+    return StaticForce(entry["name"], entry["body"], entry["force"])
+
+
+def _check_stiffening(stiffening: Any, where: str) -> None:
+    """One-line errors for a stiffening law that is not ``((x_i m, k_i N/m), ...)`` with ``x_i``
+    finite, > 0 and strictly increasing and ``k_i`` finite and >= 0."""
+    if not isinstance(stiffening, tuple) or not all(isinstance(p, tuple) for p in stiffening):
+        raise HavmjError(
+            f"{where}: stiffening must be [breakpoint m, extra stiffness N/m] pairs, got {stiffening!r}"
+        )
+    if len(stiffening) > MAX_BREAKPOINTS:
+        raise HavmjError(f"{where}: {len(stiffening)} stiffening breakpoints; at most {MAX_BREAKPOINTS}")
+    previous = 0.0
+    for i, pair in enumerate(stiffening):
+        if len(pair) != 2:
+            raise HavmjError(
+                f"{where}: stiffening[{i}]: expected [breakpoint m, extra stiffness N/m], got {list(pair)!r}"
+            )
+        x = check_number(pair[0], f"{where}: stiffening[{i}] breakpoint", "m", high=BREAKPOINT_MAX_M)
+        check_number(
+            pair[1],
+            f"{where}: stiffening[{i}] extra stiffness",
+            "N/m",
+            positive=False,
+            high=STIFFNESS_MAX_N_PER_M,
+        )
+        if i and x <= previous:
+            raise HavmjError(
+                f"{where}: stiffening[{i}] breakpoint {x!r} m must be greater than the previous one "
+                f"({previous!r} m): breakpoints must be strictly increasing"
+            )
+        previous = x

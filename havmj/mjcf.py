@@ -23,6 +23,20 @@ That accuracy comes from the actuators' control-history buffer: ``nsample`` samp
 writes ``ctrl = z_b(t + delay)`` at each step, so every RK4 stage reads the base motion interpolated
 at its own time (error O(dt^4)) instead of a value held over the step (a lag of ``w dt / 2``).
 
+Stiffening links (``Link.stiffening``) and static forces, only when a mechanism has them (a linear
+mechanism's file is exactly as before):
+
+- each breakpoint ``(x_i, k_i)`` is one more fixed tendon ``<link>_stiffening<i>`` beside the
+  linear one, with the link's coefficients (+1/-1; a ground link gets a one-joint tendon), stiffness
+  ``k_i``, damping 0 and ``springlength = (-x_i, x_i)``: a MuJoCo tendon spring with a deadband
+  pulls only outside it, with force ``-k_i (L - x_i)`` above and ``-k_i (L + x_i)`` below, which
+  is exactly ``havmj.mechanism.stiffening_force``. A link to ``base`` cannot stiffen in MuJoCo (a
+  fixed tendon does not see the base motion): a one-line error;
+- each static force is a ``general`` actuator named after it on its body's joint, with gain 0 and
+  an affine bias ``biasprm[0] = force`` (N): a constant force whatever its ctrl; it takes no part
+  in the control history;
+- the ``home`` keyframe is the static equilibrium (``analytics.static.equilibrium``).
+
 Gravity and contacts are off; every geom is visual only (class ``visual``, group 2) and carries no
 mass. Bodies are laid out by ``Mechanism.layout`` (the rule rerun uses too).
 
@@ -52,6 +66,7 @@ import mujoco
 import numpy as np
 
 from analytics.modes import state_matrix
+from analytics.static import equilibrium
 from havmj import outputs
 from havmj.errors import HavmjError, check_number
 from havmj.hand_arm import BUILTIN, model, provenance
@@ -132,7 +147,9 @@ class MjcfModel:
 
     ``joints`` and ``bodies`` are keyed by DOF name; ``tendons`` by body-body link name;
     ``actuators`` by body-base link name, each a list of ``(actuator, kind)`` with ``kind``
-    ``"spring"`` (ctrl = base displacement, m) or ``"damper"`` (ctrl = base velocity, m/s).
+    ``"spring"`` (ctrl = base displacement, m) or ``"damper"`` (ctrl = base velocity, m/s);
+    ``stiffening`` by link name, its deadband tendons in breakpoint order; ``forces`` by static
+    force name, its constant-force actuator (created after every base actuator).
     """
 
     mechanism: Mechanism
@@ -145,6 +162,8 @@ class MjcfModel:
     #: Whether ``set_timestep`` moves the actuators' control-history delay with the step
     #: (``HISTORY_DELAY_STEPS`` steps). False for a file simulated as it stands.
     scale_delay: bool = True
+    stiffening: dict[str, list[mujoco.MjsTendon]] = field(default_factory=dict)
+    forces: dict[str, mujoco.MjsActuator] = field(default_factory=dict)
 
     @property
     def timestep(self) -> float:
@@ -176,13 +195,15 @@ class MjcfModel:
 
     def base_gains(self) -> np.ndarray:
         """Per actuator in model (spec) order, ``(a_z, a_v)`` with ctrl ``= a_z z_b + a_v z_b'``:
-        ``(1, 0)`` for a spring actuator, ``(0, 1)`` for a damper actuator. Shape ``(nu, 2)``."""
+        ``(1, 0)`` for a spring actuator, ``(0, 1)`` for a damper actuator, ``(0, 0)`` for a static
+        force (its ctrl is unused). Shape ``(nu, 2)``."""
         kinds = {act.name: kind for acts in self.actuators.values() for act, kind in acts}
+        kinds.update(dict.fromkeys(self.forces, "force"))
         rows = []
         for act in self.spec.actuators:
             if act.name not in kinds:
                 raise HavmjError(f"actuator {act.name!r}: not a base-excitation actuator of this model")
-            rows.append((1.0, 0.0) if kinds[act.name] == "spring" else (0.0, 1.0))
+            rows.append({"spring": (1.0, 0.0), "damper": (0.0, 1.0), "force": (0.0, 0.0)}[kinds[act.name]])
         return np.array(rows, dtype=float).reshape(-1, 2)
 
 
@@ -274,6 +295,15 @@ def _header(mech: Mechanism, provenance: str | None, dt: float) -> str:
         lines.append(
             f"  {link.name}: {link.a} - {link.b}, k = {link.stiffness:g}, c = {link.damping:g} ({how})"
         )
+        if link.stiffening:
+            law = ", ".join(f"{k:g} N/m beyond |e| > {x:g} m" for x, k in link.stiffening)
+            lines.append(
+                f"    stiffening (tendons {link.name}_stiffening1..{len(link.stiffening)}, deadband): {law}"
+            )
+    if mech.forces:
+        lines.append("Static forces (general actuators, gain 0, bias = force, N along +z):")
+        lines += [f"  {f.name}: {f.force:g} N on {f.body}" for f in mech.forces]
+        lines.append("The home keyframe is the static equilibrium.")
     lines += [
         "Base excitation: actuators <link>_spring (gain k, ctrl = base displacement z_b, m) and",
         "<link>_damper (gain c, ctrl = base velocity z_b', m/s) apply k z_b + c z_b' to the body; with",
@@ -393,7 +423,21 @@ def build(mech: Mechanism, *, timestep: float | None = None, provenance: str | N
                 acts.append((act, kind))
             mjm.actuators[link.name] = acts
 
-    spec.add_key(name="home", qpos=[0.0] * mech.n_dof, ctrl=[0.0] * len(mjm.base_gains()))
+    for link in mech.links:
+        if link.stiffening:
+            mjm.stiffening[link.name] = _add_stiffening(spec, link)
+    for force in mech.forces:
+        act = spec.add_actuator(name=force.name, target=force.body)
+        act.trntype = mujoco.mjtTrn.mjTRN_JOINT
+        act.gainprm[0] = 0.0
+        act.biastype = mujoco.mjtBias.mjBIAS_AFFINE
+        act.biasprm[0] = force.force
+        mjm.forces[force.name] = act
+
+    home = [0.0] * mech.n_dof
+    if mech.forces or not mech.is_linear:
+        home = [float(v) for v in equilibrium(mech).z]
+    spec.add_key(name="home", qpos=home, ctrl=[0.0] * len(mjm.base_gains()))
     _add_texts(spec, mech, on_joint)
     return mjm
 
@@ -420,6 +464,26 @@ def _add_texts(spec: mujoco.MjSpec, mech: Mechanism, on_joint: set[str]) -> None
     for name, data in ((TEXT_ROLES, roles), (TEXT_LAYOUT, layout), (TEXT_LINKS, links)):
         if data:
             spec.add_text(name=name, data=data)
+
+
+def _add_stiffening(spec: mujoco.MjSpec, link) -> list[mujoco.MjsTendon]:
+    """One deadband tendon per breakpoint of ``link`` (see the module docstring)."""
+    if BASE in (link.a, link.b):
+        raise HavmjError(
+            f"link {link.name!r}: stiffening on a link to 'base' cannot be built in MuJoCo (a fixed "
+            "tendon does not see the base motion); put it on a body-body or body-ground link"
+        )
+    tendons = []
+    for i, (x, k) in enumerate(link.stiffening, start=1):
+        tendon = spec.add_tendon(name=f"{link.name}_stiffening{i}")
+        tendon.stiffness[0] = k
+        tendon.damping[0] = 0.0
+        tendon.springlength[0], tendon.springlength[1] = -x, x
+        for end, coef in ((link.a, 1.0), (link.b, -1.0)):
+            if end != GROUND:
+                tendon.wrap_joint(end, coef)
+        tendons.append(tendon)
+    return tendons
 
 
 def _add_base_geoms(spec: mujoco.MjSpec, mech: Mechanism, positions, vis: mujoco.MjsDefault) -> None:

@@ -139,7 +139,7 @@ class Simulator:
         for i in range(m.nu):
             ns = int(m.actuator_history[i, 0])
             if ns == 0:
-                continue
+                continue  # a static-force actuator: no history
             th = -dt * np.arange(ns)[::-1]
             mujoco.mj_initCtrlHistory(m, d, i, th.copy(), np.ascontiguousarray(ctrl(th)[:, [i]]))
         x = np.empty(mujoco.mj_stateSize(m, _STATE))
@@ -322,6 +322,11 @@ def steady_state(
         fitted by least squares (``fit_harmonics``) when that is not whole periods.
     """
     f_in = check_frequencies(freq_hz, positive=True)
+    if not mech.is_linear:
+        raise HavmjError(
+            f"mechanism {mech.name!r} stiffens (links {', '.join(mech.stiffening_links)}): a multisine or "
+            "unit-amplitude steady state is meaningless; use harmonic_steady_state with an amplitude"
+        )
     if method not in ("multisine", "sine"):
         raise HavmjError(f"method: expected 'multisine' or 'sine', got {method!r}")
     if not (0 < tolerance < 1):
@@ -376,5 +381,201 @@ def steady_state(
         float(t_settle),
         sim.steps - start_steps,
         len(runs),
+        time.perf_counter() - t0,
+    )
+
+
+# --- nonlinear mechanisms: harmonics of the periodic steady state ----------------------------------
+
+#: Largest number of MuJoCo steps (frequencies x steps) one ``harmonic_steady_state`` call runs.
+MAX_STEPS = 200_000_000
+#: Steps per ``rollout`` call in ``harmonic_steady_state`` (bounds memory).
+HARMONIC_CHUNK = 4000
+
+
+@dataclass(frozen=True)
+class HarmonicSteadyState:
+    """Harmonics ``0 .. H`` of MuJoCo's periodic steady state of a (nonlinear) mechanism.
+
+    ``coefficients`` ``(F, H + 1, n)`` complex m in the convention of
+    ``analytics.mhb.HarmonicResponse``; the base moves as ``base_amplitude cos(2 pi f t)`` m.
+    ``static`` ``(n,)`` m is the equilibrium the runs start from; ``timestep`` ``(F,)`` s;
+    ``settling_time`` s before the fit; ``periodicity`` ``(F,)`` the largest change of any harmonic
+    between the last two fit windows relative to ``|Z_1|`` (what is left of the transient).
+    """
+
+    freq_hz: np.ndarray
+    base_amplitude: np.ndarray
+    coefficients: np.ndarray
+    static: np.ndarray
+    dofs: tuple[str, ...]
+    timestep: np.ndarray
+    settling_time: float
+    periods: int
+    periodicity: np.ndarray
+    steps: int
+    wall_time: float
+
+    @property
+    def first_harmonic(self) -> np.ndarray:
+        """``Z_1 / Z0`` per DOF (m/m), ``(F, n)``."""
+        return self.coefficients[:, 1] / self.base_amplitude[:, None]
+
+
+def _fully_stiffened(mech: Mechanism) -> Mechanism:
+    """The linear mechanism with every breakpoint active (``k + sum k_i``): its fastest mode
+    bounds the RK4 step of the nonlinear one."""
+    from dataclasses import replace
+
+    from havmj.mechanism import Link
+
+    links = tuple(
+        Link(link.name, link.a, link.b, link.stiffness + float(np.sum(link.extra_stiffness)), link.damping)
+        for link in mech.links
+    )
+    return replace(mech, links=links, forces=())
+
+
+def harmonic_steady_state(
+    mech: Mechanism,
+    freq_hz: np.ndarray | list[float] | float,
+    amplitude: float | np.ndarray,
+    harmonics: int = 5,
+    *,
+    timestep: float | None = None,
+    tolerance: float = 1e-8,
+    periods: int = 1,
+    threads: int = 2,
+) -> HarmonicSteadyState:
+    """MuJoCo's periodic steady state of ``mech`` under ``amplitude cos(2 pi f t)`` (m), per frequency.
+
+    Each frequency is its own run (a nonlinear model mixes frequencies, so no multisine), all in
+    one batched ``rollout`` (one compiled model per frequency, so that each period is a whole
+    number of RK4 steps). Every run starts at the static equilibrium (``analytics.static``) at
+    rest, when the base motion starts; the static part is thereby told apart from the vibration.
+    The fit starts after ``ln(1 / tolerance) / sigma`` s, ``sigma`` the slowest decay rate of the
+    tangent model, and is the discrete Fourier transform of ``periods`` whole periods sampled at
+    every step; a second window before it gives ``periodicity``.
+
+    Parameters
+    ----------
+    mech : the mechanism (deadband tendons and force actuators in its MJCF).
+    freq_hz : frequencies in Hz, ``(F,)``, each > 0.
+    amplitude : base amplitude ``Z0`` in m, scalar or ``(F,)``.
+    harmonics : highest harmonic fitted (below the Nyquist frequency of the step).
+    timestep : RK4 step in s (default from the fully stiffened model's modes and each frequency).
+    tolerance : remaining fraction of the slowest transient when the fit starts.
+    periods : periods per fit window.
+    threads : rollout threads.
+    """
+    from analytics.static import equilibrium
+
+    f = check_frequencies(freq_hz, positive=True)
+    z0 = np.broadcast_to(np.asarray(amplitude, dtype=float), f.shape).copy()
+    for a in z0:
+        check_number(float(a), "amplitude", "m")
+    if not (0 < tolerance < 1):
+        raise HavmjError(f"tolerance: the remaining transient fraction must be in (0, 1), got {tolerance!r}")
+    if isinstance(periods, bool) or not isinstance(periods, int) or periods < 1:
+        raise HavmjError(f"periods: must be an integer >= 1, got {periods!r}")
+    if timestep is not None:
+        check_number(timestep, "timestep", "s")
+    eq = equilibrium(mech)
+    sigma = modes(eq.tangent).slowest_decay_rate
+    t_settle = settling_time(sigma, tolerance)
+    sim = Simulator(mech)
+    stiff = _fully_stiffened(mech)
+    t0 = time.perf_counter()
+    models, n_per = [], []
+    for fr in f:
+        period = 1.0 / fr
+        dt0 = timestep or default_timestep(stiff, float(fr))
+        n = math.ceil(period / dt0 - 1e-9)
+        if n < 2 * harmonics + 2:
+            raise HavmjError(
+                f"harmonics: {harmonics} harmonics of {fr:g} Hz need more than {n} steps per period; "
+                "give a smaller timestep or fewer harmonics"
+            )
+        models.append(sim.model(period / n))
+        n_per.append(n)
+    n_per = np.array(n_per)
+    n_win = periods * n_per
+    n_settle = np.ceil(t_settle * f / periods - 1e-9).astype(int) * n_win
+    n_steps = int(np.max(n_settle + 2 * n_win))
+    if n_steps * f.size > MAX_STEPS:
+        raise HavmjError(
+            f"harmonic steady state: {f.size} frequencies x {n_steps} steps exceeds {MAX_STEPS} MuJoCo "
+            "steps; use fewer frequencies, a larger timestep or a larger tolerance"
+        )
+    # the fit windows end with the run: frequencies that settle sooner settle longer
+    start = (n_steps - 2 * n_win) // n_win * n_win
+    gains = sim.gains
+    states = []
+    for j, m in enumerate(models):
+        d = mujoco.MjData(m)
+        dt = m.opt.timestep
+        d.qpos[:] = eq.z
+        for i in range(m.nu):
+            ns = int(m.actuator_history[i, 0])
+            if ns == 0:
+                continue
+            th = -dt * np.arange(ns)[::-1]
+            zb, vb = Multisine.sine(float(f[j]), float(z0[j]))._terms(th + HISTORY_DELAY_STEPS * dt)
+            u = np.stack([zb, vb], -1) @ gains[i]
+            mujoco.mj_initCtrlHistory(m, d, i, th.copy(), np.ascontiguousarray(u[:, None]))
+        x = np.empty(mujoco.mj_stateSize(m, _STATE))
+        mujoco.mj_getState(m, d, x, _STATE)
+        states.append(x)
+    x = np.array(states)
+    dts = np.array([m.opt.timestep for m in models])
+    datas = [mujoco.MjData(models[0]) for _ in range(max(1, threads))]
+    n_dof = mech.n_dof
+    windows = np.zeros((f.size, 2 * int(np.max(n_win)), n_dof))
+    done = 0
+    while done < n_steps:
+        n = min(HARMONIC_CHUNK, n_steps - done)
+        k = np.arange(done, done + n)
+        t = (k[None, :] + HISTORY_DELAY_STEPS) * dts[:, None]
+        arg = 2 * np.pi * f[:, None] * t
+        zb = z0[:, None] * np.cos(arg)
+        vb = -(z0 * 2 * np.pi * f)[:, None] * np.sin(arg)
+        u = np.stack([zb, vb], -1) @ gains.T  # (F, n, nu)
+        out, _ = rollout.rollout(models, datas, x, u)
+        for j in range(f.size):
+            # state row r is after step done + r + 1; keep steps start .. start + 2 n_win - 1
+            rows = np.arange(n)
+            step_no = done + rows + 1
+            sel = (step_no >= start[j]) & (step_no < start[j] + 2 * n_win[j])
+            windows[j, step_no[sel] - start[j]] = out[j, rows[sel], 1 : 1 + n_dof]
+        x = out[:, -1].copy()
+        done += n
+    if not np.all(np.isfinite(x)) or any(d.warning[mujoco.mjtWarning.mjWARN_BADQACC].number for d in datas):
+        raise HavmjError(
+            f"MuJoCo simulation of {mech.name!r} became unstable (bad qacc); use a smaller timestep"
+        )
+    C = np.empty((f.size, harmonics + 1, n_dof), complex)
+    change = np.empty(f.size)
+    for j in range(f.size):
+        w_n = n_win[j]
+        q = windows[j, : 2 * w_n]  # sample i at step start + i, phase 2 pi i / n_per
+        fits = []
+        for part in (q[:w_n], q[w_n : 2 * w_n]):
+            Y = np.fft.rfft(part, axis=0)[: periods * harmonics + 1 : periods] / w_n
+            Y[1:] *= 2
+            fits.append(Y)
+        C[j] = fits[1]
+        C[j, 0] = fits[1][0].real
+        change[j] = np.max(np.abs(fits[1] - fits[0])) / np.max(np.abs(fits[1][1]))
+    return HarmonicSteadyState(
+        f,
+        z0,
+        C,
+        eq.z,
+        mech.dofs,
+        dts,
+        float(t_settle),
+        periods,
+        change,
+        n_steps * f.size,
         time.perf_counter() - t0,
     )

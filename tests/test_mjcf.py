@@ -12,6 +12,7 @@ import pytest
 
 from analytics.modes import modes
 from havmj import mjcf
+from havmj.errors import HavmjError
 from havmj.hand_arm import BUILTIN
 from havmj.mechanism import BASE, GROUND, Body, Link, Mechanism
 
@@ -285,3 +286,70 @@ def test_cli_bad_input(cli, argv, needle):
     code, out, err = cli(*argv)
     assert code == 2 and out == ""
     assert err.count("\n") == 1 and err.startswith("havmj mjcf: error:") and needle in err
+
+
+# --- stiffening links and static forces ---------------------------------------------------------
+
+
+def nonlinear_mechanism() -> Mechanism:
+    """Body-body and body-ground stiffening links (either orientation), a base link, forces."""
+    from havmj.mechanism import StaticForce
+
+    return Mechanism(
+        "stiffening",
+        (Body("p", 1.0), Body("q", 0.5), Body("r", 0.2)),
+        (
+            Link("a", "p", GROUND, 100.0, 1.0, ((0.01, 50.0), (0.02, 70.0))),
+            Link("b", "q", "p", 50.0, 0.5, ((0.005, 30.0),)),
+            Link("c", GROUND, "r", 0.0, 2.0, ((0.003, 400.0),)),
+            Link("d", "r", "q", 30.0, 0.5),
+            Link("e", "q", BASE, 20.0, 1.0),
+        ),
+        (StaticForce("f", "q", 3.0), StaticForce("g", "r", -0.4)),
+    )
+
+
+def test_deadband_tendons_are_the_stiffening_law():
+    """MuJoCo's own passive forces (mj_forward's qfrc_passive) and tendon lengths equal the hub's
+    law at random positions on both sides of every breakpoint; the static forces are constant
+    actuator forces, and the home keyframe is the static equilibrium."""
+    from analytics.static import equilibrium
+
+    mech = nonlinear_mechanism()
+    mj = mjcf.build(mech)
+    m = mj.compile()
+    assert set(mj.stiffening) == {"a", "b", "c"} and [t.name for t in mj.stiffening["a"]] == [
+        "a_stiffening1",
+        "a_stiffening2",
+    ]
+    st, K = mech.stiffening(), mech.matrices().K
+    for t, (x, k) in zip(
+        ["a_stiffening1", "a_stiffening2", "b_stiffening1", "c_stiffening1"],
+        zip(st.x, st.k, strict=True),
+        strict=True,
+    ):
+        i = _id(m, mujoco.mjtObj.mjOBJ_TENDON, t)
+        np.testing.assert_array_equal(m.tendon_lengthspring[i], [-x, x])
+        assert m.tendon_stiffness[i] == k and m.tendon_damping[i] == 0.0
+    d = mujoco.MjData(m)
+    rng = np.random.default_rng(3)
+    ids = [_id(m, mujoco.mjtObj.mjOBJ_TENDON, f"{n}_stiffening1") for n in "abc"]
+    for q in rng.uniform(-0.04, 0.04, (50, 3)):
+        d.qpos[:], d.qvel[:], d.ctrl[:] = q, 0.0, 0.0
+        mujoco.mj_forward(m, d)
+        np.testing.assert_allclose(d.qfrc_passive, -(K @ q) - st.force(q), rtol=1e-12, atol=1e-13)
+        np.testing.assert_allclose(d.ten_length[ids], st.elongation(q)[[0, 2, 3]], rtol=1e-13, atol=1e-16)
+        np.testing.assert_allclose(d.qfrc_actuator, mech.static_force(), rtol=0, atol=1e-15)
+    np.testing.assert_allclose(m.key_qpos[0], equilibrium(mech).z, rtol=1e-12)
+    assert [kind for _, kind in mj.actuators["e"]] == ["spring", "damper"] and set(mj.forces) == {"f", "g"}
+    np.testing.assert_array_equal(mj.base_gains(), [[1, 0], [0, 1], [0, 0], [0, 0]])
+    # the file says what it holds, and loads
+    text = mj.to_xml()
+    assert "b_stiffening1" in text and "Static forces" in text
+    assert mujoco.MjModel.from_xml_string(text).ntendon == 6  # d, b and four deadband tendons
+
+
+def test_stiffening_on_a_base_link_is_refused():
+    mech = Mechanism("b", (Body("p", 1.0),), (Link("s", "p", BASE, 10.0, 1.0, ((0.01, 5.0),)),))
+    with pytest.raises(HavmjError, match="'base'"):
+        mjcf.build(mech)

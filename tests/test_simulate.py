@@ -135,3 +135,60 @@ def test_steady_state_bad_input(bare):
     ):
         with pytest.raises(HavmjError, match=needle):
             steady_state(bare, **kwargs)
+
+
+# --- nonlinear mechanisms ------------------------------------------------------------------------
+
+
+@pytest.fixture(scope="module")
+def preloaded_glove():
+    from analytics.static import preload
+    from havmj.hand_arm import glove_stiffening, model
+
+    return preload(glove_stiffening(model("gloved")), 30.0, 50.0).mechanism
+
+
+def test_harmonics_match_shooting_and_mhb(preloaded_glove):
+    """The preloaded stiffening glove at 25 and 200 Hz, Z0 = 5 mm (breakpoints crossed at both):
+    MuJoCo's deadband tendons, from the static equilibrium, agree with solve_ivp shooting and with
+    multi-harmonic balance (H = 5) to 1e-4 of |Z_1| on every DOF and harmonic 0-5."""
+    from analytics.mhb import multi_harmonic_balance
+    from analytics.shooting import periodic_orbit
+    from havmj.simulate import harmonic_steady_state
+
+    f, Z0, H = np.array([25.0, 200.0]), 5e-3, 5
+    mj = harmonic_steady_state(preloaded_glove, f, Z0, H)
+    ref = periodic_orbit(preloaded_glove, f, Z0, H)
+    mhb = multi_harmonic_balance(preloaded_glove, f, Z0, H)
+    assert np.all(ref.events > 0)  # the law's kinks are crossed
+    scale = np.abs(ref.coefficients[:, 1:2])
+    for c in (mj.coefficients, mhb.coefficients):
+        err = np.abs(c - ref.coefficients) / scale
+        assert err[:, 1].max() < 1e-4 and err.max() < 1e-4
+    np.testing.assert_allclose(mj.static, ref.static, rtol=1e-12)
+    assert np.all(mj.periodicity < 1e-6) and mj.settling_time > 1.0
+
+
+def test_harmonic_steady_state_error_falls_with_the_step():
+    """RK4 across the law's kinks loses its fourth order (each crossing costs a local error of
+    lower order), but the error still falls with the step: by more than 10 for a step 8 times
+    smaller."""
+    from analytics.shooting import periodic_orbit
+    from havmj.mechanism import Body, Link, Mechanism
+    from havmj.simulate import harmonic_steady_state
+
+    mech = Mechanism(
+        "sdof", (Body("a", 1.0),), (Link("s", "a", "ground", 1000.0, 0.0, ((1e-3, 3000.0),)), Link("b", "a", "base", 200.0, 30.0))
+    )  # fmt: skip
+    ref = periodic_orbit(mech, [6.0], 5e-3, 3).coefficients
+    errs = [
+        np.max(np.abs(harmonic_steady_state(mech, [6.0], 5e-3, 3, timestep=dt).coefficients - ref))
+        / np.abs(ref[0, 1, 0])
+        for dt in (2e-3, 2.5e-4)
+    ]
+    assert errs[0] > 10 * errs[1] and errs[0] < 1e-4
+
+
+def test_nonlinear_mechanisms_are_refused_by_the_linear_steady_state(preloaded_glove):
+    with pytest.raises(HavmjError, match="stiffens"):
+        steady_state(preloaded_glove, [10.0])

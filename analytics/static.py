@@ -1,0 +1,336 @@
+"""The preloaded operating point: static equilibrium, tangent linear model, ISO 10819 grip and push.
+
+**Static equilibrium.** With the base at rest the static state of a mechanism solves
+
+    K z + G^T f(G z) = F_static,
+
+``K`` the linear stiffness (N/m), ``f`` the stiffening law (``havmj.mechanism.stiffening_force``)
+and ``F_static`` the static forces (N). The left side is the gradient of the convex potential
+energy ``U(z) = z^T K z / 2 + sum_b k_b max(|e_b| - x_b, 0)^2 / 2``, so the solve is Newton's
+method on ``U(z) - F_static^T z`` with a backtracking line search; the law is piecewise linear,
+so Newton ends in a few steps with a round-off residual. There is no equilibrium when a static
+force pushes along a direction that no spring resists (a body held only by dampers): a one-line
+``HavmjError``.
+
+**Tangent model.** About the equilibrium each link's spring is replaced by its tangent stiffness
+``k + sum_i k_i [|e| > x_i]`` (N/m). ``Equilibrium.tangent`` is that linear ``Mechanism``, so the
+exact HBM, the modes and the ISO band values apply to it unchanged: they are the small-amplitude
+limit of the preloaded nonlinear model.
+
+**Grip and push** (``preload``). See ``preload`` for how ISO 10819's forces act on Fig. 1's model.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+
+import numpy as np
+
+from havmj.errors import HavmjError, check_number
+from havmj.hand_arm import AXIS_ORDER
+from havmj.mechanism import BASE, GROUND, Link, Mechanism, StaticForce
+
+#: Largest static residual in N that ``equilibrium`` accepts.
+TOLERANCE = 1e-9
+#: ISO 10819's grip and push forces, N.
+ISO_GRIP, ISO_PUSH = 30.0, 50.0
+
+
+@dataclass(frozen=True)
+class Equilibrium:
+    """The static equilibrium of a mechanism with the base at rest.
+
+    ``z`` ``(n,)`` m; ``residual`` the largest ``|F_static - K z - G^T f|`` in N; per link (in
+    ``mechanism.links`` order, shape ``(L,)``): ``elongation`` m, elastic ``link_force`` N
+    (positive when elongated) and ``tangent_stiffness`` N/m.
+    """
+
+    mechanism: Mechanism
+    z: np.ndarray
+    residual: float
+    iterations: int
+    elongation: np.ndarray
+    link_force: np.ndarray
+    tangent_stiffness: np.ndarray
+
+    @property
+    def tangent(self) -> Mechanism:
+        """The linear mechanism about this equilibrium: each spring at its tangent stiffness, no
+        stiffening, no static forces. A link left with neither spring nor damper is dropped."""
+        links = []
+        for link, kt in zip(self.mechanism.links, self.tangent_stiffness, strict=True):
+            if kt == 0 and link.damping == 0:
+                continue
+            links.append(Link(link.name, link.a, link.b, float(kt), link.damping))
+        try:
+            return Mechanism(
+                f"{self.mechanism.name}-tangent",
+                self.mechanism.bodies,
+                tuple(links),
+                source=self.mechanism.source,
+            )
+        except HavmjError as exc:
+            raise HavmjError(f"tangent model of {self.mechanism.name!r}: {exc}") from None
+
+    def link(self, name: str) -> tuple[float, float]:
+        """``(elongation m, elastic force N)`` of one link."""
+        names = [link.name for link in self.mechanism.links]
+        if name not in names:
+            raise HavmjError(f"mechanism {self.mechanism.name!r}: unknown link {name!r}")
+        i = names.index(name)
+        return float(self.elongation[i]), float(self.link_force[i])
+
+
+def _energy_terms(mech: Mechanism):
+    K = mech.matrices().K
+    st = mech.stiffening()
+    F = mech.static_force()
+
+    def energy(z):
+        e = st.elongation(z)
+        over = np.maximum(np.abs(e) - st.x, 0.0)
+        return 0.5 * z @ K @ z + 0.5 * np.sum(st.k * over**2) - F @ z
+
+    def residual(z):
+        return F - K @ z - st.force(z)
+
+    def jacobian(z):
+        return K + st.stiffness(z)
+
+    return K, st, F, energy, residual, jacobian
+
+
+def _check_existence(mech: Mechanism, K: np.ndarray, st, F: np.ndarray) -> None:
+    """No equilibrium if a static force has a component along a direction that no spring resists,
+    even fully stiffened: the null space of ``K + G^T diag(k) G``."""
+    K_full = K + st.G.T @ (st.k[:, None] * st.G)
+    w, V = np.linalg.eigh(K_full)
+    scale = max(float(np.max(np.abs(w))), 1.0)
+    free = V[:, w <= 1e-12 * scale]
+    if free.size == 0:
+        return
+    push = free.T @ F
+    if np.max(np.abs(push)) > TOLERANCE:
+        j = int(np.argmax(np.abs(push)))
+        body = mech.dofs[int(np.argmax(np.abs(free[:, j])))]
+        raise HavmjError(
+            f"mechanism {mech.name!r}: the static forces have no equilibrium: body {body!r} is held "
+            "by no spring in the direction they push it (only dampers); give it a stiffness"
+        )
+
+
+def equilibrium(mech: Mechanism, *, tolerance: float = TOLERANCE, max_iter: int = 100) -> Equilibrium:
+    """The static equilibrium of ``mech`` under its static forces, base at rest (see module docs).
+
+    Parameters
+    ----------
+    mech : the mechanism; a linear one without forces has ``z = 0``.
+    tolerance : largest accepted residual in N (default 1e-9).
+    max_iter : Newton iterations before giving up.
+    """
+    K, st, F, energy, residual, jacobian = _energy_terms(mech)
+    _check_existence(mech, K, st, F)
+    n = mech.n_dof
+    K_full = K + st.G.T @ (st.k[:, None] * st.G)
+    z = np.zeros(n)
+    r = residual(z)
+    it = 0
+    # Iterate past the tolerance to round-off: the law is piecewise linear, so once the set of
+    # active breakpoints is right one more step is exact.
+    while np.max(np.abs(r), initial=0.0) > 1e-3 * tolerance and it < max_iter:
+        it += 1
+        J = jacobian(z)
+        # Inside a deadband the tangent may be singular where the fully stiffened one is not: a
+        # little of the full stiffness keeps the step defined, the line search keeps it a descent.
+        dz = np.linalg.lstsq(J + 1e-9 * (K_full - J), r, rcond=None)[0]
+        e0, step = energy(z), 1.0
+        slope = -r @ dz
+        while step > 1e-12 and energy(z + step * dz) > e0 + 1e-4 * step * slope + 1e-15 * abs(e0):
+            step /= 2
+        z_new = z + step * dz
+        r_new = residual(z_new)
+        if np.max(np.abs(r_new)) >= np.max(np.abs(r)) and np.max(np.abs(r)) <= tolerance:
+            break
+        z, r = z_new, r_new
+    res = float(np.max(np.abs(r), initial=0.0))
+    if not np.all(np.isfinite(z)) or res > tolerance:
+        raise HavmjError(
+            f"mechanism {mech.name!r}: static equilibrium not found (residual {res:.3g} N after "
+            f"{it} Newton steps, tolerance {tolerance:g} N)"
+        )
+    e = mech.link_elongation(z)
+    force = np.array([link.spring_force(x) for link, x in zip(mech.links, e, strict=True)], dtype=float)
+    kt = np.array([link.tangent_stiffness(x) for link, x in zip(mech.links, e, strict=True)], dtype=float)
+    return Equilibrium(mech, z, res, it, e, force, kt)
+
+
+def small_amplitude(mech: Mechanism) -> Mechanism:
+    """The linear model that governs small vibrations of ``mech``: ``mech`` itself when it is
+    linear, else the tangent model about its static equilibrium."""
+    return mech if mech.is_linear else equilibrium(mech).tangent
+
+
+# --- ISO 10819 grip and push on the paper's one-axis model ------------------------------------
+
+
+@dataclass(frozen=True)
+class Contact:
+    """A link that joins the handle to the hand on one ``side`` (``"palm"`` or ``"fingers"``).
+
+    Its contact force is ``sign * (spring force + damper force)`` in N, positive in compression:
+    ``sign`` is +1 when the link's ``a`` end lies below its ``b`` end on the axis
+    (``havmj.hand_arm.AXIS_ORDER``), so a positive elongation closes the gap.
+    """
+
+    link: str
+    side: str
+    sign: float
+
+
+def contact_links(mech: Mechanism) -> tuple[Contact, ...]:
+    """The links between the body with role ``handle`` and the hand (the glove's ``k7`` palm side
+    and ``k6`` finger side; bare, ``k3`` and ``k2``), with the side of the handle each is on."""
+    handle = mech.dof_of("handle")
+    role_of = {b.name: b.role for b in mech.bodies}
+    out = []
+    for link in mech.links:
+        if handle not in (link.a, link.b) or {link.a, link.b} & {GROUND, BASE}:
+            continue
+        other = link.b if link.a == handle else link.a
+        if role_of.get(other) not in AXIS_ORDER:
+            raise HavmjError(
+                f"mechanism {mech.name!r}: link {link.name!r} joins the handle to body {other!r}, which "
+                "has no role; cannot tell on which side of the handle it lies"
+            )
+        below = AXIS_ORDER.index(role_of[other]) < AXIS_ORDER.index("handle")
+        a_low = (link.a == other) == below
+        out.append(Contact(link.name, "palm" if below else "fingers", 1.0 if a_low else -1.0))
+    return tuple(out)
+
+
+@dataclass(frozen=True)
+class Preload:
+    """The operating point of ISO 10819's grip and push (see ``preload``).
+
+    ``grip``, ``push`` are the prescribed handle forces in N; ``muscle_force`` (the grip pair on
+    palm and fingers) and ``arm_force`` (the push on the arm) are the body forces in N that produce
+    them; ``mechanism`` carries those forces (``grip_palm``, ``grip_fingers``, ``push``);
+    ``contact_force`` is each contact link's static compressive force in N.
+    """
+
+    grip: float
+    push: float
+    muscle_force: float
+    arm_force: float
+    mechanism: Mechanism
+    equilibrium: Equilibrium
+    contacts: tuple[Contact, ...]
+    contact_force: dict[str, float]
+
+    @property
+    def tangent(self) -> Mechanism:
+        return self.equilibrium.tangent
+
+
+def preload(
+    mech: Mechanism, grip: float = ISO_GRIP, push: float = ISO_PUSH, *, tolerance: float = TOLERANCE
+) -> Preload:
+    """The hand-arm model gripping the handle with ``grip`` N and pushing on it with ``push`` N.
+
+    **How the forces act on the one-axis model (paper Fig. 1).** The hand is a clamp around the
+    handle on one axis, ordered arm, palm ``zp``, palm tissue ``ztp``, handle ``zH``, finger tissue
+    ``ztf``, fingers ``zf`` (``AXIS_ORDER``; ``+z`` from the palm toward the fingers). ISO 10819
+    prescribes the forces *at the handle*: the palm side presses on it with ``grip + push`` and the
+    finger side with ``grip`` (the push is the net force on the handle along the axis, the grip the
+    squeeze). In the gloved model the palm-side contact is the glove link ``k7`` (``ztp``-``zH``)
+    and the finger-side contact ``k6`` (``zH``-``ztf``); bare, ``k3`` and ``k2``. Both go into
+    compression. The forces come from muscles:
+
+    - the grip is the finger flexors closing the clamp: a pair ``+g`` on the palm ``zp`` and
+      ``-g`` on the fingers ``zf`` (N), so it also compresses the palm-finger links ``k1``, ``k4``
+      in parallel with the handle;
+    - the push comes from the trunk through the arm: ``+p`` on the arm ``z0`` (N), reacted by the
+      handle's column ``ks`` (so ``ks zH = push``) and partly by the arm's own ``k0``.
+
+    ``g`` and ``p`` are solved (Newton on the equilibrium plus the two contact conditions) so that
+    the contact links carry exactly ``grip + push`` and ``grip``. Linear links only shift
+    statically (their static state does not change the vibration); the stiffening links' operating
+    point is what the preload sets. Roles find the bodies, so any mechanism with the roles
+    ``arm, palm, fingers, handle`` and contact links to the handle works.
+    """
+    grip = check_number(grip, "grip", "N", positive=False)
+    push = check_number(push, "push", "N", positive=False)
+    contacts = contact_links(mech)
+    sides = {c.side for c in contacts}
+    for side in ("palm", "fingers"):
+        if side not in sides:
+            raise HavmjError(f"mechanism {mech.name!r}: no link joins the handle to the {side} side")
+    loads = (
+        ("grip_palm", mech.dof_of("palm"), 0, 1.0),
+        ("grip_fingers", mech.dof_of("fingers"), 0, -1.0),
+        ("push", mech.dof_of("arm"), 1, 1.0),
+    )
+    taken = {b.name for b in mech.bodies} | {link.name for link in mech.links} | {f.name for f in mech.forces}
+    clash = [name for name, *_ in loads if name in taken]
+    if clash:
+        raise HavmjError(f"mechanism {mech.name!r}: already has an element named {clash[0]!r}")
+    n = mech.n_dof
+    P = np.zeros((n, 2))
+    for _, body, col, sign in loads:
+        P[mech.index(body), col] += sign
+    G, _ = mech.incidence()
+    index = {link.name: i for i, link in enumerate(mech.links)}
+    rows = {side: [c for c in contacts if c.side == side] for side in ("palm", "fingers")}
+    target = np.array([grip + push, grip])
+
+    *_, residual, jacobian = _energy_terms(mech)
+
+    def contact(z):
+        e = mech.link_elongation(z)
+        val, der = np.zeros(2), np.zeros((2, n))
+        for r, side in enumerate(("palm", "fingers")):
+            for c in rows[side]:
+                i = index[c.link]
+                val[r] += c.sign * float(mech.links[i].spring_force(e[i]))
+                der[r] += c.sign * float(mech.links[i].tangent_stiffness(e[i])) * G[i]
+        return val, der
+
+    x = np.zeros(n + 2)
+
+    def system(x):
+        z, gp = x[:n], x[n:]
+        val, der = contact(z)
+        res = np.concatenate([-residual(z) - P @ gp, val - target])
+        jac = np.block([[jacobian(z), -P], [der, np.zeros((2, 2))]])
+        return res, jac
+
+    res, jac = system(x)
+    it = 0
+    while np.max(np.abs(res)) > 1e-3 * tolerance and it < 100:
+        it += 1
+        dx = np.linalg.lstsq(jac, -res, rcond=None)[0]
+        norm0, step = np.linalg.norm(res), 1.0
+        while step > 1e-10:
+            trial, trial_jac = system(x + step * dx)
+            if np.linalg.norm(trial) < (1 - 1e-4 * step) * norm0:
+                break
+            step /= 2
+        if np.linalg.norm(trial) >= norm0:
+            break
+        x = x + step * dx
+        res, jac = trial, trial_jac
+    if not np.all(np.isfinite(x)) or np.max(np.abs(res)) > tolerance:
+        raise HavmjError(
+            f"mechanism {mech.name!r}: no static equilibrium with grip {grip!r} N and push {push!r} N "
+            f"(residual {np.max(np.abs(res)):.3g} after {it} Newton steps)"
+        )
+    g, p = (float(v) for v in x[n:])
+    forces = (
+        *mech.forces,
+        *(StaticForce(name, body, sign * (g if col == 0 else p)) for name, body, col, sign in loads),
+    )
+    loaded = dataclasses.replace(mech, forces=forces)
+    eq = equilibrium(loaded, tolerance=tolerance)
+    contact_force = {c.link: c.sign * float(eq.link_force[index[c.link]]) for c in contacts}
+    return Preload(grip, push, g, p, loaded, eq, contacts, contact_force)
