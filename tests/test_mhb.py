@@ -3,6 +3,8 @@ against closed forms, an independently coded time integration, each other, and t
 
 from __future__ import annotations
 
+import itertools
+
 import numpy as np
 import pytest
 from scipy.integrate import solve_ivp
@@ -110,7 +112,7 @@ def test_error_falls_with_the_number_of_harmonics(sweep_reference):
         errors.append(
             np.max(np.abs(r.coefficients[:, 1] - ref.coefficients[:, 1]) / np.abs(ref.coefficients[:, 1]))
         )
-    assert all(a > b for a, b in zip(errors, errors[1:], strict=False)), errors
+    assert all(a > b for a, b in itertools.pairwise(errors)), errors
     assert errors[0] > 1e-2 and errors[-1] < 1e-4 and errors[0] / errors[-1] > 1e3
     # the higher harmonics converge too: H = 9 against the reference, relative to |Z_1|
     r = multi_harmonic_balance(mech, f, 5e-3, 9, samples=2048)
@@ -144,9 +146,8 @@ def test_continuation_follows_the_branch_and_marks_a_jump():
     """A light-damped hardening oscillator swept up: continuation stays on the upper branch past
     the frequency where the batched solve (from the linear predictor) finds the lower one, then
     jumps at the turning point, and says where."""
-    mech = Mechanism(
-        "hardening", (Body("a", m),), (Link("s", "a", "ground", k, 0.0, ((x1, k1),)), Link("b", "a", "base", kb, 4.0)),
-    )  # fmt: skip
+    links = (Link("s", "a", "ground", k, 0.0, ((x1, k1),)), Link("b", "a", "base", kb, 4.0))
+    mech = Mechanism("hardening", (Body("a", m),), links)
     f = np.linspace(5.0, 10.0, 21)
     up = multi_harmonic_balance(mech, f, 2e-3, 3, method="continuation")
     batched = multi_harmonic_balance(mech, f, 2e-3, 3, method="batched")

@@ -177,9 +177,8 @@ def test_harmonic_steady_state_error_falls_with_the_step():
     from havmj.mechanism import Body, Link, Mechanism
     from havmj.simulate import harmonic_steady_state
 
-    mech = Mechanism(
-        "sdof", (Body("a", 1.0),), (Link("s", "a", "ground", 1000.0, 0.0, ((1e-3, 3000.0),)), Link("b", "a", "base", 200.0, 30.0))
-    )  # fmt: skip
+    links = (Link("s", "a", "ground", 1000.0, 0.0, ((1e-3, 3000.0),)), Link("b", "a", "base", 200.0, 30.0))
+    mech = Mechanism("sdof", (Body("a", 1.0),), links)
     ref = periodic_orbit(mech, [6.0], 5e-3, 3).coefficients
     errs = [
         np.max(np.abs(harmonic_steady_state(mech, [6.0], 5e-3, 3, timestep=dt).coefficients - ref))
