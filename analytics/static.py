@@ -334,3 +334,23 @@ def preload(
     eq = equilibrium(loaded, tolerance=tolerance)
     contact_force = {c.link: c.sign * float(eq.link_force[index[c.link]]) for c in contacts}
     return Preload(grip, push, g, p, loaded, eq, contacts, contact_force)
+
+
+def operating_point(
+    mech: Mechanism,
+    *,
+    glove_law: str | None = None,
+    grip: float | None = None,
+    push: float | None = None,
+) -> Mechanism:
+    """``mech`` with a glove stiffening law (``"illustrative"``, the one shipped with havmj and NOT
+    measured, or a law file; see ``havmj.hand_arm.glove_stiffening``) and with ISO 10819's grip and
+    push (N, ``preload``). Either force alone takes the other's ISO value (30 N grip, 50 N push);
+    neither leaves the mechanism unloaded."""
+    from havmj.hand_arm import glove_stiffening
+
+    if glove_law is not None:
+        mech = glove_stiffening(mech, None if glove_law == "illustrative" else glove_law)
+    if grip is None and push is None:
+        return mech
+    return preload(mech, ISO_GRIP if grip is None else grip, ISO_PUSH if push is None else push).mechanism

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -210,3 +210,222 @@ def validate_many(
 
     tasks = [dask.delayed(validate_one)(m, freq_hz, **kwargs) for m in mechs]
     return list(dask.compute(*tasks, scheduler="processes", num_workers=min(workers, len(mechs))))
+
+
+# --- nonlinear mechanisms: MuJoCo, solve_ivp and multi-harmonic balance, per harmonic ------------
+
+#: Harmonic counts tried to show how the multi-harmonic balance converges.
+HARMONIC_LADDER = (1, 3, 5, 9, 15)
+
+
+@dataclass(frozen=True)
+class NonlinearValidation:
+    """Three-way cross-validation of a stiffening mechanism at base amplitude ``amplitude`` (m).
+
+    ``mhb``, ``solve_ivp``, ``mujoco`` are harmonics ``0 .. H`` of the steady state, ``(F, H + 1, n)``
+    complex m (``analytics.mhb.HarmonicResponse`` convention). The reference is ``solve_ivp``
+    (Newton shooting with breakpoint events, rtol 1e-11). ``*_error`` are ``(F, H + 1, n)``:
+    ``|Z_h - Z_h,ref| / |Z_1,ref|`` per DOF, so the first harmonic's is its relative error and the
+    others are measured against the same DOF's first harmonic. ``harmonic_ladder`` maps a number of
+    harmonics to the largest first-harmonic MHB error with that many (the error falling with H).
+    ``mujoco_halved_error`` is MuJoCo's first-harmonic error per frequency rerun with half the step
+    where MuJoCo disagreed (``NaN`` elsewhere).
+    """
+
+    model: str
+    freq_hz: np.ndarray
+    amplitude: float
+    harmonics: int
+    dofs: tuple[str, ...]
+    static: np.ndarray
+    mhb: np.ndarray
+    solve_ivp: np.ndarray
+    mujoco: np.ndarray | None
+    mhb_error: np.ndarray
+    mujoco_error: np.ndarray | None
+    harmonic_ladder: dict[int, float]
+    tolerance: float
+    mhb_residual: np.ndarray
+    shooting_events: np.ndarray
+    timestep: np.ndarray | None = None
+    settling_time: float = 0.0
+    periodicity: np.ndarray | None = None
+    mujoco_halved_error: np.ndarray | None = None
+    seconds: dict[str, float] = field(default_factory=dict)
+
+    def first_harmonic_error(self, which: str) -> np.ndarray:
+        """Largest first-harmonic error over the DOFs per frequency, ``(F,)``; ``which`` is
+        ``"mhb"`` or ``"mujoco"`` (each against solve_ivp)."""
+        err = self.mhb_error if which == "mhb" else self.mujoco_error
+        if err is None:
+            raise HavmjError(f"validation: no {which} result")
+        return err[:, 1].max(axis=-1)
+
+    @property
+    def passed(self) -> bool:
+        """Every first harmonic of MHB and of MuJoCo within ``tolerance`` of solve_ivp."""
+        ok = float(np.max(self.first_harmonic_error("mhb"))) <= self.tolerance
+        if self.mujoco_error is not None:
+            ok = ok and float(np.max(self.first_harmonic_error("mujoco"))) <= self.tolerance
+        return bool(ok)
+
+    def diagnosis(self) -> list[str]:
+        """Where the solvers disagree by more than ``tolerance`` (any harmonic), and why."""
+        out = []
+        for j, f in enumerate(self.freq_hz):
+            e_m = float(self.mhb_error[j].max())
+            if e_m > self.tolerance:
+                more = [h for h in self.harmonic_ladder if h > self.harmonics]
+                hint = (
+                    f"; with H = {more[-1]} the first harmonic is within {self.harmonic_ladder[more[-1]]:.1e}"
+                    if more
+                    else ""
+                )
+                h_bad = int(np.argmax(self.mhb_error[j].max(axis=-1)))
+                out.append(
+                    f"{f:g} Hz: MHB vs solve_ivp {e_m:.1e} (harmonic {h_bad}): too few harmonics "
+                    f"(H = {self.harmonics}){hint}"
+                )
+            if self.mujoco_error is not None and float(self.mujoco_error[j].max()) > self.tolerance:
+                e = float(self.mujoco_error[j].max())
+                h_bad = int(np.argmax(self.mujoco_error[j].max(axis=-1)))
+                why = "time step (RK4 loses its order at the law's kinks)"
+                if self.mujoco_halved_error is not None and np.isfinite(self.mujoco_halved_error[j]):
+                    why += f": with half the step {self.mujoco_halved_error[j]:.1e}"
+                if self.periodicity is not None and self.periodicity[j] > 0.1 * e:
+                    why = f"transient not settled (periodicity {self.periodicity[j]:.1e})"
+                out.append(f"{f:g} Hz: MuJoCo vs solve_ivp {e:.1e} (harmonic {h_bad}): {why}")
+        return out
+
+    def to_dict(self) -> dict[str, Any]:
+        out: dict[str, Any] = {
+            "model": self.model,
+            "freq_hz": self.freq_hz,
+            "amplitude_m": self.amplitude,
+            "harmonics": self.harmonics,
+            "dofs": list(self.dofs),
+            "reference": "solve_ivp Newton shooting (DOP853, rtol 1e-11, breakpoint events)",
+            "tolerance": self.tolerance,
+            "passed": self.passed,
+            "static_equilibrium_m": dict(zip(self.dofs, self.static, strict=True)),
+            "mhb": {
+                "first_harmonic_error": self.first_harmonic_error("mhb"),
+                "error_per_harmonic": {d: self.mhb_error[:, :, i] for i, d in enumerate(self.dofs)},
+                "max_residual_N": float(np.max(self.mhb_residual)),
+                "first_harmonic_error_by_harmonics": {str(h): e for h, e in self.harmonic_ladder.items()},
+            },
+            "solve_ivp": {"breakpoint_events_per_period": self.shooting_events},
+            "diagnosis": self.diagnosis(),
+            "wall_time_s": dict(self.seconds),
+        }
+        if self.mujoco_error is not None:
+            out["mujoco"] = {
+                "first_harmonic_error": self.first_harmonic_error("mujoco"),
+                "error_per_harmonic": {d: self.mujoco_error[:, :, i] for i, d in enumerate(self.dofs)},
+                "integrator": "RK4",
+                "timestep_s": self.timestep,
+                "settling_time_s": self.settling_time,
+                "periodicity": self.periodicity,
+            }
+        return out
+
+    def table(self) -> str:
+        """Per frequency the largest error of each harmonic over the DOFs, MHB and MuJoCo against
+        solve_ivp, then the convergence with H and the diagnosis."""
+        hs = range(self.harmonics + 1)
+        head = f"{'freq_hz':>9}  {'solver':>7}  " + "  ".join(f"{'h' + str(h):>8}" for h in hs)
+        lines = [
+            f"model {self.model}: Z0 = {self.amplitude:g} m, H = {self.harmonics}; error "
+            "|Z_h - Z_h,ivp| / |Z_1,ivp| per DOF, largest over the DOFs (h0 = mean)",
+            head,
+        ]
+        for j, f in enumerate(self.freq_hz):
+            for name, err in (("mhb", self.mhb_error), ("mujoco", self.mujoco_error)):
+                if err is None:
+                    continue
+                lines.append(f"{f:9.4g}  {name:>7}  " + "  ".join(f"{err[j, h].max():8.1e}" for h in hs))
+        ladder = ", ".join(f"H={h}: {e:.1e}" for h, e in self.harmonic_ladder.items())
+        lines.append(f"MHB first-harmonic error vs solve_ivp by number of harmonics: {ladder}")
+        lines += self.diagnosis()
+        verdict = "PASSED" if self.passed else "FAILED"
+        lines.append(f"first harmonic within {self.tolerance:g} of solve_ivp: {verdict}")
+        return "\n".join(lines) + "\n"
+
+
+def _errors(c: np.ndarray, ref: np.ndarray) -> np.ndarray:
+    return np.abs(c - ref) / np.abs(ref[:, 1:2])
+
+
+def validate_nonlinear(
+    mech: Mechanism,
+    freq_hz: np.ndarray | list[float] | float,
+    amplitude: float,
+    *,
+    harmonics: int = 5,
+    tolerance: float = TOLERANCE,
+    mujoco: bool = True,
+    timestep: float | None = None,
+    diagnose: bool = True,
+) -> NonlinearValidation:
+    """Compare MuJoCo (deadband tendons, from the static equilibrium, transient removed),
+    solve_ivp (Newton shooting, the reference) and multi-harmonic balance for every DOF and
+    harmonic ``0 .. harmonics`` at base amplitude ``amplitude`` (m) and ``freq_hz`` (Hz, > 0).
+
+    The multi-harmonic balance is also solved with the counts of ``HARMONIC_LADDER`` (up to
+    ``harmonics``, and one more above it) to show its error falling with H. With ``diagnose``, the
+    frequencies where MuJoCo disagrees are rerun with half the time step.
+    """
+    from analytics.mhb import multi_harmonic_balance
+    from analytics.shooting import periodic_orbit
+    from havmj.simulate import harmonic_steady_state
+
+    if isinstance(tolerance, bool) or not (math.isfinite(float(tolerance)) and tolerance > 0):
+        raise HavmjError(f"tolerance: must be a finite number > 0, got {tolerance!r}")
+    seconds = {}
+    t0 = time.perf_counter()
+    ivp = periodic_orbit(mech, freq_hz, amplitude, max(HARMONIC_LADDER))
+    seconds["solve_ivp"] = time.perf_counter() - t0
+    f = ivp.freq_hz
+    ref = ivp.coefficients[:, : harmonics + 1]
+    t0 = time.perf_counter()
+    mhb = multi_harmonic_balance(mech, f, amplitude, harmonics)
+    seconds["mhb"] = time.perf_counter() - t0
+    ladder = {}
+    above = [h for h in HARMONIC_LADDER if h > harmonics][:1]
+    for h in sorted({*(h for h in HARMONIC_LADDER if h < harmonics), harmonics, *above}):
+        r = mhb if h == harmonics else multi_harmonic_balance(mech, f, amplitude, h)
+        ladder[h] = float(np.max(_errors(r.coefficients[:, :2], ivp.coefficients[:, :2])[:, 1]))
+    mj = mj_err = halved = None
+    if mujoco:
+        t0 = time.perf_counter()
+        mj = harmonic_steady_state(mech, f, amplitude, harmonics, timestep=timestep)
+        seconds["mujoco"] = time.perf_counter() - t0
+        mj_err = _errors(mj.coefficients, ref)
+        bad = np.flatnonzero(mj_err.max(axis=(1, 2)) > tolerance)
+        if diagnose and bad.size:
+            halved = np.full(f.size, np.nan)
+            for j in bad:
+                again = harmonic_steady_state(mech, [f[j]], amplitude, harmonics, timestep=mj.timestep[j] / 2)
+                halved[j] = float(_errors(again.coefficients, ref[j : j + 1]).max())
+    return NonlinearValidation(
+        mech.name,
+        f,
+        float(amplitude),
+        int(harmonics),
+        mech.dofs,
+        ivp.static,
+        mhb.coefficients,
+        ref,
+        None if mj is None else mj.coefficients,
+        _errors(mhb.coefficients, ref),
+        mj_err,
+        ladder,
+        float(tolerance),
+        mhb.residual,
+        ivp.events,
+        None if mj is None else mj.timestep,
+        0.0 if mj is None else mj.settling_time,
+        None if mj is None else mj.periodicity,
+        halved,
+        seconds,
+    )

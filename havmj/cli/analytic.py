@@ -17,11 +17,14 @@ def register(sub) -> None:
     p = common.add_command(
         sub,
         "frf",
-        "complex steady-state amplitude of every DOF per unit base amplitude (m/m), exact harmonic balance",
+        "complex steady-state amplitude of every DOF per unit base amplitude (m/m), exact harmonic "
+        "balance; with --amplitude, the first-harmonic transmissibility and each DOF's harmonic content "
+        "by multi-harmonic balance",
         run_frf,
     )
     common.add_model(p)
     common.add_grid(p)
+    common.add_nonlinear(p)
     common.add_output(p)
 
     p = common.add_command(
@@ -42,7 +45,22 @@ def register(sub) -> None:
         run_modes,
     )
     common.add_model(p)
+    common.add_nonlinear(p, amplitude=False, harmonics=False)
     common.add_output(p, ("table", "json"))
+
+
+def _small_amplitude(mech):
+    """The linear model of small vibrations: a nonlinear or preloaded mechanism's tangent model."""
+    from analytics.static import small_amplitude
+
+    if mech.is_linear and not mech.forces:
+        return mech
+    print(
+        f"{mech.name}: small-amplitude limit, the tangent model about the static equilibrium "
+        "(give --amplitude for the nonlinear steady state)",
+        file=sys.stderr,
+    )
+    return small_amplitude(mech)
 
 
 def run_models(args: argparse.Namespace) -> int:
@@ -64,7 +82,9 @@ def run_models(args: argparse.Namespace) -> int:
 def run_frf(args: argparse.Namespace) -> int:
     mech = common.mechanism(args)
     f = common.frequencies(args)
-    H = frequency_response(mech, f)
+    if args.amplitude is not None:
+        return _run_mhb(args, mech, f)
+    H = frequency_response(_small_amplitude(mech), f)
     if args.format == "json":
         text = common.to_json(
             {
@@ -106,8 +126,28 @@ def run_transmissibility(args: argparse.Namespace) -> int:
     return 0
 
 
+def _run_mhb(args: argparse.Namespace, mech, f) -> int:
+    from analytics.mhb import multi_harmonic_balance
+
+    if f[0] == 0 and args.freqs is None:
+        print("frf: 0 Hz left out (a periodic steady state needs a frequency > 0)", file=sys.stderr)
+        f = f[1:]
+    r = multi_harmonic_balance(mech, f, args.amplitude, args.harmonics)
+    if args.format == "json":
+        text = common.to_json(r.to_dict())
+    else:
+        text = common.to_csv(*r.columns())
+        print(
+            f"{mech.name}: multi-harmonic balance, Z0 = {args.amplitude:g} m, H = {r.harmonics}, "
+            f"{r.samples} AFT samples, largest residual {r.residual.max():.2e} N",
+            file=sys.stderr,
+        )
+    common.emit(text, args.output)
+    return 0
+
+
 def run_modes(args: argparse.Namespace) -> int:
-    mech = common.mechanism(args)
+    mech = _small_amplitude(common.mechanism(args))
     m = modes(mech)
     if args.format == "json":
         text = common.to_json({"model": mech.name, "freq_hz": m.freq_hz, "damping_ratio": m.damping_ratio})

@@ -56,8 +56,46 @@ def add_output(p: argparse.ArgumentParser, formats: Sequence[str] = ("csv", "jso
     p.add_argument("-o", "--output", metavar="FILE", default=None, help="write to FILE instead of stdout")
 
 
+def add_nonlinear(p: argparse.ArgumentParser, amplitude: bool = True, harmonics: bool = True) -> None:
+    """Options of the nonlinear models: a glove stiffening law, ISO 10819's grip and push, and the
+    base amplitude and harmonics of a multi-harmonic steady state."""
+    g = p.add_argument_group("nonlinear glove (stiffening material, grip and push)")
+    g.add_argument(
+        "--glove-law",
+        metavar="illustrative|FILE",
+        default=None,
+        help="put a stiffening law on the glove links k6, k7: 'illustrative' (shipped with havmj, NOT "
+        "measured) or a TOML law file (links, force N, ratio)",
+    )
+    g.add_argument(
+        "--grip", type=float, default=None, metavar="N",
+        help="grip force in N at the handle (ISO 10819: 30); with --push alone, 30",
+    )  # fmt: skip
+    g.add_argument(
+        "--push", type=float, default=None, metavar="N",
+        help="push force in N at the handle (ISO 10819: 50); with --grip alone, 50",
+    )  # fmt: skip
+    if amplitude:
+        g.add_argument(
+            "--amplitude", type=float, default=None, metavar="Z0",
+            help="base amplitude Z0 in m: the steady state by multi-harmonic balance (nonlinear)",
+        )  # fmt: skip
+    if harmonics:
+        g.add_argument(
+            "--harmonics", type=int, default=5, metavar="H",
+            help="harmonics 0..H of the excitation frequency (with --amplitude)",
+        )  # fmt: skip
+
+
 def mechanism(args: argparse.Namespace) -> Mechanism:
-    return resolve(args.model, args.params)
+    """The MODEL argument, with the nonlinear options (``add_nonlinear``) applied if present."""
+    mech = resolve(args.model, args.params)
+    law, grip, push = (getattr(args, k, None) for k in ("glove_law", "grip", "push"))
+    if law is None and grip is None and push is None:
+        return mech
+    from analytics.static import operating_point
+
+    return operating_point(mech, glove_law=law, grip=grip, push=push)
 
 
 def frequencies(args: argparse.Namespace) -> np.ndarray:

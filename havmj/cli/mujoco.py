@@ -71,6 +71,7 @@ def register(sub) -> None:
         "--timestep", type=float, default=None, help="RK4 time step in s (default: from the modes)"
     )
     p.add_argument("--solve-ivp", action="store_true", help="also compare scipy solve_ivp with HBM (slower)")
+    common.add_nonlinear(p)
     p.add_argument(
         "--fix", action="store_true",
         help="MJCF file only: write it with the suggested time step and havmj's control history "
@@ -140,6 +141,25 @@ def run_validate(args: argparse.Namespace) -> int:
         raise HavmjError("--format csv: applies to --family")
     mech = common.mechanism(args)
     freqs = common.frequencies(args)
+    if args.amplitude is not None:
+        from havmj.validate import validate_nonlinear
+
+        result = validate_nonlinear(
+            mech,
+            freqs,
+            args.amplitude,
+            harmonics=args.harmonics,
+            tolerance=args.tolerance,
+            timestep=args.timestep,
+        )
+        text = common.to_json(result.to_dict()) if args.format == "json" else result.table()
+        common.emit(text, args.output)
+        return 0 if result.passed else 1
+    if not mech.is_linear:
+        raise HavmjError(
+            f"mechanism {mech.name!r} stiffens (links {', '.join(mech.stiffening_links)}): "
+            "give --amplitude Z0 (m)"
+        )
     with _progress() as progress:
         result = validate(
             mech,
