@@ -109,8 +109,8 @@ def test_validate_nonlinear_three_way(sdof_file):
 
 
 def test_validate_cli_amplitude(cli, sdof_file):
-    code, out, _ = cli("validate", str(sdof_file), "--amplitude", "5e-3", "--freqs", "6", "--timestep", "2.5e-4",
-                       "--format", "json")  # fmt: skip
+    argv = ["validate", str(sdof_file), "--amplitude", "5e-3", "--freqs", "6", "--timestep", "2.5e-4"]
+    code, out, _ = cli(*argv, "--format", "json")
     data = json.loads(out)
     assert code == 0 and data["passed"] and data["mujoco"]["first_harmonic_error"][0] < 1e-4
     code, out, _ = cli("validate", str(sdof_file), "--amplitude", "5e-3", "--freqs", "6", "--harmonics", "1")
@@ -150,10 +150,8 @@ def test_bad_input_is_one_line(cli, tmp_path, argv, needle):
     ],
 )
 def test_bad_mechanism_file_is_one_line(cli, tmp_path, old, new, needle):
-    """Negative extra stiffness, a force on an unknown body, a preload with no equilibrium (the
-    body held only by a damper and a stiffening spring that a force... cannot hold: here the
-    ground spring is kept and the base link loses its spring; the force still has an equilibrium,
-    so the file removes the ground spring too)."""
+    """Negative extra stiffness, a force on an unknown body, and a preload with no equilibrium
+    (the body keeps only dampers: its springs are removed, and the static force pushes it)."""
     text = SDOF.replace(old, new)
     if needle == "no equilibrium":
         text = text.replace(
