@@ -206,7 +206,16 @@ class _Problem:
         self.P = E.T * (2.0 / samples)  # (nh, N): samples -> coefficients
         self.P[0] /= 2.0
         self.cos = np.cos(theta)
-        self.GG = np.einsum("bi,bm->bim", self.st.G, self.st.G)  # (B, n, n)
+        # Branches of one link share its elongation: work per stiffening link (rows of Gl, betal)
+        # and map the branches onto them (owner), so the transforms run once per link.
+        rows = [(*self.st.G[b], self.st.beta[b]) for b in range(self.st.n_branch)]
+        unique = list(dict.fromkeys(rows))
+        self.owner = np.array([unique.index(r) for r in rows], dtype=int)
+        U = np.array(unique, dtype=float).reshape(len(unique), self.n + 1)
+        self.Gl, self.betal = U[:, : self.n], U[:, self.n]
+        self.sum = np.zeros((self.st.n_branch, len(unique)))
+        self.sum[np.arange(self.st.n_branch), self.owner] = 1.0
+        self.GGl = np.einsum("li,lm->lim", self.Gl, self.Gl).reshape(len(unique), self.n * self.n)
 
     def linear(self, w: np.ndarray) -> np.ndarray:
         """Block matrix of the linear terms, ``(F, nh n, nh n)``."""
@@ -242,20 +251,22 @@ class _Problem:
         C = X.reshape(Fn, nh, n)
         # The mean elongation and its force are taken out before the transform and added back to
         # the mean: under a large preload the vibration's force is then not lost in rounding.
-        e0 = C[:, 0] @ self.st.G.T  # (F, B)
-        dz = np.einsum("sh,fhi->fsi", self.E[:, 1:], C[:, 1:])  # (F, N, n)
-        e = e0[:, None, :] + self.st.elongation(dz, z0[:, None] * self.cos)  # (F, N, B)
-        f0 = self.st.branch_force(e0)
-        fb = self.st.branch_force(e) - f0[:, None, :]
-        force = np.einsum("hs,fsb,bi->fhi", self.P, fb, self.st.G)
-        force[:, 0] += f0 @ self.st.G
+        e0 = (C[:, 0] @ self.Gl.T)[:, self.owner]  # (F, B)
+        dz = self.E[:, 1:] @ C[:, 1:]  # (F, N, n)
+        de = dz @ self.Gl.T + np.multiply.outer(z0[:, None] * self.cos, self.betal)  # (F, N, Lnl)
+        e = e0[:, None, :] + de[:, :, self.owner]  # (F, N, B)
+        f0 = self.st.branch_force(e0)  # (F, B)
+        fl = (self.st.branch_force(e) - f0[:, None, :]) @ self.sum  # (F, N, Lnl)
+        force = self.P @ (fl @ self.Gl)  # (F, nh, n)
+        force[:, 0] += (f0 @ self.sum) @ self.Gl
         force = force.reshape(Fn, nh * n)
         if not jacobian:
             return force, None, None
-        kt = self.st.branch_stiffness(e)  # (F, N, B)
-        W = np.einsum("hs,fsb,sj->fbhj", self.P, kt, self.E)  # (F, B, nh, nh)
-        J = np.einsum("fbhj,bim->fhijm", W, self.GG).reshape(Fn, nh * n, nh * n)
-        dz0 = np.einsum("hs,fsb,s,b,bi->fhi", self.P, kt, self.cos, self.st.beta, self.st.G)
+        kt = self.st.branch_stiffness(e) @ self.sum  # (F, N, Lnl)
+        W = (self.P[None, None] * np.swapaxes(kt, 1, 2)[:, :, None, :]) @ self.E  # (F, Lnl, nh, nh)
+        J = np.swapaxes(W.reshape(Fn, W.shape[1], nh * nh), 1, 2) @ self.GGl  # (F, nh nh, n n)
+        J = J.reshape(Fn, nh, nh, n, n).transpose(0, 1, 3, 2, 4).reshape(Fn, nh * n, nh * n)
+        dz0 = self.P @ ((kt * self.cos[None, :, None] * self.betal) @ self.Gl)
         return force, J, dz0.reshape(Fn, nh * n)
 
     def residual(self, X, w, z0, L=None, jacobian=True):
