@@ -37,7 +37,7 @@ import numpy as np
 from analytics.hbm import check_frequencies, frequency_response
 from analytics.static import TOLERANCE as STATIC_TOLERANCE
 from analytics.static import equilibrium
-from havmj.errors import HavmjError, check_number
+from havmj.errors import HavmjError, check_integer, check_number
 from havmj.mechanism import Mechanism, role_dof
 
 #: Default number of harmonics above the mean.
@@ -430,12 +430,12 @@ def multi_harmonic_balance(
     converge even with halved continuation steps is a one-line ``HavmjError``.
     """
     f = check_frequencies(freq_hz, positive=True)
-    if isinstance(harmonics, bool) or not isinstance(harmonics, (int, np.integer)) or harmonics < 1:
-        raise HavmjError(f"harmonics: must be an integer >= 1, got {harmonics!r}")
-    H = int(harmonics)
-    N = default_samples(H) if samples is None else samples
-    if isinstance(N, bool) or not isinstance(N, (int, np.integer)) or N <= 2 * H:
-        raise HavmjError(f"samples: must be an integer > 2 harmonics = {2 * H}, got {samples!r}")
+    H = check_integer(harmonics, "harmonics", 1)
+    N = (
+        default_samples(H)
+        if samples is None
+        else check_integer(samples, "samples (> 2 harmonics)", 2 * H + 1)
+    )
     if method not in ("continuation", "batched"):
         raise HavmjError(f"method: expected 'continuation' or 'batched', got {method!r}")
     check_number(rtol, "rtol", "(relative)")

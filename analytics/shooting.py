@@ -27,7 +27,7 @@ from scipy.integrate import solve_ivp
 
 from analytics.hbm import check_frequencies, frequency_response
 from analytics.static import equilibrium
-from havmj.errors import HavmjError, check_number
+from havmj.errors import HavmjError, check_integer, check_number
 from havmj.mechanism import Mechanism
 
 
@@ -187,8 +187,8 @@ def periodic_orbit(
     z0 = np.broadcast_to(np.asarray(amplitude, dtype=float), f.shape).copy()
     for a in z0:
         check_number(float(a), "amplitude", "m")
-    if samples <= 2 * harmonics:
-        raise HavmjError(f"samples: must be > 2 harmonics = {2 * harmonics}, got {samples!r}")
+    check_integer(harmonics, "harmonics", 0)
+    check_integer(samples, "samples (> 2 harmonics)", 2 * harmonics + 1)
     eq = equilibrium(mech)
     n = mech.n_dof
     lin = frequency_response(eq.tangent, f).response * z0[:, None]

@@ -30,7 +30,7 @@ from mujoco import rollout
 
 from analytics.hbm import check_frequencies
 from analytics.modes import modes
-from havmj.errors import HavmjError, check_number
+from havmj.errors import HavmjError, check_integer, check_number
 from havmj.mechanism import Mechanism
 from havmj.mjcf import MjcfModel, build, default_timestep
 from havmj.signals import TimeResponse, fit_harmonics, settling_time
@@ -476,8 +476,9 @@ def harmonic_steady_state(
         check_number(float(a), "amplitude", "m")
     if not (0 < tolerance < 1):
         raise HavmjError(f"tolerance: the remaining transient fraction must be in (0, 1), got {tolerance!r}")
-    if isinstance(periods, bool) or not isinstance(periods, int) or periods < 1:
-        raise HavmjError(f"periods: must be an integer >= 1, got {periods!r}")
+    check_integer(harmonics, "harmonics", 1)
+    check_integer(periods, "periods", 1)
+    check_integer(threads, "threads", 1)
     if timestep is not None:
         check_number(timestep, "timestep", "s")
     eq = equilibrium(mech)

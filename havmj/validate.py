@@ -379,8 +379,8 @@ def validate_nonlinear(
     from analytics.shooting import periodic_orbit
     from havmj.simulate import harmonic_steady_state
 
-    if isinstance(tolerance, bool) or not (math.isfinite(float(tolerance)) and tolerance > 0):
-        raise HavmjError(f"tolerance: must be a finite number > 0, got {tolerance!r}")
+    check_number(tolerance, "tolerance", "(relative)")
+    check_integer(harmonics, "harmonics", 1)
     seconds = {}
     t0 = time.perf_counter()
     ivp = periodic_orbit(mech, freq_hz, amplitude, max(HARMONIC_LADDER))
