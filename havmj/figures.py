@@ -566,4 +566,69 @@ def plot_exposure_table(data: ExposureTable) -> Figure:
         f"W_h-weighted exposure for {data.hours:g} h per day, without and with the glove", fontsize=10
     )
     fig.text(0.01, 0.02, fill(EXPOSURE_CAVEAT, 190), fontsize=7.5, va="bottom")
+
+
+# --- the nonlinear finding: grip force and vibration level (ISO 10819) ---------------------------
+def grip_study_data(**kwargs):
+    """``analytics.grip.grip_study`` (model-based estimates with the ILLUSTRATIVE glove law)."""
+    from analytics.grip import grip_study
+
+    return grip_study(**kwargs)
+
+
+def plot_grip_study(study) -> Figure:
+    """Four panels from an ``analytics.grip.GripStudy``: TR_M and TR_H against grip at the lowest
+    level, with ISO 10819's criteria and each glove's linear value; the paper's relative
+    transmissibility (25-200 Hz band-rms mean) against grip; TR_M against the handle level at each
+    grip, open markers where a contact link is in tension; the level at which contact is lost."""
+    from analytics.grip import TR_H_MAX, TR_M_MAX
+
+    fig = Figure(figsize=(11, 7.5), layout="constrained")
+    (a, b), (c, d) = fig.subplots(2, 2)
+    g, lv = study.grips, study.levels
+    for i, name in enumerate(study.gloves):
+        col = f"C{i}"
+        a.plot(g, study.tr_m[i, :, 0], "o-", color=col, label=f"{name}: TR_M")
+        a.plot(g, study.tr_h[i, :, 0], "s--", color=col, label=f"{name}: TR_H")
+        a.plot([0], [study.linear_tr_m[i]], "o", color=col, mfc="none", ms=9)
+        a.plot([0], [study.linear_tr_h[i]], "s", color=col, mfc="none", ms=9)
+        b.plot(g, study.rel_palm_m[i, :, 0], "o-", color=col, label=f"{name}: palm")
+        b.plot(g, study.rel_finger_m[i, :, 0], "s--", color=col, label=f"{name}: fingers")
+        for j, grip in enumerate(g):
+            shade = 0.35 + 0.65 * (j + 1) / g.size
+            ok = ~study.contact_lost[i, j]
+            c.plot(lv, study.tr_m[i, j], "-", color=col, alpha=shade, lw=1)
+            c.plot(lv[ok], study.tr_m[i, j, ok], "o", color=col, alpha=shade, ms=4)
+            c.plot(lv[~ok], study.tr_m[i, j, ~ok], "o", color=col, mfc="none", alpha=shade, ms=6)
+            c.annotate(f"{grip:g} N", (lv[-1], study.tr_m[i, j, -1]), fontsize=7, color=col, xytext=(3, 0),
+                       textcoords="offset points", va="center")  # fmt: skip
+        d.plot(g, [x.level for x in study.loss[i]], "o-", color=col, label=name)
+    a.axhline(TR_M_MAX, color="k", ls=":", lw=0.8)
+    a.axhline(TR_H_MAX, color="k", ls="-.", lw=0.8)
+    a.set_title(
+        "ISO 10819 TR_M (25-200 Hz) and TR_H (200-1250 Hz)\nopen: linear glove, no preload", fontsize=9
+    )
+    a.set_xlabel(f"grip force (N), push {study.push:g} N")
+    a.set_ylabel("band-mean |Z_tp / Z_H| (-)")
+    b.axhline(1.0, color="k", ls=":", lw=0.8)
+    b.set_title("relative transmissibility (paper Eq. 21), 25-200 Hz", fontsize=9)
+    b.set_xlabel("grip force (N)")
+    b.set_ylabel("gloved / bare (-)")
+    c.set_xscale("log")
+    c.set_title("TR_M against vibration level (open: contact lost)", fontsize=9)
+    c.set_xlabel("handle acceleration amplitude (m/s²)")
+    c.set_ylabel("TR_M (-)")
+    d.set_title("level at which the hand first leaves the handle", fontsize=9)
+    d.set_xlabel("grip force (N)")
+    d.set_ylabel("handle acceleration amplitude (m/s²)")
+    for ax in (a, b, c, d):
+        ax.grid(True, which="both", alpha=0.3)
+    a.legend(fontsize=7)
+    b.legend(fontsize=7, loc="center right")
+    d.legend(fontsize=7)
+    fig.suptitle(
+        "Stiffening glove (ILLUSTRATIVE law, not measured): model-based estimates; "
+        "TR_H extrapolated above 500 Hz",
+        fontsize=10,
+    )
     return fig
