@@ -29,6 +29,7 @@ def register(sub) -> None:
         help="'bare' (4 DOF), 'gloved' (6 DOF) or the path of a mechanism TOML file",
     )  # fmt: skip
     common.add_params(p)
+    common.add_nonlinear(p, amplitude=False, harmonics=False)
     p.add_argument(
         "--timestep", type=float, default=None, help="RK4 time step in s (default: from the modes)"
     )
@@ -95,8 +96,12 @@ def run_mjcf(args: argparse.Namespace) -> int:
     from havmj import mjcf
 
     if args.all is not None:
-        if args.model is not None or args.output is not None or args.params is not None:
-            raise HavmjError("--all DIR writes every built-in model; give no MODEL, --params or -o with it")
+        extra = (args.model, args.output, args.params, args.glove_law, args.grip, args.push)
+        if any(x is not None for x in extra):
+            raise HavmjError(
+                "--all DIR writes every built-in model; give no MODEL, --params, -o, --glove-law, --grip "
+                "or --push with it"
+            )
         for path in mjcf.write_all(args.all):
             print(f"wrote {path}", file=sys.stderr)
         return 0
@@ -118,6 +123,11 @@ def run_mjcf(args: argparse.Namespace) -> int:
         )
     mech = common.mechanism(args)
     source = provenance(args.params) if args.model in MODELS else f"mechanism file {Path(args.model).name}"
+    if args.glove_law is not None:
+        law = "the illustrative one, NOT measured" if args.glove_law == "illustrative" else args.glove_law
+        source += f"; glove stiffening law: {law}"
+    if args.grip is not None or args.push is not None:
+        source += "; ISO 10819 grip and push as static forces (analytics.static.preload)"
     common.emit(mjcf.to_xml(mech, timestep=args.timestep, provenance=source), args.output)
     return 0
 
