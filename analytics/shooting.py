@@ -5,6 +5,7 @@ found as the fixed point of the period map ``x(T) = phi_T(x(0))`` of the state `
 
 - the equations ``M z'' + C z' + K z + G^T f(e) = kb z_b + cb z_b' + F_static`` are integrated with
   ``solve_ivp`` (DOP853, rtol 1e-11) with the same force law (``havmj.mechanism.Stiffening``);
+- the state is the motion about the static equilibrium, so the tolerances apply to the vibration;
 - each breakpoint crossing ``|e_b| = x_b`` is an event: the integration stops there and restarts,
   so every segment is smooth and the integrator keeps its order (the law has kinks);
 - the period map's Jacobian (monodromy matrix) comes from the variational equations integrated
@@ -56,7 +57,7 @@ class PeriodicOrbit:
 class _Flow:
     """The equations of motion of a mechanism, piecewise linear, with breakpoint events."""
 
-    def __init__(self, mech: Mechanism, freq_hz: float, z0: float, rtol: float):
+    def __init__(self, mech: Mechanism, freq_hz: float, z0: float, rtol: float, offset: np.ndarray):
         s = mech.matrices()
         self.n = mech.n_dof
         self.Minv = 1.0 / np.diag(s.M)
@@ -67,19 +68,23 @@ class _Flow:
         self.z0 = z0
         self.T = 1.0 / freq_hz
         self.rtol = rtol
+        # The state is the motion about the static equilibrium ``offset``, so that the integrator's
+        # relative tolerance applies to the vibration, not to the static displacement.
+        self.offset = offset
+        self.e_offset = self.st.G @ offset
+        self.Kz = self.K @ offset
 
     def base(self, t):
         return self.z0 * np.cos(self.w * t), -self.z0 * self.w * np.sin(self.w * t)
 
-    def elongation(self, t, z):
+    def elongation(self, t, u):
         zb, _ = self.base(t)
-        return self.st.G @ z + self.st.beta * zb
+        return self.e_offset + self.st.G @ u + self.st.beta * zb
 
-    def acceleration(self, t, z, v):
+    def acceleration(self, t, u, v):
         zb, vb = self.base(t)
-        e = self.st.G @ z + self.st.beta * zb
-        fnl = self.st.G.T @ self.st.branch_force(e)
-        return self.Minv * (self.F + self.kb * zb + self.cb * vb - self.K @ z - self.C @ v - fnl)
+        fnl = self.st.G.T @ self.st.branch_force(self.elongation(t, u))
+        return self.Minv * (self.F - self.Kz + self.kb * zb + self.cb * vb - self.K @ u - self.C @ v - fnl)
 
     def regions(self, t, z, v):
         """Region of each branch: -1 (``e < -x``), 0 (deadband), +1 (``e > x``); on a boundary,
@@ -123,7 +128,7 @@ class _Flow:
 
                 def g(t, y, b=b, level=level):
                     zb, _ = self.base(t)
-                    return self.st.G[b] @ y[:n] + self.st.beta[b] * zb - level
+                    return self.e_offset[b] + self.st.G[b] @ y[:n] + self.st.beta[b] * zb - level
 
                 g.terminal = True
                 g.direction = direction
@@ -195,9 +200,9 @@ def periodic_orbit(
     C = np.empty((f.size, harmonics + 1, n), complex)
     per, its, evs = np.empty(f.size), np.empty(f.size, int), np.empty(f.size, int)
     for j, fr in enumerate(f):
-        flow = _Flow(mech, float(fr), float(z0[j]), rtol)
+        flow = _Flow(mech, float(fr), float(z0[j]), rtol, eq.z)
         w = flow.w
-        x = np.concatenate([eq.z + lin[j].real, (1j * w * lin[j]).real])
+        x = np.concatenate([lin[j].real, (1j * w * lin[j]).real])
         scale = np.max(np.abs(np.concatenate([lin[j], 1j * w * lin[j]])))
         scale_v = np.concatenate([np.full(n, 1.0), np.full(n, 1.0 / w)])
         for it in range(max_iter + 1):
@@ -220,7 +225,7 @@ def periodic_orbit(
             if sel.any():
                 z[sel] = interp(ts[sel])[:n].T
         Y = np.fft.rfft(z, axis=0)[: harmonics + 1] / samples
-        C[j, 0] = Y[0].real
+        C[j, 0] = eq.z + Y[0].real
         C[j, 1:] = 2 * Y[1:]
         per[j], its[j], evs[j] = err, it, count
     return PeriodicOrbit(f, z0, C, eq.z, per, its, evs, mech.dofs)

@@ -389,6 +389,8 @@ def steady_state(
 
 #: Largest number of MuJoCo steps (frequencies x steps) one ``harmonic_steady_state`` call runs.
 MAX_STEPS = 200_000_000
+#: Remaining fraction of the slowest transient when ``harmonic_steady_state`` starts its fit.
+HARMONIC_TOLERANCE = 1e-8
 #: Steps per ``rollout`` call in ``harmonic_steady_state`` (bounds memory).
 HARMONIC_CHUNK = 4000
 
@@ -443,7 +445,7 @@ def harmonic_steady_state(
     harmonics: int = 5,
     *,
     timestep: float | None = None,
-    tolerance: float = 1e-8,
+    tolerance: float = HARMONIC_TOLERANCE,
     periods: int = 1,
     threads: int = 2,
 ) -> HarmonicSteadyState:

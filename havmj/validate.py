@@ -228,8 +228,10 @@ class NonlinearValidation:
     ``|Z_h - Z_h,ref| / |Z_1,ref|`` per DOF, so the first harmonic's is its relative error and the
     others are measured against the same DOF's first harmonic. ``harmonic_ladder`` maps a number of
     harmonics to the largest first-harmonic MHB error with that many (the error falling with H).
-    ``mujoco_halved_error`` is MuJoCo's first-harmonic error per frequency rerun with half the step
-    where MuJoCo disagreed (``NaN`` elsewhere).
+    ``mhb_above_error`` is the same error with the next number of harmonics of the ladder;
+    ``mujoco_halved_error`` and ``mujoco_settled_error`` are MuJoCo's largest error per frequency
+    rerun with half the step and with 100 times less transient left, where MuJoCo disagreed
+    (``NaN`` elsewhere).
     """
 
     model: str
@@ -251,6 +253,8 @@ class NonlinearValidation:
     settling_time: float = 0.0
     periodicity: np.ndarray | None = None
     mujoco_halved_error: np.ndarray | None = None
+    mujoco_settled_error: np.ndarray | None = None
+    mhb_above_error: np.ndarray | None = None
     seconds: dict[str, float] = field(default_factory=dict)
 
     def first_harmonic_error(self, which: str) -> np.ndarray:
@@ -269,32 +273,51 @@ class NonlinearValidation:
             ok = ok and float(np.max(self.first_harmonic_error("mujoco"))) <= self.tolerance
         return bool(ok)
 
+    def _worst(self, err: np.ndarray, j: int) -> tuple[float, int, str, float]:
+        """Largest error at frequency ``j``: value, harmonic, DOF, and its size in m."""
+        h, i = np.unravel_index(int(np.argmax(err[j])), err[j].shape)
+        return float(err[j, h, i]), int(h), self.dofs[i], float(err[j, h, i] * abs(self.solve_ivp[j, 1, i]))
+
     def diagnosis(self) -> list[str]:
-        """Where the solvers disagree by more than ``tolerance`` (any harmonic), and why."""
+        """Where the solvers disagree by more than ``tolerance`` (any harmonic), and why: for MHB
+        the same solve with more harmonics; for MuJoCo reruns with half the step and with 100 times
+        less transient left (``mujoco_halved_error``, ``mujoco_settled_error``)."""
         out = []
         for j, f in enumerate(self.freq_hz):
-            e_m = float(self.mhb_error[j].max())
-            if e_m > self.tolerance:
-                more = [h for h in self.harmonic_ladder if h > self.harmonics]
-                hint = (
-                    f"; with H = {more[-1]} the first harmonic is within {self.harmonic_ladder[more[-1]]:.1e}"
-                    if more
-                    else ""
-                )
-                h_bad = int(np.argmax(self.mhb_error[j].max(axis=-1)))
+            e, h, dof, size = self._worst(self.mhb_error, j)
+            if e > self.tolerance:
+                head = f"{f:g} Hz: MHB vs solve_ivp {e:.1e} ({dof} harmonic {h}, {size:.1e} m): "
+                above = None if self.mhb_above_error is None else float(self.mhb_above_error[j].max())
+                if above is not None and above < 0.5 * e:
+                    more = max(self.harmonic_ladder)
+                    out.append(
+                        head + f"too few harmonics (H = {self.harmonics}; with H = {more}: {above:.1e})"
+                    )
+                else:
+                    out.append(head + "not the harmonics (more do not help): the AFT sampling of the kinks")
+            if self.mujoco_error is None:
+                continue
+            e, h, dof, size = self._worst(self.mujoco_error, j)
+            if e <= self.tolerance:
+                continue
+            head = f"{f:g} Hz: MuJoCo vs solve_ivp {e:.1e} ({dof} harmonic {h}, {size:.1e} m): "
+            half = np.nan if self.mujoco_halved_error is None else self.mujoco_halved_error[j]
+            settled = np.nan if self.mujoco_settled_error is None else self.mujoco_settled_error[j]
+            if half < 0.5 * e and not settled < half:
+                out.append(head + f"time step (RK4 across the law's kinks): with half the step {half:.1e}")
+            elif settled < 0.5 * e:
+                out.append(head + f"transient left in the fit: with 100x less of it {settled:.1e}")
+            elif half >= e and settled >= e:
+                offset = abs(float(self.static[self.dofs.index(dof)]))
                 out.append(
-                    f"{f:g} Hz: MHB vs solve_ivp {e_m:.1e} (harmonic {h_bad}): too few harmonics "
-                    f"(H = {self.harmonics}){hint}"
+                    head + f"grows with the number of steps (half the step {half:.1e}, longer settling "
+                    f"{settled:.1e}): round-off accumulating on {dof}'s static offset of {offset:.2g} m "
+                    f"(the error is {size / max(offset, 1e-300):.0e} of it)"
                 )
-            if self.mujoco_error is not None and float(self.mujoco_error[j].max()) > self.tolerance:
-                e = float(self.mujoco_error[j].max())
-                h_bad = int(np.argmax(self.mujoco_error[j].max(axis=-1)))
-                why = "time step (RK4 loses its order at the law's kinks)"
-                if self.mujoco_halved_error is not None and np.isfinite(self.mujoco_halved_error[j]):
-                    why += f": with half the step {self.mujoco_halved_error[j]:.1e}"
-                if self.periodicity is not None and self.periodicity[j] > 0.1 * e:
-                    why = f"transient not settled (periodicity {self.periodicity[j]:.1e})"
-                out.append(f"{f:g} Hz: MuJoCo vs solve_ivp {e:.1e} (harmonic {h_bad}): {why}")
+            else:
+                out.append(
+                    head + f"unexplained: half the step gives {half:.1e}, a longer settling {settled:.1e}"
+                )
         return out
 
     def to_dict(self) -> dict[str, Any]:
@@ -377,7 +400,7 @@ def validate_nonlinear(
     """
     from analytics.mhb import multi_harmonic_balance
     from analytics.shooting import periodic_orbit
-    from havmj.simulate import harmonic_steady_state
+    from havmj.simulate import HARMONIC_TOLERANCE, harmonic_steady_state
 
     check_number(tolerance, "tolerance", "(relative)")
     check_integer(harmonics, "harmonics", 1)
@@ -390,12 +413,14 @@ def validate_nonlinear(
     t0 = time.perf_counter()
     mhb = multi_harmonic_balance(mech, f, amplitude, harmonics)
     seconds["mhb"] = time.perf_counter() - t0
-    ladder = {}
+    ladder, above_err = {}, None
     above = [h for h in HARMONIC_LADDER if h > harmonics][:1]
     for h in sorted({*(h for h in HARMONIC_LADDER if h < harmonics), harmonics, *above}):
         r = mhb if h == harmonics else multi_harmonic_balance(mech, f, amplitude, h)
         ladder[h] = float(np.max(_errors(r.coefficients[:, :2], ivp.coefficients[:, :2])[:, 1]))
-    mj = mj_err = halved = None
+        if above and h == above[0]:
+            above_err = _errors(r.coefficients[:, : harmonics + 1], ref)
+    mj = mj_err = halved = settled = None
     if mujoco:
         t0 = time.perf_counter()
         mj = harmonic_steady_state(mech, f, amplitude, harmonics, timestep=timestep)
@@ -403,10 +428,15 @@ def validate_nonlinear(
         mj_err = _errors(mj.coefficients, ref)
         bad = np.flatnonzero(mj_err.max(axis=(1, 2)) > tolerance)
         if diagnose and bad.size:
-            halved = np.full(f.size, np.nan)
+            halved, settled = np.full(f.size, np.nan), np.full(f.size, np.nan)
             for j in bad:
-                again = harmonic_steady_state(mech, [f[j]], amplitude, harmonics, timestep=mj.timestep[j] / 2)
+                dt = mj.timestep[j]
+                again = harmonic_steady_state(mech, [f[j]], amplitude, harmonics, timestep=dt / 2)
                 halved[j] = float(_errors(again.coefficients, ref[j : j + 1]).max())
+                again = harmonic_steady_state(
+                    mech, [f[j]], amplitude, harmonics, timestep=dt, tolerance=HARMONIC_TOLERANCE / 100
+                )
+                settled[j] = float(_errors(again.coefficients, ref[j : j + 1]).max())
     return NonlinearValidation(
         mech.name,
         f,
@@ -427,5 +457,7 @@ def validate_nonlinear(
         0.0 if mj is None else mj.settling_time,
         None if mj is None else mj.periodicity,
         halved,
+        settled,
+        above_err,
         seconds,
     )

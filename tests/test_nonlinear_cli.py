@@ -99,7 +99,7 @@ def test_validate_nonlinear_three_way(sdof_file):
     assert list(v.harmonic_ladder) == [1, 3, 5, 9, 15]
     assert all(a > b for a, b in itertools.pairwise(ladder))
     few = validate_nonlinear(mech, [4.0], 5e-3, harmonics=1, mujoco=False)
-    assert not few.passed and "too few harmonics (H = 1)" in few.diagnosis()[0]
+    assert not few.passed and "too few harmonics (H = 1;" in few.diagnosis()[0]
     d = few.to_dict()
     assert (
         d["passed"] is False
