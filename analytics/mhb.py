@@ -49,7 +49,7 @@ RTOL = 1e-10
 #: Newton iterations per frequency before a continuation step is halved.
 MAX_ITER = 40
 #: Largest number of halvings of a continuation step.
-MAX_HALVINGS = 12
+MAX_HALVINGS = 8
 
 
 def default_samples(harmonics: int) -> int:

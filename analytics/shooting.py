@@ -21,6 +21,7 @@ aliasing is far below the tolerance).
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -72,10 +73,15 @@ class _Flow:
         # relative tolerance applies to the vibration, not to the static displacement.
         self.offset = offset
         self.e_offset = self.st.G @ offset
-        self.Kz = self.K @ offset
+        self.F0 = self.F - self.K @ offset
+        rows = [(*self.st.G[b], self.st.beta[b]) for b in range(self.st.n_branch)]
+        self.links = [
+            np.array([b for b in range(self.st.n_branch) if rows[b] == key]) for key in dict.fromkeys(rows)
+        ]
 
     def base(self, t):
-        return self.z0 * np.cos(self.w * t), -self.z0 * self.w * np.sin(self.w * t)
+        c, s = math.cos(self.w * t), math.sin(self.w * t)
+        return self.z0 * c, -self.z0 * self.w * s
 
     def elongation(self, t, u):
         zb, _ = self.base(t)
@@ -83,8 +89,9 @@ class _Flow:
 
     def acceleration(self, t, u, v):
         zb, vb = self.base(t)
-        fnl = self.st.G.T @ self.st.branch_force(self.elongation(t, u))
-        return self.Minv * (self.F - self.Kz + self.kb * zb + self.cb * vb - self.K @ u - self.C @ v - fnl)
+        e = self.e_offset + self.st.G @ u + self.st.beta * zb
+        fnl = self.st.branch_force(e) @ self.st.G
+        return self.Minv * (self.F0 + self.kb * zb + self.cb * vb - self.K @ u - self.C @ v - fnl)
 
     def regions(self, t, z, v):
         """Region of each branch: -1 (``e < -x``), 0 (deadband), +1 (``e > x``); on a boundary,
@@ -98,8 +105,9 @@ class _Flow:
         r = np.where(on_hi, np.where(de > 0, 1, 0), r)
         return np.where(on_lo, np.where(de < 0, -1, 0), r)
 
-    def segment(self, t0, t1, x0, r, variational, dense):
-        """Integrate from ``t0`` to ``t1`` (or the first breakpoint event) in regions ``r``."""
+    def segment(self, t0, t1, x0, r, variational, dense, first_step=None):
+        """Integrate from ``t0`` to ``t1`` (or the first breakpoint event) in regions ``r``,
+        starting with the step ``first_step`` (the previous segment's last, to save the ramp-up)."""
         n = self.n
         kt = np.where(r != 0, self.st.k, 0.0)
         Kt = self.K + self.st.G.T @ (kt[:, None] * self.st.G)
@@ -109,34 +117,39 @@ class _Flow:
         A[n:, n:] = -self.Minv[:, None] * self.C
 
         def rhs(t, y):
-            z, v = y[:n], y[n : 2 * n]
             out = np.empty_like(y)
-            out[:n] = v
-            out[n : 2 * n] = self.acceleration(t, z, v)
+            out[:n] = y[n : 2 * n]
+            out[n : 2 * n] = self.acceleration(t, y[:n], y[n : 2 * n])
             if variational:
                 out[2 * n :] = (A @ y[2 * n :].reshape(2 * n, 2 * n)).ravel()
             return out
 
-        events, owners = [], []
-        for b in range(self.st.n_branch):
-            bounds = {
-                0: ((self.st.x[b], 1.0), (-self.st.x[b], -1.0)),
-                1: ((self.st.x[b], -1.0),),
-                -1: ((-self.st.x[b], 1.0),),
-            }
-            for level, direction in bounds[int(r[b])]:
+        # A link's branches share its elongation and their breakpoints are ordered: only the next
+        # breakpoint out and the last one passed can be crossed, two events per link.
+        events = []
+        for members in self.links:
+            x = self.st.x[members]
+            passed = int(np.count_nonzero(r[members]))
+            side = float(np.sign(r[members].sum())) if passed else 1.0
+            b = members[0]
+            levels = [(x[0], 1.0), (-x[0], -1.0)] if passed == 0 else []
+            if passed:
+                if passed < x.size:
+                    levels.append((side * x[passed], side))
+                levels.append((side * x[passed - 1], -side))
+            for level, direction in levels:
 
                 def g(t, y, b=b, level=level):
-                    zb, _ = self.base(t)
+                    zb = self.z0 * math.cos(self.w * t)
                     return self.e_offset[b] + self.st.G[b] @ y[:n] + self.st.beta[b] * zb - level
 
                 g.terminal = True
                 g.direction = direction
                 events.append(g)
-                owners.append(b)
         sol = solve_ivp(
             rhs, (t0, t1), x0, method="DOP853", rtol=self.rtol, atol=1e-14 * max(abs(self.z0), 1e-300),
             events=events or None, dense_output=dense,
+            first_step=None if first_step is None else min(first_step, t1 - t0),
         )  # fmt: skip
         if not sol.success and sol.status != 1:
             raise HavmjError(f"solve_ivp failed at {self.w / (2 * np.pi):g} Hz: {sol.message}")
@@ -147,10 +160,13 @@ class _Flow:
         ``dense``) and the number of events."""
         n = self.n
         y = np.concatenate([x0, np.eye(2 * n).ravel()]) if variational else x0.copy()
-        t, pieces, count = 0.0, [], 0
+        t, pieces, count, h = 0.0, [], 0, None
         while t < self.T * (1 - 1e-14):
             r = self.regions(t, y[:n], y[n : 2 * n])
-            sol = self.segment(t, self.T, y, r, variational, dense)
+            sol = self.segment(t, self.T, y, r, variational, dense, h)
+            steps = np.diff(sol.t[:-1] if sol.status == 1 else sol.t)
+            if steps.size:
+                h = float(steps[-1])
             if dense:
                 pieces.append((sol.t[0], sol.t[-1], sol.sol))
             t_new, y = sol.t[-1], sol.y[:, -1].copy()
@@ -205,13 +221,23 @@ def periodic_orbit(
         x = np.concatenate([lin[j].real, (1j * w * lin[j]).real])
         scale = np.max(np.abs(np.concatenate([lin[j], 1j * w * lin[j]])))
         scale_v = np.concatenate([np.full(n, 1.0), np.full(n, 1.0 / w)])
-        for it in range(max_iter + 1):
-            xT, Phi, _, count = flow.period(x)
-            r = xT - x
-            err = np.max(np.abs(r * scale_v)) / scale
-            if err < 1e-12 or it == max_iter:
-                break
-            x = x - np.linalg.solve(Phi - np.eye(2 * n), r)
+        xT, Phi, _, count = flow.period(x)
+        r = xT - x
+        err = np.max(np.abs(r * scale_v)) / scale
+        it = 0
+        while err >= 1e-12 and it < max_iter:
+            it += 1
+            dx = -np.linalg.solve(Phi - np.eye(2 * n), r)
+            step = 1.0
+            while True:  # damped: halve the step until the periodicity error falls
+                trial = x + step * dx
+                xT_t, Phi_t, _, count = flow.period(trial)
+                r_t = xT_t - trial
+                err_t = np.max(np.abs(r_t * scale_v)) / scale
+                if err_t < err or step < 1e-3:
+                    break
+                step /= 2
+            x, r, Phi, err = trial, r_t, Phi_t, err_t
         if not err < 1e-9:
             raise HavmjError(
                 f"shooting at {fr:g} Hz did not converge (periodicity error {err:.3g} after {it} "

@@ -188,7 +188,7 @@ def stiffening_force(elongation: np.ndarray, breakpoints: np.ndarray, stiffness:
     """
     e = np.asarray(elongation, dtype=float)
     x = np.asarray(breakpoints, dtype=float)
-    return np.asarray(stiffness, dtype=float) * (e - np.clip(e, -x, x))
+    return np.asarray(stiffness, dtype=float) * (e - np.minimum(np.maximum(e, -x), x))
 
 
 def stiffening_stiffness(

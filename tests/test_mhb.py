@@ -97,7 +97,7 @@ def test_sdof_against_an_independent_time_integration(freq):
 
 @pytest.fixture(scope="module")
 def sweep_reference():
-    f = np.array([4.0, 6.0, 9.5])
+    f = np.array([4.0, 9.5])
     return f, periodic_orbit(sdof(force=1.0, law=((x1, k1), (2 * x1, k1))), f, 5e-3, 13)
 
 

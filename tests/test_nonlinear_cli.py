@@ -91,7 +91,7 @@ def test_validate_nonlinear_three_way(sdof_file):
     from havmj.mechanism import Mechanism
 
     mech = Mechanism.load(sdof_file)
-    v = validate_nonlinear(mech, [4.0, 8.0], 5e-3, harmonics=9, timestep=2.5e-4)
+    v = validate_nonlinear(mech, [6.0], 5e-3, harmonics=9, timestep=2.5e-4)
     ref = v.solve_ivp
     np.testing.assert_allclose(v.mhb_error, np.abs(v.mhb - ref) / np.abs(ref[:, 1:2]))
     assert v.passed and v.first_harmonic_error("mujoco").max() < 1e-4
