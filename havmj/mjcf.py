@@ -221,14 +221,15 @@ _ATTR = re.compile(r'(\w+)="([^"]*)"')
 def exact_numbers(xml: str, spec: mujoco.MjSpec) -> str:
     """``xml`` (``spec.to_xml()``) with the mechanism's numbers rewritten exactly: body ``pos`` and
     inertial ``mass``, joint ``stiffness``/``damping``/``springref``, fixed-tendon ``stiffness``/
-    ``damping``/``springlength``, actuator ``gainprm`` and the option ``timestep``, found by element
-    name (one element per line, as MuJoCo writes them). Other numbers (colours, geom sizes) keep
+    ``damping``/``springlength`` (deadbands included), actuator ``gainprm``/``biasprm`` (static
+    forces) and the option ``timestep``, found by element name (one element per line, as MuJoCo
+    writes them). Other numbers (colours, geom sizes) keep
     MuJoCo's 6 digits: they do not enter the dynamics."""
     fields = {
         "body": (spec.body, ("pos",)),
         "joint": (spec.joint, ("stiffness", "damping", "springref")),
         "fixed": (spec.tendon, ("stiffness", "damping", "springlength")),
-        "general": (spec.actuator, ("gainprm",)),
+        "general": (spec.actuator, ("gainprm", "biasprm")),
         "motor": (spec.actuator, ("gainprm",)),
     }
     out = []

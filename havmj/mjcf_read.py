@@ -13,6 +13,13 @@ The class (what ``havmj.mjcf`` writes, and what a person may write or edit by ha
   displacement z_b in m) and ``<link>_damper`` (ctrl = base velocity z_b' in m/s), motor-like
   (fixed gain, no bias, no dynamics, gear 1, no control/force limits); each gain is that base
   link's stiffness or damping;
+- a fixed tendon named ``<link>_stiffening<i>`` (i = 1, 2, ...) with ``springlength = (-x, x)``,
+  ``x > 0``, damping 0 and the coefficients of link ``<link>`` (two joints +1/-1 for a body-body
+  link, one joint for a link to ground) is breakpoint ``i`` of that link's stiffening law:
+  ``(x m, stiffness N/m)`` (``havmj.mechanism.stiffening_force``). Any other deadband tendon is
+  refused;
+- a ``general`` actuator on a joint with gain 0 and an affine bias ``biasprm = (F, 0, 0)`` is a
+  static force ``F`` (N, along +z) on that body, named after the actuator;
 - a joint's own stiffness and damping are the links it carries. **Split rule:** its base part is
   the sum of its base actuators' gains (the identity ``-k (z - z_b) = -k z + k z_b`` needs the joint
   spring to carry exactly the actuator gain); the remainder, if any, is one link to ground. A
@@ -48,7 +55,7 @@ import mujoco
 import numpy as np
 
 from havmj.errors import HavmjError
-from havmj.mechanism import BASE, GROUND, MAX_INPUT_BYTES, ROLES, Body, Link, Mechanism
+from havmj.mechanism import BASE, GROUND, MAX_INPUT_BYTES, ROLES, Body, Link, Mechanism, StaticForce
 from havmj.mjcf import (
     HISTORY_DELAY_STEPS,
     HISTORY_SAMPLES,
@@ -77,6 +84,7 @@ ROUNDOFF = 1e-12
 DEFAULT_MODEL_NAME = "MuJoCo Model"
 
 _ACTUATOR_NAME = re.compile(r"^(?P<link>.+)_(?P<kind>spring|damper)$")
+_STIFFENING_NAME = re.compile(r"^(?P<link>.+)_stiffening(?P<i>[1-9][0-9]*)$")
 _DSBL = mujoco.mjtDisableBit
 
 
@@ -119,6 +127,7 @@ class MjcfFile:
     integrator: str
     timestep: float
     actuators: tuple[BaseActuator, ...]
+    forces: tuple[str, ...] = ()
 
     @property
     def has_havmj_history(self) -> bool:
@@ -136,7 +145,8 @@ class MjcfFile:
             if havmj_history:
                 set_havmj_history(act, float(spec.option.timestep))
             acts.setdefault(a.link, []).append((act, a.kind))
-        return MjcfModel(self.mechanism, spec, actuators=acts, scale_delay=havmj_history)
+        forces = {name: spec.actuator(name) for name in self.forces}
+        return MjcfModel(self.mechanism, spec, actuators=acts, scale_delay=havmj_history, forces=forces)
 
 
 def set_havmj_history(act: mujoco.MjsActuator, timestep: float) -> None:
@@ -211,17 +221,19 @@ class _Reader:
         self.check_elements()
         bodies = self.read_bodies()
         texts = self.read_texts(bodies)
-        tendon_links = self.read_tendons(bodies)
-        actuators = self.read_actuators(bodies)
+        tendon_links, deadbands = self.read_tendons(bodies)
+        actuators, forces = self.read_actuators(bodies)
         joint_links = self.read_joints(bodies, actuators, texts["links"])
         links = self.order_links(joint_links + tendon_links, texts["links"])
-        mech = self.mechanism(bodies, links, texts)
+        links = self.attach_stiffening(links, deadbands)
+        mech = self.mechanism(bodies, links, texts, forces)
         integrator = INTEGRATORS.get(self.m.opt.integrator)
         if integrator is None:
             raise self.fail(f"option integrator {int(self.m.opt.integrator)}: unknown to havmj")
         return MjcfFile(
-            mech, self.spec, self.m, self.source, integrator, float(self.m.opt.timestep), tuple(actuators)
-        )
+            mech, self.spec, self.m, self.source, integrator, float(self.m.opt.timestep), tuple(actuators),
+            tuple(f.name for f in forces),
+        )  # fmt: skip
 
     # --- global settings and unsupported elements -------------------------------------------
     def check_options(self) -> None:
@@ -360,10 +372,13 @@ class _Reader:
         return {"roles": roles, "layout": layout, "links": links}
 
     # --- tendons ------------------------------------------------------------------------------
-    def read_tendons(self, bodies: list[tuple[str, int]]) -> list[Link]:
+    def read_tendons(self, bodies: list[tuple[str, int]]) -> tuple[list[Link], list[tuple]]:
+        """The tendon links, and the deadband tendons ``(link, i, x, k, ends, label)`` of stiffening
+        laws (their ``ends`` as a link's ``(a, b)``, to be matched with the link)."""
         m, obj = self.m, mujoco.mjtObj
         body_of = {j: n for n, j in bodies}
         out = []
+        deadbands = []
         for t in range(m.ntendon):
             name = _name(m, obj.mjOBJ_TENDON, t)
             tl = f"tendon {name or '#' + str(t)!r}"
@@ -375,13 +390,15 @@ class _Reader:
             coefs = [float(m.wrap_prm[adr + i]) for i in range(num)]
             joints = [int(m.wrap_objid[adr + i]) for i in range(num)]
             lo, hi = (float(x) for x in m.tendon_lengthspring[t])
-            if lo != 0 or hi != 0:
-                if num == 2 and sorted(coefs) == [-1.0, 1.0] and lo == -hi and hi > 0:
-                    raise self.fail(
-                        f"{tl}: springlength [{lo:g}, {hi:g}] is a deadband (a piecewise stiffening link); "
-                        "havmj's linear mechanism reads rest length 0 only"
-                    )
+            deadband = lo == -hi and hi > 0
+            if (lo != 0 or hi != 0) and not deadband:
                 raise self.fail(f"{tl}: springlength [{lo:g}, {hi:g}]; havmj reads rest length 0 only")
+            named = _STIFFENING_NAME.match(name)
+            if deadband and named is None:
+                raise self.fail(
+                    f"{tl}: springlength [{lo:g}, {hi:g}] is a deadband, which havmj reads only as a "
+                    "stiffening breakpoint named <link>_stiffening<i> (damping 0)"
+                )
             checks = (
                 (m.tendon_limited[t], "limited (range)"),
                 (m.tendon_frictionloss[t], "frictionloss"),
@@ -406,23 +423,80 @@ class _Reader:
                     f"{tl} has {num} joint(s) with coefficients ({got}); havmj reads two joints with +1/-1 "
                     "(z_a - z_b) or one joint with +1 or -1 (a link to ground)"
                 )
+            if deadband:
+                if c != 0:
+                    raise self.fail(f"{tl}: a stiffening breakpoint has damping {c:g}; it must be 0")
+                deadbands.append((named["link"], int(named["i"]), hi, k, (a, b), tl))
+                continue
             out.append(Link(name, a, b, k, c))
+        return out, deadbands
+
+    def attach_stiffening(self, links: list[Link], deadbands: list[tuple]) -> list[Link]:
+        """Each link with the breakpoints its ``<link>_stiffening<i>`` tendons give, in order of
+        ``i`` (1, 2, ... with none missing); a tendon must have its link's ends."""
+        laws: dict[str, dict[int, tuple[float, float]]] = {}
+        by_name = {link.name: link for link in links}
+        for link_name, i, x, k, ends, label in deadbands:
+            link = by_name.get(link_name)
+            if link is None:
+                raise self.fail(
+                    f"{label}: a stiffening breakpoint of link {link_name!r}, which the file lacks"
+                )
+            if set(ends) != {link.a, link.b}:  # the deadband is symmetric: either orientation
+                raise self.fail(
+                    f"{label} joins {ends[0]}:{ends[1]} but link {link_name!r} joins {link.a}:{link.b}"
+                )
+            if BASE in (link.a, link.b):
+                raise self.fail(
+                    f"{label}: link {link_name!r} goes to 'base', which a fixed tendon cannot follow"
+                )
+            if i in laws.setdefault(link_name, {}):
+                raise self.fail(f"{label}: a second breakpoint {i} of link {link_name!r}")
+            laws[link_name][i] = (x, k)
+        out = []
+        for link in links:
+            law = laws.get(link.name)
+            if law:
+                if sorted(law) != list(range(1, len(law) + 1)):
+                    raise self.fail(
+                        f"link {link.name!r}: stiffening tendons {sorted(law)}; expected 1 .. {len(law)}"
+                    )
+                link = Link(
+                    link.name,
+                    link.a,
+                    link.b,
+                    link.stiffness,
+                    link.damping,
+                    tuple(law[i] for i in sorted(law)),
+                )
+            out.append(link)
         return out
 
     # --- actuators ----------------------------------------------------------------------------
-    def read_actuators(self, bodies: list[tuple[str, int]]) -> list[BaseActuator]:
+    def read_actuators(self, bodies: list[tuple[str, int]]) -> tuple[list[BaseActuator], list[StaticForce]]:
         m, obj = self.m, mujoco.mjtObj
         body_of = {j: n for n, j in bodies}
         out: list[BaseActuator] = []
+        forces: list[StaticForce] = []
         seen: dict[tuple[str, str], str] = {}
         for i in range(m.nu):
             name = _name(m, obj.mjOBJ_ACTUATOR, i)
             al = f"actuator {name or '#' + str(i)!r}"
+            if self.is_static_force(i):
+                if m.actuator_trntype[i] != mujoco.mjtTrn.mjTRN_JOINT:
+                    raise self.fail(f"{al}: transmission is not a joint")
+                if not name:
+                    raise self.fail(f"{al}: a static force needs a name")
+                forces.append(
+                    StaticForce(name, body_of[int(m.actuator_trnid[i, 0])], float(m.actuator_biasprm[i, 0]))
+                )
+                continue
             match = _ACTUATOR_NAME.match(name)
             if match is None:
                 raise self.fail(
                     f"{al}: havmj recognises only its base-excitation actuators, named <link>_spring "
-                    "(ctrl = base displacement, m) and <link>_damper (ctrl = base velocity, m/s)"
+                    "(ctrl = base displacement, m) and <link>_damper (ctrl = base velocity, m/s), and "
+                    "static forces (gain 0, affine bias = force)"
                 )
             if m.actuator_trntype[i] != mujoco.mjtTrn.mjTRN_JOINT:
                 raise self.fail(f"{al}: transmission is not a joint")
@@ -460,7 +534,22 @@ class _Reader:
                     INTERP.get(interp, str(interp)), float(m.actuator_delay[i]),
                 )
             )  # fmt: skip
-        return out
+        return out, forces
+
+    def is_static_force(self, i: int) -> bool:
+        """A constant force: fixed gain 0, affine bias ``(F, 0, 0)``, no dynamics, gear 1, no limits."""
+        m = self.m
+        return bool(
+            m.actuator_gaintype[i] == mujoco.mjtGain.mjGAIN_FIXED
+            and np.all(m.actuator_gainprm[i] == 0)
+            and m.actuator_biastype[i] == mujoco.mjtBias.mjBIAS_AFFINE
+            and np.all(m.actuator_biasprm[i, 1:] == 0)
+            and m.actuator_dyntype[i] == mujoco.mjtDyn.mjDYN_NONE
+            and np.all(m.actuator_gear[i] == [1, 0, 0, 0, 0, 0])
+            and not (m.actuator_ctrllimited[i] or m.actuator_forcelimited[i] or m.actuator_actlimited[i])
+            and m.actuator_damping[i] == 0
+            and m.actuator_armature[i] == 0
+        )
 
     def read_joints(
         self,
@@ -531,7 +620,9 @@ class _Reader:
                 )
         return [by_name[n] for n in listed] + [link for link in found if link.name not in listed]
 
-    def mechanism(self, bodies: list[tuple[str, int]], links: list[Link], texts: dict) -> Mechanism:
+    def mechanism(
+        self, bodies: list[tuple[str, int]], links: list[Link], texts: dict, forces: list[StaticForce] = ()
+    ) -> Mechanism:
         m = self.m
         pos = {}
         mass = {}
@@ -547,7 +638,7 @@ class _Reader:
         if name == DEFAULT_MODEL_NAME:  # no model="..." attribute: the file's stem
             name = Path(self.source).stem if self.source else "mjcf"
         try:
-            mech = Mechanism(name, tuple(given), tuple(links), source=self.source)
+            mech = Mechanism(name, tuple(given), tuple(links), tuple(forces), source=self.source)
         except HavmjError as exc:
             raise self.fail(str(exc)) from None
         if laid_out:
@@ -557,5 +648,5 @@ class _Reader:
                 fixed = tuple(
                     Body(b.name, b.mass, pos[b.name], b.role) if b.name in moved else b for b in mech.bodies
                 )
-                mech = Mechanism(mech.name, fixed, mech.links, source=self.source)
+                mech = Mechanism(mech.name, fixed, mech.links, mech.forces, source=self.source)
         return mech

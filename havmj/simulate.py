@@ -523,7 +523,7 @@ def harmonic_steady_state(
             if ns == 0:
                 continue
             th = -dt * np.arange(ns)[::-1]
-            zb, vb = Multisine.sine(float(f[j]), float(z0[j]))._terms(th + HISTORY_DELAY_STEPS * dt)
+            zb, vb = Multisine.sine(float(f[j]), float(z0[j]))._terms(th + m.actuator_delay[i])
             u = np.stack([zb, vb], -1) @ gains[i]
             mujoco.mj_initCtrlHistory(m, d, i, th.copy(), np.ascontiguousarray(u[:, None]))
         x = np.empty(mujoco.mj_stateSize(m, _STATE))
@@ -531,6 +531,7 @@ def harmonic_steady_state(
         states.append(x)
     x = np.array(states)
     dts = np.array([m.opt.timestep for m in models])
+    delays = np.array([m.actuator_delay for m in models]).reshape(f.size, -1)  # (F, nu) s
     datas = [mujoco.MjData(models[0]) for _ in range(max(1, threads))]
     n_dof = mech.n_dof
     windows = np.zeros((f.size, 2 * int(np.max(n_win)), n_dof))
@@ -538,11 +539,12 @@ def harmonic_steady_state(
     while done < n_steps:
         n = min(HARMONIC_CHUNK, n_steps - done)
         k = np.arange(done, done + n)
-        t = (k[None, :] + HISTORY_DELAY_STEPS) * dts[:, None]
-        arg = 2 * np.pi * f[:, None] * t
-        zb = z0[:, None] * np.cos(arg)
-        vb = -(z0 * 2 * np.pi * f)[:, None] * np.sin(arg)
-        u = np.stack([zb, vb], -1) @ gains.T  # (F, n, nu)
+        # each actuator reads its history ``delay`` late, so it is written the base motion that much ahead
+        t = (k[None, :] * dts[:, None])[:, :, None] + delays[:, None, :]  # (F, n, nu)
+        arg = 2 * np.pi * f[:, None, None] * t
+        zb = z0[:, None, None] * np.cos(arg)
+        vb = -(z0 * 2 * np.pi * f)[:, None, None] * np.sin(arg)
+        u = zb * gains[:, 0] + vb * gains[:, 1]  # (F, n, nu)
         out, _ = rollout.rollout(models, datas, x, u)
         for j in range(f.size):
             # state row r is after step done + r + 1; keep steps start .. start + 2 n_win - 1

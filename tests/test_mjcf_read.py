@@ -276,3 +276,87 @@ def test_the_hand_edited_hinge_file_is_refused_in_one_line(cli):
         f"havmj validate: error: MJCF {str(DATA / 'gloved_hinge.xml')!r}: joint 'zp' is a hinge joint; "
         "havmj reads slide joints only\n"
     )
+
+
+# --- stiffening links and static forces ---------------------------------------------------------
+
+
+def preloaded_glove() -> Mechanism:
+    from analytics.static import preload
+    from havmj.hand_arm import glove_stiffening, model
+
+    return preload(glove_stiffening(model("gloved", "paper-optimum")), 30.0, 50.0).mechanism
+
+
+def stiffening_mechanism() -> Mechanism:
+    """Stiffening on body-body links (either orientation), on a joint-carried and on a tendon
+    ground link, with static forces of both signs."""
+    from havmj.mechanism import StaticForce
+
+    return Mechanism(
+        "stiff",
+        (Body("p", 1.0), Body("q", 0.5), Body("r", 0.2)),
+        (
+            Link("a", "p", GROUND, 100.0, 1.0, ((0.01, 50.0), (0.02, 70.0 / 3))),
+            Link("b", "q", "p", 50.0, 0.5, ((0.005, 30.0),)),
+            Link("c", GROUND, "r", 0.0, 2.0, ((0.003, 400.0),)),
+            Link("d", "r", "q", 30.0, 0.5),
+            Link("e", "q", BASE, 20.0, 1.0),
+            Link("g", "q", GROUND, 5.0, 0.0, ((1 / 3e3, 1e4 / 7),)),
+        ),
+        (StaticForce("f", "q", 3.0 / 7), StaticForce("h", "r", -0.4)),
+    )
+
+
+@pytest.mark.parametrize("make", [stiffening_mechanism, preloaded_glove])
+def test_stiffening_and_static_forces_round_trip_exactly(make, tmp_path):
+    """Deadband tendons come back as each link's stiffening law and constant-force actuators as
+    static forces, every double exact (to_xml writes springlength and biasprm in full)."""
+    mech = make()
+    text = mjcf.to_xml(mech)
+    path = tmp_path / "m.xml"
+    path.write_text(text)
+    back = mjcf.read(path)
+    assert back == mech
+    assert [x.stiffening for x in back.links] == [x.stiffening for x in mech.links]
+    assert back.forces == mech.forces
+    f = inspect(path)
+    assert f.forces == tuple(x.name for x in mech.forces)
+    np.testing.assert_array_equal(f.simulation_model().base_gains()[-len(mech.forces) :], 0.0)
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "needle"),
+    [
+        ('name="b_stiffening1"', 'name="b_extra1"', "a deadband"),
+        ('name="b_stiffening1"', 'name="b_stiffening2"', "expected 1 .. 1"),
+        ('name="b_stiffening1"', 'name="zz_stiffening1"', "link 'zz', which the file lacks"),
+        ('name="b_stiffening1" stiffness="30"', 'name="b_stiffening1" stiffness="30" damping="1"', "damping"),
+        ('biasprm="0.42857142857142855"', 'biasprm="0.42857142857142855 1"', "actuator 'f'"),
+    ],
+)
+def test_bad_stiffening_or_force_elements_are_refused(old, new, needle, tmp_path):
+    text = mjcf.to_xml(stiffening_mechanism())
+    assert old in text
+    path = tmp_path / "m.xml"
+    path.write_text(text.replace(old, new))
+    with pytest.raises(HavmjError) as info:
+        mjcf.read(path)
+    assert needle in str(info.value) and "\n" not in str(info.value)
+
+
+def test_validate_a_nonlinear_mjcf_file(cli, tmp_path):
+    """``havmj validate FILE.xml --amplitude Z0``: the file's mechanism, three ways; a linear
+    validation of it is refused in one line."""
+    path = tmp_path / "sdof.xml"
+    sdof = Mechanism(
+        "sdof", (Body("a", 1.0),),
+        (Link("s", "a", GROUND, 1000.0, 0.0, ((1e-3, 3000.0),)), Link("b", "a", BASE, 200.0, 30.0)),
+    )  # fmt: skip
+    path.write_text(mjcf.to_xml(sdof))
+    code, out, _ = cli("validate", str(path), "--amplitude", "3e-3", "--freqs", "6", "--harmonics", "9")
+    assert code == 0 and "PASSED" in out
+    code, out, err = cli("validate", str(path), "--freqs", "6")
+    assert code == 2 and "stiffens" in err and err.count("\n") == 1
+    code, _, err = cli("validate", str(path), "--amplitude", "3e-3", "--grip", "30")
+    assert code == 2 and "--grip" in err

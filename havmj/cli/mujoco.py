@@ -152,19 +152,7 @@ def run_validate(args: argparse.Namespace) -> int:
     mech = common.mechanism(args)
     freqs = common.frequencies(args)
     if args.amplitude is not None:
-        from havmj.validate import validate_nonlinear
-
-        result = validate_nonlinear(
-            mech,
-            freqs,
-            args.amplitude,
-            harmonics=args.harmonics,
-            tolerance=args.tolerance,
-            timestep=args.timestep,
-        )
-        text = common.to_json(result.to_dict()) if args.format == "json" else result.table()
-        common.emit(text, args.output)
-        return 0 if result.passed else 1
+        return _validate_nonlinear(args, mech, freqs)
     if not mech.is_linear:
         raise HavmjError(
             f"mechanism {mech.name!r} stiffens (links {', '.join(mech.stiffening_links)}): "
@@ -185,10 +173,39 @@ def run_validate(args: argparse.Namespace) -> int:
     return 0 if result.passed else 1
 
 
+def _validate_nonlinear(args: argparse.Namespace, mech, freqs) -> int:
+    """MuJoCo, solve_ivp and multi-harmonic balance at base amplitude ``--amplitude`` (an MJCF file's
+    mechanism is read with ``havmj.mjcf.read`` and rebuilt by havmj)."""
+    from havmj.validate import validate_nonlinear
+
+    if args.format == "csv":
+        raise HavmjError("--format csv: applies to --family")
+    result = validate_nonlinear(
+        mech,
+        freqs,
+        args.amplitude,
+        harmonics=args.harmonics,
+        tolerance=args.tolerance,
+        timestep=args.timestep,
+    )
+    text = common.to_json(result.to_dict()) if args.format == "json" else result.table()
+    common.emit(text, args.output)
+    return 0 if result.passed else 1
+
+
 def _validate_file(args: argparse.Namespace) -> int:
     from havmj import outputs
+    from havmj.mjcf import read
     from havmj.mjcf_validate import fixed_text, validate_file
 
+    for flag in ("glove_law", "grip", "push"):
+        if getattr(args, flag) is not None:
+            raise HavmjError(
+                f"--{flag.replace('_', '-')}: not for an MJCF file, whose stiffening tendons and static "
+                "forces are in the file"
+            )
+    if args.amplitude is not None:
+        return _validate_nonlinear(args, read(args.model), common.frequencies(args))
     for flag, given in (
         ("--params", args.params is not None),
         ("--timestep", args.timestep is not None),
