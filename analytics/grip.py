@@ -3,17 +3,15 @@
 Model-based estimates, with the ILLUSTRATIVE glove law (``havmj/data/glove_stiffening.toml``, not
 measured): they show what a stiffening material does in this model, not what a real glove does.
 
-**Reading (``/work/shared/iso/READINGS.md``).** The laboratory holds the handle vibration; the
-glove's band transmissibility is palm adapter over handle, which in the gloved model is
-``T(f) = |Z_tp / Z_H|``, here of the first harmonics of the nonlinear steady state
-(``analytics.mhb``). The handle is held at a sinusoidal acceleration amplitude ``level`` (m/s²,
-peak of the first harmonic) at every frequency: a stepped sine, where the standard uses a random
-spectrum, so the level of the nonlinear model is this reading's and a model-based choice. A band
-value is ``TR_b = sqrt( int_band T^2 df / (f_hi - f_lo) )`` (Gauss-Legendre nodes in each band);
-``TR_M`` is the mean of the bands 25-200 Hz, ``TR_H`` of 200-1250 Hz (the 200 Hz band counts in
-both); the paper's models were fitted up to 500 Hz, so TR_H is extrapolation. Beside them, the
-paper's relative transmissibility (Eq. 21: palm ``zp`` and fingers ``zf``, base-referenced,
-gloved over bare, the bare hand linear) as the same band-rms mean over 25-200 Hz.
+**Reading.** ``analytics.iso``'s (READINGS.md): the band transmissibility is the band rms of
+``T(f) = |Z_tp / Z_H|`` (palm adapter over handle), TR_M the mean of the bands 25-200 Hz and TR_H
+of 200-1250 Hz (extrapolated above 500 Hz), integrated until converged, with the finger
+counterpart and the paper's relative transmissibility beside them. For the nonlinear model the
+ratios are those of the first harmonics of the steady state (``analytics.mhb``), and the
+vibration has a level: the handle held at a sinusoidal acceleration amplitude ``level`` (m/s²,
+peak of the first harmonic) at every frequency, as the laboratory holds the handle vibration
+(a stepped sine, where the standard uses a random spectrum: this reading's choice), or a base
+amplitude ``Z0`` (m). The bare hand of the relative transmissibility stays linear.
 
 **Contact.** The glove carries the grip and push in compression (``analytics.static.preload``);
 where the vibration's dynamic force in a contact link (spring, stiffening and damper) exceeds its
@@ -25,50 +23,58 @@ compressive force over a period; ``loss_of_contact`` finds the lowest level at w
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 import numpy as np
 
 from analytics.hbm import frequency_response
+from analytics.iso import (
+    CRITERIA,
+    EXTRAPOLATION_CAVEAT,
+    ISO10819_BANDS,
+    MODEL_CAVEAT,
+    TR_M_BANDS,
+    Iso10819,
+    band_quadrature,
+    iso10819,
+)
 from analytics.mhb import HarmonicResponse, Target, multi_harmonic_balance
-from analytics.static import contact_links, preload
+from analytics.static import ISO_GRIP, ISO_PUSH, contact_links, operating_point, preload
 from havmj.errors import HavmjError, check_integer, check_number
 from havmj.hand_arm import glove_stiffening, load_glove_law, model
 from havmj.mechanism import Mechanism
 
-# --- ISO 10819 bands ------------------------------------------------------------------------------
-# A SMALL STAND-IN, TO BE REPLACED by ``analytics.iso`` (the ISO 10819 module being written on the
-# ``iso`` branch) once it is on main: the same bands and means as READINGS.md, nothing more.
-
-#: Band numbers of ISO 10819's one-third-octave bands, centres ``10^(n/10)`` Hz, 25 ... 1250 Hz.
-BAND_NUMBERS = np.arange(14, 32)
-#: Band centres in Hz, ``(18,)``, and edges ``centre * 10^(-+1/20)``.
-BAND_CENTRES = 10.0 ** (BAND_NUMBERS / 10)
-BAND_LO, BAND_HI = BAND_CENTRES * 10 ** (-1 / 20), BAND_CENTRES * 10 ** (1 / 20)
-#: Bands of TR_M (25-200 Hz) and TR_H (200-1250 Hz) as masks over ``BAND_CENTRES``.
-M_BANDS = (BAND_NUMBERS >= 14) & (BAND_NUMBERS <= 23)
-H_BANDS = (BAND_NUMBERS >= 23) & (BAND_NUMBERS <= 31)
-#: ISO 10819's criteria for an anti-vibration glove.
-TR_M_MAX, TR_H_MAX = 0.90, 0.60
-#: Gauss-Legendre nodes per band (converged to 1e-9 on the paper's models, tested).
-NODES_PER_BAND = 6
+#: Gauss-Legendre nodes per band the band integration starts from (doubled until converged), and
+#: the nodes per band searched for the loss of contact.
+NODES_PER_BAND = 4
+LOSS_NODES_PER_BAND = 6
+#: The nonlinear band values are converged to this (relative), not to ``analytics.iso.BAND_RTOL``:
+#: the multi-harmonic balance is itself accurate to about 1e-5 (the AFT of the law's kinks), and
+#: that error is not smooth in frequency, so a tighter quadrature would only integrate it.
+BAND_RTOL = 1e-5
+MAX_NODES_PER_BAND = 64
 
 
-def band_nodes(nodes_per_band: int = NODES_PER_BAND) -> tuple[np.ndarray, np.ndarray]:
-    """Quadrature over the 18 bands: frequencies ``(18 q,)`` Hz, band by band, and weights
-    ``(18, q)`` that turn samples into band means (each row sums to 1)."""
-    q = check_integer(nodes_per_band, "nodes_per_band", 1)
-    x, w = np.polynomial.legendre.leggauss(q)
-    f = BAND_LO[:, None] + (BAND_HI - BAND_LO)[:, None] * (x + 1) / 2
-    return f.ravel(), np.tile(w / 2, (BAND_CENTRES.size, 1))
-
-
-def band_rms(curve: np.ndarray, weights: np.ndarray) -> np.ndarray:
-    """Band rms values ``sqrt(mean over the band of curve^2)``, ``(..., 18)``, from samples at
-    ``band_nodes`` (``curve`` ``(..., 18 q)``)."""
-    c = np.asarray(curve).reshape(*np.shape(curve)[:-1], *weights.shape)
-    return np.sqrt(np.sum(c**2 * weights, axis=-1))
+def _band_rms(curves, nodes_per_band: int) -> tuple[np.ndarray, int, float]:
+    """``analytics.iso.converged_band_rms`` with ``BAND_RTOL``: ``curves(freq_hz) -> (C, F)``."""
+    n = max(check_integer(nodes_per_band, "nodes_per_band", 1), 2)
+    q = band_quadrature(ISO10819_BANDS, n // 2)
+    prev = q.rms(curves(q.freq_hz))
+    while True:
+        q = band_quadrature(ISO10819_BANDS, n)
+        cur = q.rms(curves(q.freq_hz))
+        if not np.all(np.isfinite(cur)):
+            raise HavmjError("band transmissibility: a value is not finite")
+        change = float(np.max(np.abs(cur - prev) / np.maximum(np.abs(cur), np.finfo(float).tiny)))
+        if change <= BAND_RTOL:
+            return cur, n, change
+        if 2 * n > MAX_NODES_PER_BAND:
+            raise HavmjError(
+                f"band transmissibility: not converged with {n} nodes per band (change {change:.1e} > "
+                f"{BAND_RTOL:g})"
+            )
+        prev, n = cur, 2 * n
 
 
 # --- one operating point ------------------------------------------------------------------------
@@ -98,83 +104,179 @@ def contact_margin(response: HarmonicResponse) -> tuple[np.ndarray, tuple[str, .
 
 
 @dataclass(frozen=True)
-class LevelResult:
-    """ISO 10819 values of one preloaded glove at one handle level (model-based estimates).
+class NonlinearIso10819:
+    """ISO 10819 values of a preloaded stiffening glove at one vibration level (model-based
+    estimates): ``iso`` the band values (``analytics.iso.Iso10819``: ``tr``, ``tr_m``, ``tr_h``,
+    ``passes``, ``verdict()``, the finger and relative values); the handle ``level`` (m/s²) or the
+    base ``amplitude`` (m) it was computed at (both ``None``: the small-amplitude tangent model);
+    at the converged band nodes ``freq_hz`` ``(F,)``, ``margin`` ``(F, C)`` the contact links'
+    smallest compressive force in N (``contacts`` their names) and ``response`` the
+    multi-harmonic balance."""
 
-    ``freq_hz`` ``(18 q,)`` the band nodes; ``transmissibility`` ``|Z_tp / Z_H|`` there;
-    ``bands`` ``(18,)`` band values; ``tr_m``, ``tr_h``; ``relative_palm``, ``relative_finger``
-    the paper's relative transmissibility at the nodes; ``margin`` ``(18 q, C)`` the contact
-    links' smallest compressive force in N; ``response`` the multi-harmonic balance.
-    """
-
-    level: float
+    iso: Iso10819
+    level: float | None
+    amplitude: float | None
+    harmonics: int
     freq_hz: np.ndarray
-    transmissibility: np.ndarray
-    bands: np.ndarray
-    tr_m: float
-    tr_h: float
-    relative_palm: np.ndarray
-    relative_finger: np.ndarray
-    rel_palm_m: float
-    rel_finger_m: float
     margin: np.ndarray
     contacts: tuple[str, ...]
-    response: HarmonicResponse
+    response: HarmonicResponse | None
+    grip: float | None = None
+    push: float | None = None
+    law: str = ""
+
+    @property
+    def tr_m(self) -> float:
+        return float(self.iso.tr_m)
+
+    @property
+    def tr_h(self) -> float:
+        return float(self.iso.tr_h)
+
+    @property
+    def relative_m(self) -> tuple[float, float]:
+        """The paper's relative transmissibility (palm, fingers), mean of the bands 25-200 Hz."""
+        b = self.iso.bands.nominal_hz
+        m = (b >= TR_M_BANDS[0]) & (b <= TR_M_BANDS[1])
+        return float(self.iso.relative_palm[m].mean()), float(self.iso.relative_finger[m].mean())
 
     @property
     def contact_lost(self) -> bool:
-        """True if a contact link goes into tension at some band node."""
+        """True if a contact link goes into tension at some band node (the hand leaves the handle)."""
         return bool(np.min(self.margin) < 0)
+
+    def conditions(self) -> str:
+        """One line: the glove law, the preload and the level."""
+        how = (
+            f"handle level {self.level:g} m/s^2 (first-harmonic acceleration amplitude)"
+            if self.level is not None
+            else f"base amplitude {self.amplitude:g} m"
+            if self.amplitude is not None
+            else "small amplitude (the tangent model)"
+        )
+        load = "" if self.grip is None else f"grip {self.grip:g} N, push {self.push:g} N, "
+        harmonics = "" if self.response is None else f"; harmonics 0-{self.harmonics}"
+        return f"{load}{how}; glove law {self.law or 'none'}{harmonics}"
+
+    def contact_line(self) -> str:
+        if self.contact_lost:
+            j, c = np.unravel_index(int(np.argmin(self.margin)), self.margin.shape)
+            return (
+                f"CONTACT LOST: link {self.contacts[c]} goes into tension ({self.margin[j, c]:.3g} N at "
+                f"{self.freq_hz[j]:.1f} Hz): the hand would leave the handle; the model is not valid there"
+            )
+        return f"contact kept: smallest compressive force {np.min(self.margin):.3g} N over the bands"
+
+    def to_dict(self) -> dict[str, Any]:
+        out = self.iso.to_dict()
+        out.update(
+            {
+                "conditions": self.conditions(),
+                "grip_N": self.grip,
+                "push_N": self.push,
+                "handle_level_m_s2": self.level,
+                "base_amplitude_m": self.amplitude,
+                "harmonics": self.harmonics,
+                "glove_law": self.law,
+                "contact_lost": self.contact_lost,
+                "contact_margin_N": {c: self.margin[:, i].min() for i, c in enumerate(self.contacts)},
+            }
+        )
+        return out
+
+    def to_table(self) -> str:
+        return self.conditions() + "\n" + self.iso.to_table() + self.contact_line() + "\n"
+
+    def to_csv(self) -> str:
+        return self.iso.to_csv()
 
 
 def iso_at_level(
     mech: Mechanism,
     bare: Mechanism,
-    level: float,
+    level: float | None = None,
     *,
+    amplitude: float | None = None,
     harmonics: int = 5,
     nodes_per_band: int = NODES_PER_BAND,
-    start: HarmonicResponse | None = None,
-) -> LevelResult:
-    """TR per band, TR_M, TR_H, relative transmissibility and contact margin of the (preloaded,
-    stiffening) gloved ``mech`` with the handle held at acceleration amplitude ``level`` m/s².
+    start: dict[int, HarmonicResponse] | None = None,
+    label: str = "",
+) -> NonlinearIso10819:
+    """ISO 10819 band values, relative transmissibility and contact margin of the (preloaded,
+    stiffening) gloved ``mech`` with the handle held at acceleration amplitude ``level`` m/s², or
+    under the base amplitude ``amplitude`` m (exactly one of the two).
 
-    ``bare`` is the bare-hand model of the relative transmissibility (linear). ``start`` is a
-    solution at another level on the same nodes, used as the predictor (a sweep in level).
+    ``bare`` is the bare hand of the relative transmissibility (linear). ``start`` maps a number of
+    band nodes to a solution at another level on those nodes, the predictor of a sweep in level;
+    it is updated with this level's solutions.
     """
-    level = check_number(level, "level", "m/s^2")
-    f, weights = band_nodes(nodes_per_band)
+    if (level is None) == (amplitude is None):
+        raise HavmjError("iso_at_level: give exactly one of level (m/s^2) and amplitude (m)")
+    if level is not None:
+        level = check_number(level, "level", "m/s^2")
+    else:
+        amplitude = check_number(amplitude, "amplitude", "m")
     handle = mech.dof_of("handle")
-    r = multi_harmonic_balance(
-        mech,
-        f,
-        1e-3,
-        harmonics,
-        method="batched",
-        target=Target(handle, handle_amplitude(f, level)),
-        start=start,
-    )
-    T = np.abs(r.role("palm_tissue")[:, 1] / r.role("handle")[:, 1])
-    bands = band_rms(T, weights)
-    B = frequency_response(bare, f)
-    rel_p = np.abs(r.role("palm")[:, 1]) / r.base_amplitude / np.abs(B.role("palm"))
-    rel_f = np.abs(r.role("fingers")[:, 1]) / r.base_amplitude / np.abs(B.role("fingers"))
+    cache = {} if start is None else start
+    last: list[HarmonicResponse] = []
+
+    def curves(f: np.ndarray) -> np.ndarray:
+        prev = cache.get(f.size)
+        if prev is not None and (prev.freq_hz.shape != f.shape or np.any(prev.freq_hz != f)):
+            prev = None
+        if level is not None:
+            r = multi_harmonic_balance(
+                mech, f, 1e-3, harmonics, method="batched", target=Target(handle, handle_amplitude(f, level)),
+                start=prev,
+            )  # fmt: skip
+        else:
+            r = multi_harmonic_balance(mech, f, amplitude, harmonics, method="batched", start=prev)
+        cache[f.size] = r
+        last[:] = [r]
+        B = frequency_response(bare, f)
+        h = r.role("handle")[:, 1]
+        out = [np.abs(r.role("palm_tissue")[:, 1] / h), np.abs(r.role("finger_tissue")[:, 1] / h)]
+        out += [np.abs(r.role(x)[:, 1]) / r.base_amplitude / np.abs(B.role(x)) for x in ("palm", "fingers")]
+        return np.stack(out)
+
+    values, n, change = _band_rms(curves, nodes_per_band)
+    iso = Iso10819(ISO10819_BANDS, *values, nodes_per_band=n, quadrature_change=change, label=label)
+    r = last[0]
     margin, names = contact_margin(r)
-    return LevelResult(
-        level,
-        f,
-        T,
-        bands,
-        float(bands[M_BANDS].mean()),
-        float(bands[H_BANDS].mean()),
-        rel_p,
-        rel_f,
-        float(band_rms(rel_p, weights)[M_BANDS].mean()),
-        float(band_rms(rel_f, weights)[M_BANDS].mean()),
-        margin,
-        names,
-        r,
-    )
+    return NonlinearIso10819(iso, level, amplitude, int(harmonics), r.freq_hz, margin, names, r)
+
+
+def iso10819_preloaded(
+    params: str | None = None,
+    *,
+    grip: float = ISO_GRIP,
+    push: float = ISO_PUSH,
+    level: float | None = None,
+    amplitude: float | None = None,
+    glove_law: str = "illustrative",
+    harmonics: int = 5,
+) -> NonlinearIso10819:
+    """ISO 10819 of the built-in gloved model on a parameter set with a glove law (default the
+    illustrative one, NOT measured) under ``grip`` and ``push`` (N) at a handle ``level`` (m/s²)
+    or base ``amplitude`` (m); with neither, the small-amplitude limit (the tangent model)."""
+    gloved = operating_point(model("gloved", params), glove_law=glove_law, grip=grip, push=push)
+    bare = model("bare", params)
+    law = "the illustrative one (NOT measured)" if glove_law == "illustrative" else str(glove_law)
+    label = "table1" if params is None else str(params)
+    if level is None and amplitude is None:
+        from analytics.static import equilibrium
+
+        eq = equilibrium(gloved)
+        iso = iso10819(eq.tangent, bare, label=label)
+        contacts = contact_links(gloved)
+        names = [link.name for link in gloved.links]
+        static = np.array([[c.sign * eq.link_force[names.index(c.link)] for c in contacts]])
+        result = NonlinearIso10819(
+            iso, None, None, 0, np.zeros(1), static, tuple(c.link for c in contacts), None
+        )
+    else:
+        result = iso_at_level(gloved, bare, level, amplitude=amplitude, harmonics=harmonics, label=label)
+    return replace(result, grip=float(grip), push=float(push), law=law)
 
 
 @dataclass(frozen=True)
@@ -193,7 +295,7 @@ def loss_of_contact(
     mech: Mechanism,
     *,
     harmonics: int = 5,
-    nodes_per_band: int = NODES_PER_BAND,
+    nodes_per_band: int = LOSS_NODES_PER_BAND,
     candidates: int = 3,
     rtol: float = 1e-4,
 ) -> ContactLoss:
@@ -202,7 +304,7 @@ def loss_of_contact(
     the multi-harmonic balance on the contact margin (to ``rtol`` relative in level)."""
     from analytics.static import equilibrium
 
-    f, _ = band_nodes(nodes_per_band)
+    f = band_quadrature(ISO10819_BANDS, nodes_per_band).freq_hz
     eq = equilibrium(mech)
     contacts = contact_links(mech)
     if not contacts:
@@ -292,7 +394,8 @@ class GripStudy:
             "push_N": self.push,
             "handle_level_m_s2": self.levels,
             "harmonics": self.harmonics,
-            "criteria": {"tr_m_max": TR_M_MAX, "tr_h_max": TR_H_MAX},
+            "criteria": dict(CRITERIA),
+            "caveats": [MODEL_CAVEAT, EXTRAPOLATION_CAVEAT],
             "notes": list(self.notes),
         }
         for g, name in enumerate(self.gloves):
@@ -360,34 +463,31 @@ def grip_study(
     shape = (len(gloves), gr.size, lv.size)
     tr_m, tr_h, rp, rf = (np.empty(shape) for _ in range(4))
     lost = np.zeros(shape, bool)
-    bands = np.empty((*shape, BAND_CENTRES.size))
+    bands = np.empty((*shape, len(ISO10819_BANDS)))
     lin_m, lin_h = np.empty(len(gloves)), np.empty(len(gloves))
     losses = []
-    f, weights = band_nodes(nodes_per_band)
     for g, params in enumerate(gloves):
         gloved, bare = model("gloved", params), model("bare", params)
-        H = frequency_response(gloved, f)
-        lin = band_rms(np.abs(H.role("palm_tissue") / H.role("handle")), weights)
-        lin_m[g], lin_h[g] = lin[M_BANDS].mean(), lin[H_BANDS].mean()
+        lin = iso10819(gloved, bare)
+        lin_m[g], lin_h[g] = lin.tr_m, lin.tr_h
         law_mech = glove_stiffening(gloved, glove_law)
         row = []
         for i, grip in enumerate(gr):
             mech = preload(law_mech, grip, push).mechanism
-            prev = None
+            cache: dict[int, HarmonicResponse] = {}
             for a, level in enumerate(lv):
                 res = iso_at_level(
-                    mech, bare, level, harmonics=harmonics, nodes_per_band=nodes_per_band, start=prev
+                    mech, bare, level, harmonics=harmonics, nodes_per_band=nodes_per_band, start=cache
                 )
-                prev = res.response
                 tr_m[g, i, a], tr_h[g, i, a] = res.tr_m, res.tr_h
-                rp[g, i, a], rf[g, i, a] = res.rel_palm_m, res.rel_finger_m
+                rp[g, i, a], rf[g, i, a] = res.relative_m
                 lost[g, i, a] = res.contact_lost
-                bands[g, i, a] = res.bands
-            row.append(loss_of_contact(mech, harmonics=harmonics, nodes_per_band=nodes_per_band))
+                bands[g, i, a] = res.iso.tr
+            row.append(loss_of_contact(mech, harmonics=harmonics))
         losses.append(tuple(row))
     notes = (
         "Relative transmissibility: the paper's Eq. 21 (zp, zf over the bare hand, base-referenced), "
-        "band-rms mean over 25-200 Hz; TR is handle-referenced |Z_tp/Z_H| (READINGS.md).",
+        "mean of its band values 25-200 Hz; TR is handle-referenced |Z_tp/Z_H| (analytics.iso).",
         "Levels are the handle's first-harmonic acceleration amplitude of a stepped sine at each "
         "frequency; beyond the loss of contact the model (whose law also pulls in tension) is not valid.",
     )

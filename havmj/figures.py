@@ -581,8 +581,9 @@ def plot_grip_study(study) -> Figure:
     level, with ISO 10819's criteria and each glove's linear value; the paper's relative
     transmissibility (25-200 Hz band-rms mean) against grip; TR_M against the handle level at each
     grip, open markers where a contact link is in tension; the level at which contact is lost."""
-    from analytics.grip import TR_H_MAX, TR_M_MAX
+    from analytics.iso import CRITERIA
 
+    TR_M_MAX, TR_H_MAX = CRITERIA["tr_m"], CRITERIA["tr_h"]
     fig = Figure(figsize=(11, 7.5), layout="constrained")
     (a, b), (c, d) = fig.subplots(2, 2)
     g, lv = study.grips, study.levels

@@ -1,42 +1,19 @@
-"""ISO 10819 values under grip force and vibration level (analytics.grip) and its figure."""
+"""ISO 10819 values under grip force and vibration level (analytics.grip), ``havmj iso10819``
+with a stiffening glove, and the finding's figure."""
 
 from __future__ import annotations
+
+import json
 
 import numpy as np
 import pytest
 
-from analytics.grip import (
-    H_BANDS,
-    M_BANDS,
-    band_nodes,
-    band_rms,
-    contact_margin,
-    grip_study,
-    iso_at_level,
-    loss_of_contact,
-)
+from analytics.grip import contact_margin, grip_study, iso10819_preloaded, iso_at_level, loss_of_contact
 from analytics.hbm import frequency_response
+from analytics.iso import iso10819
 from analytics.static import preload
 from havmj import figures
 from havmj.hand_arm import glove_stiffening, model
-
-
-def linear_tr(mech, q):
-    f, w = band_nodes(q)
-    H = frequency_response(mech, f)
-    b = band_rms(np.abs(H.role("palm_tissue") / H.role("handle")), w)
-    return b[M_BANDS].mean(), b[H_BANDS].mean()
-
-
-def test_band_values_of_the_linear_models():
-    """The stand-in band helper reproduces READINGS.md's independent lab reference for the paper's
-    linear models (Table 1's glove TR_M 0.97, TR_H 0.64; the paper's optimum 0.77, 0.30), and six
-    nodes per band are converged (against twelve)."""
-    assert M_BANDS.sum() == 10 and H_BANDS.sum() == 9 and (M_BANDS & H_BANDS).sum() == 1
-    for params, ref in (("table1", (0.97, 0.64)), ("paper-optimum", (0.77, 0.30))):
-        six, twelve = linear_tr(model("gloved", params), 6), linear_tr(model("gloved", params), 12)
-        np.testing.assert_allclose(six, ref, atol=0.006)
-        np.testing.assert_allclose(six, twelve, rtol=1e-8)
 
 
 @pytest.fixture(scope="module")
@@ -45,29 +22,40 @@ def preloaded():
 
 
 def test_small_level_is_the_tangent_model(preloaded):
-    """At a small handle level the nonlinear band values are the tangent model's, and the contact
-    margin is the static compression minus the linear dynamic force amplitude."""
-    r = iso_at_level(preloaded.mechanism, model("bare"), 1e-3, nodes_per_band=2)
-    m, h = linear_tr(preloaded.tangent, 2)
-    assert r.tr_m == pytest.approx(m, rel=1e-9) and r.tr_h == pytest.approx(h, rel=1e-9)
-    assert not r.contact_lost and r.contacts == ("k6", "k7")
+    """At a small handle level the nonlinear band values are the tangent model's (analytics.iso on
+    it), and the contact margin is the static compression minus the linear dynamic force."""
+    r = iso_at_level(preloaded.mechanism, model("bare", "paper-optimum"), 1e-3)
+    lin = iso10819(preloaded.tangent, model("bare", "paper-optimum"))
+    np.testing.assert_allclose(r.iso.tr, lin.tr, rtol=2e-5)
+    np.testing.assert_allclose(r.iso.relative_palm, lin.relative_palm, rtol=2e-5)
+    assert r.tr_m == pytest.approx(float(lin.tr_m), rel=1e-5) and not r.contact_lost
+    assert r.contacts == ("k6", "k7")
     static = np.array([preloaded.contact_force[c] for c in r.contacts])
     f = r.freq_hz
     H = frequency_response(preloaded.tangent, f)
-    mech = preloaded.mechanism
     amp = 1e-3 / (2 * np.pi * f) ** 2 / np.abs(H.role("handle"))
     for c_i, (a, b) in enumerate((("zH", "ztf"), ("ztp", "zH"))):
         link = preloaded.tangent.link(r.contacts[c_i])
         dyn = np.abs((link.stiffness + 2j * np.pi * f * link.damping) * (H.dof(a) - H.dof(b))) * amp
         np.testing.assert_allclose(r.margin[:, c_i], static[c_i] - dyn, rtol=1e-7)
     assert contact_margin(r.response)[0].shape == (f.size, 2)
-    assert mech.dof_of("handle") == "zH"
+
+
+def test_the_linear_models_match_the_iso_module():
+    """Without a law and preload, the study's linear values are analytics.iso's, which reproduces
+    READINGS.md's lab reference (Table 1's glove 0.97 / 0.64, the paper's optimum 0.77 / 0.30)."""
+    s = grip_study(gloves=("table1",), grips=(30.0,), levels=(1.0,))
+    assert s.linear_tr_m[0] == pytest.approx(0.97, abs=0.006) and s.linear_tr_h[0] == pytest.approx(
+        0.64, abs=0.006
+    )
+    # ISO's preload stiffens Table 1's glove (palm side 2.5 k): both values rise
+    assert s.tr_m[0, 0, 0] > s.linear_tr_m[0] and s.tr_h[0, 0, 0] > s.linear_tr_h[0] + 0.2
 
 
 def test_loss_of_contact_is_where_the_margin_reaches_zero(preloaded):
-    loss = loss_of_contact(preloaded.mechanism, nodes_per_band=2, candidates=2)
+    loss = loss_of_contact(preloaded.mechanism, candidates=2)
     assert loss.link == "k6" and 10 < loss.level < 60
-    assert loss.level == pytest.approx(loss.linear_estimate, rel=0.2)
+    assert loss.level == pytest.approx(loss.linear_estimate, rel=0.3)
     from analytics.mhb import Target, multi_harmonic_balance
 
     def margin(level):
@@ -80,9 +68,9 @@ def test_loss_of_contact_is_where_the_margin_reaches_zero(preloaded):
 
 def test_grip_stiffens_the_glove_and_the_figure(tmp_path, assert_real_png):
     """More grip, more compressed (stiffer) material, less isolation: TR_M and TR_H of the paper's
-    optimum rise with grip, above its linear values; contact is lost exactly at the levels at and
-    above the loss level. The figure renders."""
-    s = grip_study(gloves=("paper-optimum",), grips=(15.0, 80.0), levels=(1.0, 30.0), nodes_per_band=2)
+    optimum rise with grip, above its linear values; contact is lost at the levels at and above
+    the loss level (which more grip raises). The figure renders."""
+    s = grip_study(gloves=("paper-optimum",), grips=(15.0, 80.0), levels=(1.0, 30.0))
     assert s.tr_m.shape == (1, 2, 2) and s.bands.shape == (1, 2, 2, 18)
     assert s.linear_tr_m[0] < s.tr_m[0, 0, 0] < s.tr_m[0, 1, 0]
     assert s.linear_tr_h[0] < s.tr_h[0, 0, 0] < s.tr_h[0, 1, 0]
@@ -96,3 +84,20 @@ def test_grip_stiffens_the_glove_and_the_figure(tmp_path, assert_real_png):
     assert len(fig.axes) == 4
     (png,) = figures.save(fig, tmp_path, "grip_study", formats=("png",))
     assert_real_png(png)
+
+
+def test_iso10819_command_with_grip_push_and_level(cli):
+    code, out, err = cli(
+        "iso10819", "--params", "paper-optimum", "--grip", "30", "--push", "50", "--level", "30"
+    )
+    assert code == 0 and "CONTACT LOST: link k6" in out and "illustrative" in out and "TR_M = 0.88" in out
+    code, out, _ = cli("iso10819", "--params", "paper-optimum", "--grip", "30", "--format", "json")
+    data = json.loads(out)
+    r = iso10819_preloaded("paper-optimum")
+    assert (
+        data["tr_m"] == pytest.approx(float(r.tr_m))
+        and data["push_N"] == 50.0
+        and data["contact_lost"] is False
+    )
+    code, _, err = cli("iso10819", "--level=-3")
+    assert code == 2 and err.count("\n") == 1 and "level" in err

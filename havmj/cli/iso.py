@@ -58,6 +58,31 @@ def register(sub) -> None:
     )
     p.set_defaults(run=run_iso10819)
     common.add_params(p)
+    g = p.add_argument_group(
+        "stiffening glove, grip and push (any of these: the glove gets --glove-law, default the "
+        "illustrative law, NOT measured; grip and push default to ISO 10819's 30 N and 50 N)"
+    )
+    g.add_argument(
+        "--glove-law", metavar="illustrative|FILE", default=None,
+        help="stiffening law of the glove links k6, k7: 'illustrative' or a TOML law file",
+    )  # fmt: skip
+    g.add_argument("--grip", type=float, default=None, metavar="N", help="grip force at the handle, N (30)")
+    g.add_argument("--push", type=float, default=None, metavar="N", help="push force at the handle, N (50)")
+    level = g.add_mutually_exclusive_group()
+    level.add_argument(
+        "--level", type=float, default=None, metavar="A",
+        help="handle acceleration amplitude in m/s^2 (first harmonic, a stepped sine at every frequency)",
+    )  # fmt: skip
+    level.add_argument(
+        "--amplitude",
+        type=float,
+        default=None,
+        metavar="Z0",
+        help="base amplitude Z0 in m instead of --level",
+    )
+    g.add_argument(
+        "--harmonics", type=int, default=5, metavar="H", help="harmonics 0..H (with --level or --amplitude)"
+    )
     common.add_output(p, ("table", "json", "csv"))
 
     p = sub.add_parser(
@@ -83,13 +108,31 @@ def _check_output(args: argparse.Namespace) -> None:
 
 def run_iso10819(args: argparse.Namespace) -> int:
     _check_output(args)
-    result = glove_iso10819(args.params)
+    nonlinear = (args.glove_law, args.grip, args.push, args.level, args.amplitude)
+    if any(x is not None for x in nonlinear):
+        from analytics.grip import iso10819_preloaded
+        from analytics.static import ISO_GRIP, ISO_PUSH
+
+        result = iso10819_preloaded(
+            args.params,
+            grip=ISO_GRIP if args.grip is None else args.grip,
+            push=ISO_PUSH if args.push is None else args.push,
+            level=args.level,
+            amplitude=args.amplitude,
+            glove_law=args.glove_law or "illustrative",
+            harmonics=args.harmonics,
+        )
+    else:
+        result = glove_iso10819(args.params)
     if args.format == "table":
         common.emit(result.to_table(), args.output)
         return 0
     text = common.to_json(result.to_dict()) if args.format == "json" else result.to_csv()
     common.emit(text, args.output)
-    print(f"{result.verdict()}. {MODEL_CAVEAT} {EXTRAPOLATION_CAVEAT}", file=sys.stderr)
+    iso = getattr(result, "iso", result)
+    print(f"{iso.verdict()}. {MODEL_CAVEAT} {EXTRAPOLATION_CAVEAT}", file=sys.stderr)
+    if hasattr(result, "contact_line"):
+        print(f"{result.conditions()}; {result.contact_line()}", file=sys.stderr)
     return 0
 
 
