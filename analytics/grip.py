@@ -24,6 +24,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass, field, replace
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -493,5 +494,5 @@ def grip_study(
     )
     return GripStudy(
         tuple(gloves), gr, float(push), lv, tr_m, tr_h, rp, rf, lost, bands, lin_m, lin_h, tuple(losses),
-        glove_law.source, int(harmonics), notes,
+        Path(glove_law.source).name, int(harmonics), notes,
     )  # fmt: skip
