@@ -566,6 +566,7 @@ def plot_exposure_table(data: ExposureTable) -> Figure:
         f"W_h-weighted exposure for {data.hours:g} h per day, without and with the glove", fontsize=10
     )
     fig.text(0.01, 0.02, fill(EXPOSURE_CAVEAT, 190), fontsize=7.5, va="bottom")
+    return fig
 
 
 # --- the nonlinear finding: grip force and vibration level (ISO 10819) ---------------------------
