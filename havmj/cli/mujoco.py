@@ -29,6 +29,7 @@ def register(sub) -> None:
         help="'bare' (4 DOF), 'gloved' (6 DOF) or the path of a mechanism TOML file",
     )  # fmt: skip
     common.add_params(p)
+    common.add_nonlinear(p, amplitude=False, harmonics=False)
     p.add_argument(
         "--timestep", type=float, default=None, help="RK4 time step in s (default: from the modes)"
     )
@@ -71,6 +72,7 @@ def register(sub) -> None:
         "--timestep", type=float, default=None, help="RK4 time step in s (default: from the modes)"
     )
     p.add_argument("--solve-ivp", action="store_true", help="also compare scipy solve_ivp with HBM (slower)")
+    common.add_nonlinear(p)
     p.add_argument(
         "--fix", action="store_true",
         help="MJCF file only: write it with the suggested time step and havmj's control history "
@@ -94,8 +96,12 @@ def run_mjcf(args: argparse.Namespace) -> int:
     from havmj import mjcf
 
     if args.all is not None:
-        if args.model is not None or args.output is not None or args.params is not None:
-            raise HavmjError("--all DIR writes every built-in model; give no MODEL, --params or -o with it")
+        extra = (args.model, args.output, args.params, args.glove_law, args.grip, args.push)
+        if any(x is not None for x in extra):
+            raise HavmjError(
+                "--all DIR writes every built-in model; give no MODEL, --params, -o, --glove-law, --grip "
+                "or --push with it"
+            )
         for path in mjcf.write_all(args.all):
             print(f"wrote {path}", file=sys.stderr)
         return 0
@@ -117,6 +123,11 @@ def run_mjcf(args: argparse.Namespace) -> int:
         )
     mech = common.mechanism(args)
     source = provenance(args.params) if args.model in MODELS else f"mechanism file {Path(args.model).name}"
+    if args.glove_law is not None:
+        law = "the illustrative one, NOT measured" if args.glove_law == "illustrative" else args.glove_law
+        source += f"; glove stiffening law: {law}"
+    if args.grip is not None or args.push is not None:
+        source += "; ISO 10819 grip and push as static forces (analytics.static.preload)"
     common.emit(mjcf.to_xml(mech, timestep=args.timestep, provenance=source), args.output)
     return 0
 
@@ -140,6 +151,13 @@ def run_validate(args: argparse.Namespace) -> int:
         raise HavmjError("--format csv: applies to --family")
     mech = common.mechanism(args)
     freqs = common.frequencies(args)
+    if args.amplitude is not None:
+        return _validate_nonlinear(args, mech, freqs)
+    if not mech.is_linear:
+        raise HavmjError(
+            f"mechanism {mech.name!r} stiffens (links {', '.join(mech.stiffening_links)}): "
+            "give --amplitude Z0 (m)"
+        )
     with _progress() as progress:
         result = validate(
             mech,
@@ -155,10 +173,39 @@ def run_validate(args: argparse.Namespace) -> int:
     return 0 if result.passed else 1
 
 
+def _validate_nonlinear(args: argparse.Namespace, mech, freqs) -> int:
+    """MuJoCo, solve_ivp and multi-harmonic balance at base amplitude ``--amplitude`` (an MJCF file's
+    mechanism is read with ``havmj.mjcf.read`` and rebuilt by havmj)."""
+    from havmj.validate import validate_nonlinear
+
+    if args.format == "csv":
+        raise HavmjError("--format csv: applies to --family")
+    result = validate_nonlinear(
+        mech,
+        freqs,
+        args.amplitude,
+        harmonics=args.harmonics,
+        tolerance=args.tolerance,
+        timestep=args.timestep,
+    )
+    text = common.to_json(result.to_dict()) if args.format == "json" else result.table()
+    common.emit(text, args.output)
+    return 0 if result.passed else 1
+
+
 def _validate_file(args: argparse.Namespace) -> int:
     from havmj import outputs
+    from havmj.mjcf import read
     from havmj.mjcf_validate import fixed_text, validate_file
 
+    for flag in ("glove_law", "grip", "push"):
+        if getattr(args, flag) is not None:
+            raise HavmjError(
+                f"--{flag.replace('_', '-')}: not for an MJCF file, whose stiffening tendons and static "
+                "forces are in the file"
+            )
+    if args.amplitude is not None:
+        return _validate_nonlinear(args, read(args.model), common.frequencies(args))
     for flag, given in (
         ("--params", args.params is not None),
         ("--timestep", args.timestep is not None),
