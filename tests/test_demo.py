@@ -77,7 +77,16 @@ def test_figures_command_writes_every_figure(demo, monkeypatch, tmp_path, assert
 
 
 def test_report_command_writes_report_figures_and_front(demo, monkeypatch, tmp_path):
+    """``havmj report`` from the demo's analysis; the figures are the demo's own files (their
+    rendering is tested above), copied in as ``render_figures`` would write them."""
+    import shutil
+
+    def figures_of_the_demo(out, analysis, step, **kw):
+        shutil.copytree(demo.out / "figures", out)
+        return {p.stem: (out / p.name, p.stem) for p in sorted(out.glob("*.png"))}
+
     monkeypatch.setattr(pipeline, "analyse", lambda step, **kw: demo.analysis)
+    monkeypatch.setattr(pipeline, "render_figures", figures_of_the_demo)
     assert main(["report", "--out", str(tmp_path)]) == 0
     assert (tmp_path / "report.html").read_text().startswith("<!DOCTYPE html>")
     assert {p.name for p in (tmp_path / "optimize").iterdir()} >= set(design.FILES)
