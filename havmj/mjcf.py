@@ -69,7 +69,7 @@ from analytics.modes import state_matrix
 from analytics.static import equilibrium
 from havmj import outputs
 from havmj.errors import HavmjError, check_number
-from havmj.hand_arm import BUILTIN, model, provenance
+from havmj.hand_arm import BUILTIN, DOF_ROLES, GLOVED, model, provenance
 from havmj.mechanism import BASE, GROUND, Body, Mechanism
 
 #: Highest frequency (Hz) the generated files' time step is chosen for: the paper's band.
@@ -106,14 +106,6 @@ def _silence_mujoco_log() -> None:
 
 
 _silence_mujoco_log()
-
-_MATERIALS = {
-    "skin": (0.87, 0.69, 0.58, 1.0),
-    "tissue": (0.90, 0.45, 0.45, 1.0),
-    "metal": (0.55, 0.57, 0.60, 1.0),
-    "base": (0.25, 0.27, 0.30, 1.0),
-    "body": (0.35, 0.55, 0.80, 1.0),
-}
 
 
 def nice_step(dt: float) -> float:
@@ -320,33 +312,225 @@ def _header(mech: Mechanism, provenance: str | None, dt: float) -> str:
     return text
 
 
-def _add_visuals(body: mujoco.MjsBody, b: Body, vis: mujoco.MjsDefault) -> None:
-    """Visual geoms of a body by its role (the clamp-like hand of Fig. 1), relative to the body, m;
-    a body without a role is a sphere sized by its mass."""
-    name, mass, role = b.name, b.mass, b.role
-    geom = mujoco.mjtGeom
+# ---------------------------------------------------------------------------------------------
+# Visual geometry: a hand gripping a handle, drawn by role. Every shape is placed in the *hand
+# frame* (m): the handle's axis along y through its body, motion along z, the palm under the
+# handle, the fingers wrapped over it, the forearm to the left (-x). A body's geoms are offset by
+# (hand origin - body position), so the bodies keep their display positions (Mechanism.layout)
+# while their geoms build one hand. The glove is drawn only where the model has one: a separate
+# tissue DOF exists only with a glove (the bare model's tissue rides on the handle, ERRATA 3).
 
-    count = [0]
+#: Handle radius and half length (m); glove, tissue and finger sizes (m).
+HANDLE_RADIUS = 0.016
+HANDLE_HALF_LENGTH = 0.07
+GLOVE_THICKNESS = 0.005
+TISSUE_THICKNESS = 0.007
+FINGER_RADIUS = 0.0085
+#: Finger joint angles around the handle axis (deg, from +x towards +z): knuckle, two joints, tip.
+FINGER_ANGLES = (-50.0, 20.0, 65.0, 105.0)
+FINGER_Y = (-0.027, -0.009, 0.009, 0.027)
+_TISSUE_ROLES = ("palm_tissue", "finger_tissue")
+#: Angular extent (deg) of the palm-side and finger-side contact layers around the handle.
+_PALM_ARC = (-155.0, -25.0)
+_FINGER_ARC = (-35.0, 110.0)
 
-    def add(kind, material, **kw):
-        label = f"{name}_{role or 'body'}" + (f"_{count[0]}" if count[0] else "")
-        count[0] += 1
-        return body.add_geom(vis, name=label, type=kind, material=material, **kw)
+_MATERIALS = {
+    "skin": (0.87, 0.69, 0.58, 1.0),
+    "tissue": (0.90, 0.45, 0.45, 1.0),
+    "metal": (0.62, 0.64, 0.68, 1.0),
+    "base": (0.25, 0.27, 0.30, 1.0),
+    "body": (0.35, 0.55, 0.80, 1.0),
+}
+#: Glove materials, only in models with a glove: the shell over the back of the hand and the
+#: padding between the tissue and the handle.
+_GLOVE_MATERIALS = {
+    "glove": (0.22, 0.36, 0.62, 1.0),
+    "glove_pad": (0.30, 0.72, 0.68, 1.0),
+}
 
+
+def has_glove(mech: Mechanism) -> bool:
+    """Whether the visuals draw a glove: the model has a palm or finger tissue DOF of its own."""
+    return any(b.role in _TISSUE_ROLES for b in mech.bodies)
+
+
+def _polar(radius: float, deg: float, y: float = 0.0) -> list[float]:
+    a = math.radians(deg)
+    return [radius * math.cos(a), y, radius * math.sin(a)]
+
+
+def _arc(radius: float, arc: tuple[float, float], n: int = 13) -> np.ndarray:
+    a = np.radians(np.linspace(*arc, n))
+    return np.stack([radius * np.cos(a), radius * np.sin(a)], axis=1)
+
+
+def band_mesh(inner: np.ndarray, outer: np.ndarray, half_width: float) -> tuple[np.ndarray, np.ndarray]:
+    """A closed prism between two curves in the x-z plane, extruded over ``y in [-half_width,
+    half_width]`` (m). ``inner`` and ``outer`` have shape ``(N, 2)`` (x, z); point ``i`` of one
+    faces point ``i`` of the other. Returns vertices ``(4N, 3)`` and outward-facing triangles
+    ``(M, 3)``."""
+    inner, outer = np.asarray(inner, float), np.asarray(outer, float)
+    n = len(inner)
+    loop = np.concatenate([np.arange(n), n + np.arange(n)[::-1]])  # boundary: inner, then outer back
+    xz = np.concatenate([inner, outer])
+    x, z = xz[loop, 0], xz[loop, 1]
+    if np.sum(x * np.roll(z, -1) - np.roll(x, -1) * z) < 0:  # make it counter-clockwise in (x, z)
+        loop = loop[::-1]
+    verts = np.array([[p[0], y, p[1]] for y in (-half_width, half_width) for p in xz])
+    lo, hi = 0, 2 * n  # vertex offsets of the y = -w and y = +w copies
+    faces = []
+    for i in range(len(loop)):  # side walls along the boundary
+        a, b = loop[i], loop[(i + 1) % len(loop)]
+        faces += [(lo + a, hi + b, lo + b), (lo + a, hi + a, hi + b)]
+    for i in range(n - 1):  # end caps, one quad between facing points
+        quad = (i, i + 1, n + i + 1, n + i)
+        faces += [(hi + quad[0], hi + quad[1], hi + quad[2]), (hi + quad[0], hi + quad[2], hi + quad[3])]
+        faces += [(lo + quad[0], lo + quad[2], lo + quad[1]), (lo + quad[0], lo + quad[3], lo + quad[2])]
+    faces = np.array(faces)
+    # orient every triangle outwards: its normal must point away from the prism's mid-plane
+    # centre line (walls) or along +-y (caps)
+    v = verts[faces]
+    normal = np.cross(v[:, 1] - v[:, 0], v[:, 2] - v[:, 0])
+    centre = v.mean(axis=1)
+    is_cap = np.abs(normal[:, 1]) > 0.5 * np.linalg.norm(normal, axis=1)
+    want = np.where(is_cap, np.sign(centre[:, 1]), 0.0)
+    flip = is_cap & (np.sign(normal[:, 1]) != want)
+    faces[flip] = faces[flip][:, [0, 2, 1]]
+    return verts, faces
+
+
+@dataclass(frozen=True)
+class _Part:
+    """One visual geom in the hand frame (m): MuJoCo geom type, material and ``add_geom`` fields;
+    a mesh carries its vertices ``(V, 3)`` and triangles ``(F, 3)``."""
+
+    name: str
+    kind: int
+    material: str
+    fields: dict
+    mesh: tuple[np.ndarray, np.ndarray] | None = None
+
+
+def _capsule(name: str, material: str, a, b, radius: float) -> _Part:
+    return _Part(name, mujoco.mjtGeom.mjGEOM_CAPSULE, material, {"fromto": [*a, *b], "size": [radius, 0, 0]})
+
+
+def _hand_parts(role: str, glove: bool, carries: set[str]) -> list[_Part]:
+    """The geoms of a body playing ``role``, in the hand frame. ``carries`` lists the tissue roles
+    drawn on this body (the handle carries the tissue of a hand without tissue DOFs)."""
+    g = mujoco.mjtGeom
+    inner = HANDLE_RADIUS + (GLOVE_THICKNESS if glove else 0.0)  # where the tissue starts
+    palm_top = -(inner + TISSUE_THICKNESS)  # z of the palm's face under the handle
+    palm_half = (0.045, 0.04, 0.011)
+    palm_centre = (-0.02, 0.0, palm_top - palm_half[2])
+    finger_r = inner + TISSUE_THICKNESS + FINGER_RADIUS  # finger axis radius around the handle
+    parts: list[_Part] = []
     if role == "arm":
-        add(geom.mjGEOM_CAPSULE, "skin", fromto=[-0.15, 0, 0, 0.14, 0, 0], size=[0.035, 0, 0])
+        wrist = [-0.07, 0.0, palm_centre[2]]
+        parts.append(_capsule("forearm", "skin", wrist, [-0.33, 0.0, palm_centre[2] - 0.015], 0.026))
     elif role == "palm":
-        add(geom.mjGEOM_BOX, "skin", size=[0.03, 0.045, 0.04])
+        parts.append(_Part("palm", g.mjGEOM_BOX, "skin", {"pos": list(palm_centre), "size": list(palm_half)}))
+        base = [-0.045, 0.046, palm_top - 0.006]
+        joint = _polar(finger_r, 180.0, 0.05)
+        tip = _polar(finger_r, 120.0, 0.05)
+        parts.append(_capsule("thumb", "skin", base, joint, 0.0095))
+        parts.append(_capsule("thumb_tip", "skin", joint, tip, 0.0088))
+        if glove:
+            shell = [h + 0.0025 for h in palm_half]
+            shell[2] = palm_half[2] + 0.00125
+            centre = [palm_centre[0], 0.0, palm_centre[2] - 0.00125]  # the top stays on the palm face
+            parts.append(_Part("glove_shell", g.mjGEOM_BOX, "glove", {"pos": centre, "size": shell}))
+            parts.append(_capsule("glove_thumb", "glove", base, joint, 0.0095 + 0.0022))
+            cuff = {"fromto": [-0.082, 0, palm_centre[2], -0.058, 0, palm_centre[2]], "size": [0.031, 0, 0]}
+            parts.append(_Part("glove_cuff", g.mjGEOM_CYLINDER, "glove", cuff))
     elif role == "fingers":
-        add(geom.mjGEOM_BOX, "skin", size=[0.02, 0.042, 0.025])
-        add(geom.mjGEOM_CAPSULE, "skin", fromto=[0, 0, 0.025, -0.09, 0, 0.055], size=[0.015, 0, 0])
-    elif role in ("palm_tissue", "finger_tissue"):
-        add(geom.mjGEOM_ELLIPSOID, "tissue", size=[0.008, 0.04, 0.03])
+        names = ("proximal", "middle", "distal")
+        for k, y in enumerate(FINGER_Y):
+            radii = [finger_r + 0.006, finger_r, finger_r, finger_r]
+            joints = [_polar(r, a, y) for r, a in zip(radii, FINGER_ANGLES, strict=True)]
+            for s, part in enumerate(names):
+                parts.append(
+                    _capsule(f"finger{k + 1}_{part}", "skin", joints[s], joints[s + 1], FINGER_RADIUS)
+                )
+            if glove:
+                for s, part in enumerate(names[:2]):
+                    parts.append(
+                        _capsule(f"glove_finger{k + 1}_{part}", "glove", joints[s], joints[s + 1],
+                                 FINGER_RADIUS + 0.0022)
+                    )  # fmt: skip
     elif role == "handle":
-        add(geom.mjGEOM_CYLINDER, "metal", size=[0.018, 0.07, 0], quat=[math.sqrt(0.5), math.sqrt(0.5), 0, 0])
+        quat = [math.sqrt(0.5), math.sqrt(0.5), 0.0, 0.0]  # cylinder axis z -> y
+        parts.append(
+            _Part(
+                "handle",
+                g.mjGEOM_CYLINDER,
+                "metal",
+                {"size": [HANDLE_RADIUS, HANDLE_HALF_LENGTH, 0], "quat": quat},
+            )
+        )
+        cap = {
+            "pos": [0.0, HANDLE_HALF_LENGTH + 0.004, 0.0],
+            "size": [HANDLE_RADIUS + 0.004, 0.004, 0],
+            "quat": quat,
+        }
+        parts.append(_Part("handle_end", g.mjGEOM_CYLINDER, "base", cap))
+    if "palm_tissue" in carries:
+        arc = _arc(inner, _PALM_ARC)
+        flat = np.stack([arc[:, 0], np.full(len(arc), palm_top)], axis=1)
+        parts.append(_Part("palm_pad", g.mjGEOM_MESH, "tissue", {}, band_mesh(arc, flat, 0.04)))
+        if glove:
+            pad = band_mesh(_arc(HANDLE_RADIUS, _PALM_ARC), arc, 0.042)
+            parts.append(_Part("glove_palm_pad", g.mjGEOM_MESH, "glove_pad", {}, pad))
+    if "finger_tissue" in carries:
+        pad = band_mesh(_arc(inner, _FINGER_ARC), _arc(inner + TISSUE_THICKNESS, _FINGER_ARC), 0.036)
+        parts.append(_Part("finger_pad", g.mjGEOM_MESH, "tissue", {}, pad))
+        if glove:
+            pad = band_mesh(_arc(HANDLE_RADIUS, _FINGER_ARC), _arc(inner, _FINGER_ARC), 0.038)
+            parts.append(_Part("glove_finger_pad", g.mjGEOM_MESH, "glove_pad", {}, pad))
+    return parts
+
+
+#: Where each role's part sits relative to the handle in the built-in layout (m), for a model
+#: without a handle: its geoms are then drawn around its own body as they are in the built-in hand.
+_ROLE_OFFSETS = {DOF_ROLES[d]: p for d, p in GLOVED.positions.items()}
+
+
+def _add_visuals(spec: mujoco.MjSpec, body: mujoco.MjsBody, b: Body, mech: Mechanism, positions,
+                 vis: mujoco.MjsDefault) -> None:  # fmt: skip
+    """Visual geoms of a body by its role (the hand gripping the handle, see above); a body without
+    a role is a sphere sized by its mass (1000 kg/m^3, radius 1-5 cm)."""
+    if b.role is None:
+        r = float(np.clip((3 * b.mass / (4 * np.pi * 1000.0)) ** (1 / 3), 0.01, 0.05))
+        body.add_geom(vis, name=f"{b.name}_body", type=mujoco.mjtGeom.mjGEOM_SPHERE, material="body",
+                      size=[r, 0, 0])  # fmt: skip
+        return
+    roles = mech.roles
+    here = np.asarray(positions[b.name], float)
+    if "handle" in roles:
+        origin = np.asarray(positions[roles["handle"]], float)
     else:
-        r = float(np.clip((3 * mass / (4 * np.pi * 1000.0)) ** (1 / 3), 0.01, 0.05))
-        add(geom.mjGEOM_SPHERE, "body", size=[r, 0, 0])
+        origin = here - np.asarray(_ROLE_OFFSETS[b.role], float)
+    offset = origin - here
+    carries = {b.role} & set(_TISSUE_ROLES)
+    if b.role == "handle":
+        carries |= {r for r in _TISSUE_ROLES if r not in roles}
+    for part in _hand_parts(b.role, has_glove(mech), carries):
+        name = f"{b.name}_{part.name}"
+        fields = dict(part.fields)
+        if part.mesh is not None:
+            verts, faces = part.mesh
+            spec.add_mesh(
+                name=name, uservert=(verts + offset).ravel().tolist(), userface=faces.ravel().tolist()
+            )
+            fields["meshname"] = name
+        elif "fromto" in fields:
+            fields["fromto"] = [
+                *(np.asarray(fields["fromto"][:3]) + offset),
+                *(np.asarray(fields["fromto"][3:]) + offset),
+            ]
+        else:
+            fields["pos"] = (np.asarray(fields.get("pos", [0.0, 0.0, 0.0])) + offset).tolist()
+        body.add_geom(vis, name=name, type=part.kind, material=part.material, **fields)
 
 
 def build(mech: Mechanism, *, timestep: float | None = None, provenance: str | None = None) -> MjcfModel:
@@ -380,7 +564,8 @@ def build(mech: Mechanism, *, timestep: float | None = None, provenance: str | N
     vis.geom.conaffinity = 0
     vis.geom.group = 2
     vis.geom.density = 0.0
-    for mat, rgba in _MATERIALS.items():
+    materials = _MATERIALS | (_GLOVE_MATERIALS if has_glove(mech) else {})
+    for mat, rgba in materials.items():
         spec.add_material(name=mat, rgba=list(rgba))
 
     mjm = MjcfModel(mech, spec, main_class=main)
@@ -394,7 +579,7 @@ def build(mech: Mechanism, *, timestep: float | None = None, provenance: str | N
         body.inertia = [0.4 * b.mass * 0.01**2] * 3
         mjm.bodies[b.name] = body
         mjm.joints[b.name] = body.add_joint(main, name=b.name)
-        _add_visuals(body, b, vis)
+        _add_visuals(spec, body, b, mech, positions, vis)
     _add_base_geoms(spec, mech, positions, vis)
 
     on_joint = joint_links(mech)
@@ -488,17 +673,21 @@ def _add_stiffening(spec: mujoco.MjSpec, link) -> list[mujoco.MjsTendon]:
 
 
 def _add_base_geoms(spec: mujoco.MjSpec, mech: Mechanism, positions, vis: mujoco.MjsDefault) -> None:
-    """The vibrating base: a plate under every body linked to it, and a post up to the body."""
+    """The vibrating base: a plate and a post for every body linked to it. A handle's post stands at
+    its far end (+y) so that the hand around it stays in view; any other body's stands under it."""
     bodies = {e for link in mech.links if BASE in (link.a, link.b) for e in (link.a, link.b)} - {BASE}
     for name in sorted(bodies, key=mech.dofs.index):
         x, y, z = positions[name]
+        top = z - 0.03
+        if mech.body(name).role == "handle":
+            y, top = y + HANDLE_HALF_LENGTH + 0.016, z + 0.01
         spec.worldbody.add_geom(
             vis, name=f"base_{name}", type=mujoco.mjtGeom.mjGEOM_BOX, material="base",
-            pos=[x, y, z - 0.12], size=[0.06, 0.06, 0.01],
+            pos=[x, y, z - 0.12], size=[0.05, 0.04, 0.008],
         )  # fmt: skip
         spec.worldbody.add_geom(
             vis, name=f"column_{name}", type=mujoco.mjtGeom.mjGEOM_CYLINDER, material="base",
-            fromto=[x, y, z - 0.11, x, y, z - 0.03], size=[0.006, 0, 0],
+            fromto=[x, y, z - 0.112, x, y, top], size=[0.008, 0, 0],
         )  # fmt: skip
 
 
@@ -523,7 +712,7 @@ def scene_xml(model_file: str, name: str) -> str:
        python -m mujoco.viewer --mjcf models/mjcf/<this file> -->
   <include file="{model_file}"/>
 
-  <statistic center="-0.1 0 0" extent="0.5"/>
+  <statistic center="-0.14 0 -0.03" extent="0.4"/>
 
   <visual>
     <headlight diffuse="0.6 0.6 0.6" ambient="0.3 0.3 0.3" specular="0 0 0"/>
@@ -542,7 +731,7 @@ def scene_xml(model_file: str, name: str) -> str:
     <light pos="0 0 1.5" dir="0 0 -1" directional="true"/>
     <geom name="floor" pos="0 0 -0.2" size="0 0 0.05" type="plane" material="groundplane" contype="0"
       conaffinity="0"/>
-    <camera name="side" pos="-0.1 -0.8 0.1" xyaxes="1 0 0 0 0.1 1"/>
+    <camera name="side" pos="-0.13 -0.5 0.05" xyaxes="1 0 0 0 0.16 1"/>
   </worldbody>
 </mujoco>
 """

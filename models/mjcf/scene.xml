@@ -3,7 +3,7 @@
        python -m mujoco.viewer --mjcf models/mjcf/<this file> -->
   <include file="gloved.xml"/>
 
-  <statistic center="-0.1 0 0" extent="0.5"/>
+  <statistic center="-0.14 0 -0.03" extent="0.4"/>
 
   <visual>
     <headlight diffuse="0.6 0.6 0.6" ambient="0.3 0.3 0.3" specular="0 0 0"/>
@@ -22,6 +22,6 @@
     <light pos="0 0 1.5" dir="0 0 -1" directional="true"/>
     <geom name="floor" pos="0 0 -0.2" size="0 0 0.05" type="plane" material="groundplane" contype="0"
       conaffinity="0"/>
-    <camera name="side" pos="-0.1 -0.8 0.1" xyaxes="1 0 0 0 0.1 1"/>
+    <camera name="side" pos="-0.13 -0.5 0.05" xyaxes="1 0 0 0 0.16 1"/>
   </worldbody>
 </mujoco>
