@@ -1,8 +1,13 @@
-"""Modal analysis from the state-space eigenvalues.
+"""Modal analysis from the state-space eigenvalues and eigenvectors.
 
 With ``x = [z, z']`` the free system is ``x' = A x``, ``A = [[0, I], [-M^-1 K, -M^-1 C]]``. Each
 complex pair ``lambda`` gives a natural frequency ``|lambda| / 2 pi`` (Hz) and a damping ratio
 ``-Re(lambda) / |lambda|``; overdamped real eigenvalues are reported on their own with ratio >= 1.
+
+The eigenvector of ``lambda`` is ``x = [v, lambda v]``; its displacement part ``v`` is the damped
+(complex) mode shape, with ``(lambda^2 M + lambda C + K) v = 0``. A free motion in that mode is
+``z(t) = Re(v e^{lambda t})``: each DOF moves with amplitude ``|v_i|`` and phase ``arg v_i``, so with
+damping the DOFs do not move in phase (the shape is not a real vector as it is without damping).
 """
 
 from __future__ import annotations
@@ -31,11 +36,26 @@ def state_matrix(system: Mechanism | SystemMatrices) -> np.ndarray:
 @dataclass(frozen=True)
 class Modes:
     """Modes sorted by natural frequency: ``freq_hz`` (Hz), ``damping_ratio`` (-), ``eigenvalues``
-    (1/s, the one with ``Im >= 0`` of each pair)."""
+    (1/s, the one with ``Im >= 0`` of each pair), each of shape ``(n_modes,)``, and ``shapes`` of
+    shape ``(n_modes, n)``: the complex displacement part ``v`` of each eigenvector, scaled so that
+    its largest component is exactly 1 (amplitude 1, phase 0; the others relative to it)."""
 
     freq_hz: np.ndarray
     damping_ratio: np.ndarray
     eigenvalues: np.ndarray
+    shapes: np.ndarray
+
+    @property
+    def damped_freq_hz(self) -> np.ndarray:
+        """Damped natural frequencies ``Im(lambda) / 2 pi`` in Hz (0 for an overdamped mode)."""
+        return self.eigenvalues.imag / (2 * np.pi)
+
+    def motion(self, k: int, t: np.ndarray, *, decay: bool = False) -> np.ndarray:
+        """The real motion ``Re(v_k e^{i w_d t})`` of mode ``k`` at times ``t`` (s), shape ``(T, n)``,
+        in units of the largest component's amplitude; with ``decay`` the full free motion
+        ``Re(v_k e^{lambda_k t})``."""
+        lam = self.eigenvalues[k] if decay else 1j * self.eigenvalues[k].imag
+        return np.real(np.exp(np.multiply.outer(np.asarray(t, float), lam))[..., None] * self.shapes[k])
 
     def __iter__(self):
         return iter((self.freq_hz, self.damping_ratio))
@@ -47,18 +67,24 @@ class Modes:
 
 
 def modes(system: Mechanism | SystemMatrices) -> Modes:
-    """Natural frequencies and damping ratios of one system (no batch axes)."""
-    lam = np.linalg.eigvals(state_matrix(system))
+    """Natural frequencies, damping ratios and damped mode shapes of one system (no batch axes)."""
+    s = as_system(system)
+    lam, X = np.linalg.eig(state_matrix(s))
     if not np.all(np.isfinite(lam)):
         raise HavmjError("modes: the eigenvalues are not finite (badly scaled element values)")
-    keep = lam[lam.imag >= -1e-12 * np.maximum(1.0, np.abs(lam))]
-    keep = keep[np.argsort(np.abs(keep), kind="stable")]
-    mag = np.abs(keep)
+    keep = np.flatnonzero(lam.imag >= -1e-12 * np.maximum(1.0, np.abs(lam)))
+    keep = keep[np.argsort(np.abs(lam[keep]), kind="stable")]
+    lam = lam[keep]
+    mag = np.abs(lam)
     if np.any(mag == 0):
         raise HavmjError(
             "modes: a zero eigenvalue (a body free to drift: no stiffness path to ground or base)"
         )
-    return Modes(mag / (2 * np.pi), -keep.real / mag, keep)
+    v = X[: s.n_dof, keep].T  # (n_modes, n) displacement parts
+    rows, top = np.arange(len(keep)), np.argmax(np.abs(v), axis=1)
+    v = v / v[rows, top][:, None]
+    v[rows, top] = 1.0  # exactly, not to round-off
+    return Modes(mag / (2 * np.pi), -lam.real / mag, lam, v)
 
 
 def natural_frequencies(system: Mechanism | SystemMatrices) -> np.ndarray:

@@ -147,6 +147,45 @@ def test_undamped_modes_match_generalised_eigenproblem(name):
     np.testing.assert_allclose(modes(undamped).damping_ratio, 0.0, atol=1e-10)
 
 
+@pytest.mark.parametrize(
+    ("name", "params"), [("bare", "table1"), ("gloved", "table1"), ("gloved", "paper-optimum")]
+)
+def test_mode_shapes_solve_the_quadratic_eigenproblem(name, params):
+    """Each damped mode shape satisfies (lambda^2 M + lambda C + K) v = 0, is scaled to a largest
+    component of exactly 1, and Re(v e^{lambda t}) is the free motion from its own initial state
+    (matrix exponential of the state matrix, an independent solution)."""
+    s = model(name, params).matrices()
+    md = modes(s)
+    assert md.shapes.shape == (s.n_dof, s.n_dof)
+    for lam, v in zip(md.eigenvalues, md.shapes, strict=True):
+        residual = (lam**2 * s.M + lam * s.C + s.K) @ v
+        scale = np.linalg.norm(lam**2 * s.M) + np.linalg.norm(lam * s.C) + np.linalg.norm(s.K)
+        assert np.linalg.norm(residual) < 1e-12 * scale * np.linalg.norm(v)
+        assert np.max(np.abs(v)) == 1.0 and v[np.argmax(np.abs(v))] == 1.0
+    A = np.block(
+        [[np.zeros_like(s.M), np.eye(s.n_dof)], [-np.linalg.solve(s.M, s.K), -np.linalg.solve(s.M, s.C)]]
+    )
+    for k, (lam, v) in enumerate(zip(md.eigenvalues, md.shapes, strict=True)):
+        x0 = np.concatenate([v, lam * v]).real
+        t = np.linspace(0, 2 / md.freq_hz[k], 7)
+        free = np.array([(scipy.linalg.expm(A * ti) @ x0)[: s.n_dof] for ti in t])
+        np.testing.assert_allclose(md.motion(k, t, decay=True), free, atol=1e-9)
+        # without decay one damped period repeats exactly
+        period = 1 / md.damped_freq_hz[k]
+        np.testing.assert_allclose(md.motion(k, t + period), md.motion(k, t), atol=1e-9)
+
+
+def test_undamped_mode_shapes_are_the_real_eigenvectors():
+    s = model("gloved").matrices()
+    undamped = dataclasses.replace(s, C=0 * s.C, cb=0 * s.cb)
+    md = modes(undamped)
+    _, phi = scipy.linalg.eigh(s.K, s.M)
+    for k in range(s.n_dof):
+        np.testing.assert_allclose(md.shapes[k].imag, 0.0, atol=1e-9)
+        want = phi[:, k] / phi[np.argmax(np.abs(phi[:, k])), k]
+        np.testing.assert_allclose(md.shapes[k].real, want, atol=1e-9)
+
+
 def test_paper_optimum_has_a_mode_at_50_80_hz(gloved_optimum):
     f = natural_frequencies(gloved_optimum)
     assert np.min(np.abs(f - 50.80)) <= 0.01
