@@ -56,6 +56,44 @@ def fit_harmonics(t: np.ndarray, y: np.ndarray, freq_hz: np.ndarray | float) -> 
     return Z.reshape((n, *y.shape[1:]))
 
 
+def cycle_amplitudes(
+    t: np.ndarray, y: np.ndarray, phase: np.ndarray, *, samples: int = 8
+) -> tuple[np.ndarray, np.ndarray]:
+    """Complex amplitude of ``y`` over each whole cycle of a drive phase: for the samples of cycle
+    ``k`` (``2 pi k <= phase < 2 pi (k + 1)``) the least-squares fit
+    ``y ~ Re(Z_k e^{i phase}) + offset``. For a slowly swept sine this is the envelope (``|Z_k|``)
+    and phase lag of the response at the cycle's frequency.
+
+    Parameters
+    ----------
+    t : sample times in s, shape ``(T,)``.
+    y : samples, shape ``(T,)`` or ``(T, n)``.
+    phase : drive phase in rad at the sample times, shape ``(T,)``, non-decreasing.
+    samples : cycles with fewer samples are left out.
+
+    Returns
+    -------
+    ``t_cycle`` of shape ``(K,)`` (mean sample time of each cycle, s) and ``Z`` of shape ``(K,)``
+    or ``(K, n)``, for the ``K`` complete cycles (the last, partial cycle is left out).
+    """
+    t = np.asarray(t, float)
+    y = np.asarray(y, float)
+    flat = y.reshape(len(t), -1)
+    phase = np.asarray(phase, float)
+    cycle = np.floor(phase / (2 * np.pi)).astype(np.int64)
+    starts = np.flatnonzero(np.r_[True, np.diff(cycle) != 0])
+    counts = np.diff(np.r_[starts, len(t)])
+    whole = (counts >= samples) & (np.arange(len(starts)) < len(starts) - 1)
+    c, s = np.cos(phase), np.sin(phase)
+    basis = np.stack([c, s, np.ones_like(c)], axis=1)  # (T, 3)
+    gram = np.add.reduceat(basis[:, :, None] * basis[:, None, :], starts, axis=0)  # (K, 3, 3)
+    rhs = np.add.reduceat(basis[:, :, None] * flat[:, None, :], starts, axis=0)  # (K, 3, n)
+    coef = np.linalg.solve(gram[whole], rhs[whole])
+    Z = coef[:, 0] - 1j * coef[:, 1]
+    t_cycle = np.add.reduceat(t, starts)[whole] / counts[whole]
+    return t_cycle, Z.reshape(len(t_cycle), *y.shape[1:])
+
+
 def settling_time(decay_rate: float, tolerance: float = 1e-9) -> float:
     """Time in s for a transient decaying as ``exp(-decay_rate t)`` to fall below ``tolerance``."""
     if not decay_rate > 0:

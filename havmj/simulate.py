@@ -23,6 +23,7 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass
 from fractions import Fraction
+from typing import Protocol
 
 import mujoco
 import numpy as np
@@ -70,18 +71,94 @@ class Multisine:
         j = np.arange(1, f.size + 1)
         return cls(f, np.full(f.size, float(amplitude)), -np.pi * j * (j - 1) / f.size)
 
-    def _terms(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    @property
+    def f_max_hz(self) -> float:
+        """Highest frequency in Hz (sets the default time step)."""
+        return float(np.max(self.freq_hz))
+
+    def terms(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``(z_b(t), z_b'(t))`` in m and m/s, each of the shape of ``t``."""
         w = 2 * np.pi * self.freq_hz
         arg = np.multiply.outer(np.asarray(t, float), w) + self.phase
         return np.cos(arg) @ self.amplitude, -np.sin(arg) @ (self.amplitude * w)
 
     def displacement(self, t: np.ndarray) -> np.ndarray:
         """``z_b(t)`` in m, shape of ``t``."""
-        return self._terms(t)[0]
+        return self.terms(t)[0]
 
     def velocity(self, t: np.ndarray) -> np.ndarray:
         """``z_b'(t)`` in m/s, shape of ``t``."""
-        return self._terms(t)[1]
+        return self.terms(t)[1]
+
+
+@dataclass(frozen=True)
+class Chirp:
+    """Base motion ``z_b(t) = amplitude cos(phi(t))`` (m): a logarithmic sweep whose instantaneous
+    frequency ``f(t) = phi'(t) / 2 pi = fmin r^(t / duration)`` (Hz), ``r = fmax / fmin``, rises from
+    ``fmin`` at ``t = 0`` to ``fmax`` at ``t = duration`` (s), so that it spends equal time in every
+    octave: ``phi(t) = 2 pi fmin duration (r^(t / duration) - 1) / ln r``. The sweep rate is
+    ``df/dt = f ln(r) / duration`` (Hz/s). Before ``t = 0`` the formula continues smoothly (below
+    ``fmin``), which only the control-history prefill reads."""
+
+    fmin: float
+    fmax: float
+    duration: float
+    amplitude: float = 1.0
+
+    def __post_init__(self) -> None:
+        check_number(self.fmin, "fmin", "Hz")
+        check_number(self.fmax, "fmax", "Hz")
+        check_number(self.duration, "duration", "s")
+        check_number(self.amplitude, "amplitude", "m")
+        if not self.fmax > self.fmin:
+            raise HavmjError(
+                f"fmax: must be above fmin = {self.fmin!r} Hz for a rising sweep, got {self.fmax!r}"
+            )
+
+    @property
+    def f_max_hz(self) -> float:
+        return float(self.fmax)
+
+    @property
+    def _rate(self) -> float:
+        """``ln(r) / duration`` in 1/s."""
+        return math.log(self.fmax / self.fmin) / self.duration
+
+    def frequency(self, t: np.ndarray) -> np.ndarray:
+        """Instantaneous frequency ``f(t)`` in Hz."""
+        return self.fmin * np.exp(self._rate * np.asarray(t, float))
+
+    def sweep_rate(self, freq_hz: np.ndarray | float) -> np.ndarray:
+        """``df/dt`` in Hz/s at the moment the sweep passes ``freq_hz``."""
+        return np.asarray(freq_hz, float) * self._rate
+
+    def time_at(self, freq_hz: np.ndarray | float) -> np.ndarray:
+        """When the sweep passes ``freq_hz`` (s)."""
+        return np.log(np.asarray(freq_hz, float) / self.fmin) / self._rate
+
+    def phase(self, t: np.ndarray) -> np.ndarray:
+        """``phi(t)`` in rad (0 at ``t = 0``)."""
+        return 2 * np.pi * self.fmin * np.expm1(self._rate * np.asarray(t, float)) / self._rate
+
+    def terms(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """``(z_b(t), z_b'(t))`` in m and m/s, each of the shape of ``t``."""
+        phi = self.phase(t)
+        w = 2 * np.pi * self.frequency(t)
+        return self.amplitude * np.cos(phi), -self.amplitude * w * np.sin(phi)
+
+    def displacement(self, t: np.ndarray) -> np.ndarray:
+        """``z_b(t)`` in m, shape of ``t``."""
+        return self.terms(t)[0]
+
+
+class Excitation(Protocol):
+    """A base motion for ``Simulator.run``: ``terms(t)`` gives ``(z_b, z_b')`` in m and m/s, and
+    ``f_max_hz`` its highest frequency (Hz)."""
+
+    def terms(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]: ...
+
+    @property
+    def f_max_hz(self) -> float: ...
 
 
 class Simulator:
@@ -112,7 +189,7 @@ class Simulator:
 
     def run(
         self,
-        excitation: Multisine,
+        excitation: Excitation,
         n_steps: int,
         *,
         timestep: float | None = None,
@@ -131,7 +208,7 @@ class Simulator:
         def ctrl(t: np.ndarray) -> np.ndarray:
             """``u_i(t) = a_z z_b(t + delay_i) + a_v z_b'(t + delay_i)`` per actuator, ``(T, nu)``:
             an actuator reading its history ``delay_i`` late sees the base motion at its own time."""
-            z, v = excitation._terms(np.add.outer(np.asarray(t, float), delay))
+            z, v = excitation.terms(np.add.outer(np.asarray(t, float), delay))
             return z * self.gains[:, 0] + v * self.gains[:, 1]
 
         # Prefill the history with the (smooth) signal before t = 0 so that the cubic interpolation
@@ -198,10 +275,23 @@ def simulate(
     TimeResponse with ``t`` (T,) s from 0, ``z`` (T, n) m, ``zb`` (T,) m.
     """
     f = check_number(freq_hz, "frequency", "Hz")
-    T = check_number(duration, "duration", "s")
     if isinstance(amplitude, bool) or not isinstance(amplitude, (int, float)) or not math.isfinite(amplitude):
         raise HavmjError(f"amplitude: must be a finite number of m, got {amplitude!r}")
-    dt = default_timestep(mech, f)
+    return respond(mech, Multisine.sine(f, amplitude), duration, sample_rate=sample_rate)
+
+
+def respond(
+    mech: Mechanism, excitation: Excitation, duration: float, *, sample_rate: float | None = None
+) -> TimeResponse:
+    """MuJoCo simulation from rest under any base motion (``Multisine``, ``Chirp``), with the time
+    step of ``default_timestep`` for ``excitation.f_max_hz``, shortened so that samples at
+    ``sample_rate`` (per s; ``None``: every step) fall on steps. The actuators read the base motion
+    through their control history, ``ctrl = u(t + delay)``, as for every run here.
+
+    Returns a ``TimeResponse``: ``t`` (T,) s from 0, ``z`` (T, n) m, ``zb`` (T,) m (the base motion
+    at the sample times)."""
+    T = check_number(duration, "duration", "s")
+    dt = default_timestep(mech, excitation.f_max_hz)
     stride = 1
     if sample_rate is not None:
         ts = 1.0 / check_number(sample_rate, "sample_rate", "Hz")
@@ -209,8 +299,8 @@ def simulate(
         dt = ts / stride
     n_steps = max(1, math.floor(T / dt + 1e-9))
     sim = Simulator(mech, dt)
-    t, q = sim.run(Multisine.sine(f, amplitude), n_steps, record=lambda k: k[::stride])
-    return TimeResponse(t, q, amplitude * np.cos(2 * np.pi * f * t), mech.dofs)
+    t, q = sim.run(excitation, n_steps, record=lambda k: k[::stride])
+    return TimeResponse(t, q, excitation.terms(t)[0], mech.dofs)
 
 
 @dataclass(frozen=True)
