@@ -40,9 +40,10 @@ Entities (``P`` is ``""`` for the recorded model and ``"bare/"`` for the ``compa
 from __future__ import annotations
 
 import math
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TypeVar
 
 import mujoco
 import numpy as np
@@ -56,6 +57,8 @@ from havmj.errors import HavmjError, check_number
 from havmj.mechanism import BASE, GROUND, Body, Mechanism
 from havmj.signals import TimeResponse
 from havmj.sweep import ENVELOPE_TOLERANCE, QUASI_STATIC_RATE, Sweep, quasi_static_duration, run
+
+T = TypeVar("T")
 
 #: rerun application id of havmj recordings (viewer blueprints are remembered per id).
 APPLICATION_ID = "havmj"
@@ -216,6 +219,15 @@ class Recorded:
     frf_hz: np.ndarray
     view: str = "both"
     hand: rerun_mujoco.LoggedModel | None = None
+    name: str = ""
+
+    def summary(self) -> str:
+        """One line: what was recorded."""
+        r = self.response
+        return (
+            f"{self.name} at {self.freq_hz:g} Hz, {len(r.t)} samples over {r.t[-1]:g} s, "
+            f"view {self.view}, displacement x {self.scale:g}"
+        )
 
 
 def record(
@@ -282,7 +294,8 @@ def record(
         static=True,
     )
     rec.send_blueprint(blueprint(mech, compare, freq_hz, scale, view))
-    return Recorded(response, other, scale, freq_hz, f, view, hand)
+    name = mech.name + (f" vs {compare.name}" if compare is not None else "")
+    return Recorded(response, other, scale, freq_hz, f, view, hand, name)
 
 
 def _time(t: np.ndarray, indexes: Sequence[rr.TimeColumn] = ()) -> list[rr.TimeColumn]:
@@ -758,6 +771,11 @@ class RecordedModes:
     modes: Modes
     frames: int
     display: float
+    name: str = ""
+
+    def summary(self) -> str:
+        f = self.modes.freq_hz
+        return f"{self.name}: {len(f)} modes, {f.min():.2f}-{f.max():.2f} Hz, {self.frames} frames per period"
 
 
 def mode_label(md: Modes, k: int) -> str:
@@ -838,7 +856,7 @@ def record_modes(
     text = describe_modes(mech, md, frames, display)
     rec.log("info", rr.TextDocument(text, media_type=rr.MediaType.MARKDOWN), static=True)
     rec.send_blueprint(modes_blueprint(mech, md, model))
-    return RecordedModes(md, frames, display)
+    return RecordedModes(md, frames, display, mech.name)
 
 
 def describe_modes(mech: Mechanism, md: Modes, frames: int, display: float) -> str:
@@ -926,6 +944,22 @@ class RecordedSweep:
     scale: float
     rate_hz: float
     view: str
+    name: str = ""
+
+    def summary(self) -> str:
+        sw = self.sweep
+        ch, rate = sw.chirp, sw.rate
+        verdict = (
+            f"quasi-static (alpha {rate.worst:.2f} <= {QUASI_STATIC_RATE:g})"
+            if rate.quasi_static
+            else f"too fast for a quasi-static sweep (alpha {rate.worst:.2f} > {QUASI_STATIC_RATE:g}); "
+            f"use --duration >= {ch.duration * rate.worst / QUASI_STATIC_RATE:.3g} s"
+        )
+        return (
+            f"{self.name}: sweep {ch.fmin:g}-{ch.fmax:g} Hz over {ch.duration:g} s, "
+            f"{len(self.logged.t)} samples logged; envelope vs exact |H|: largest error "
+            f"{sw.max_error():.1%} after {sw.start:.2f} s; {verdict}"
+        )
 
 
 def display_samples(phase: np.ndarray, per_cycle: int = DISPLAY_SAMPLES_PER_CYCLE) -> np.ndarray:
@@ -1033,7 +1067,7 @@ def record_sweep(
     text = describe_sweep(mech, sw, amplitude, rate, scale, QUASI_STATIC_RATE)
     rec.log("info", rr.TextDocument(text, media_type=rr.MediaType.MARKDOWN), static=True)
     rec.send_blueprint(sweep_blueprint(mech, scale, view, sw.chirp.duration))
-    return RecordedSweep(sw, r, scale, rate, view)
+    return RecordedSweep(sw, r, scale, rate, view, mech.name)
 
 
 _EXACT_COLOR = (200, 200, 200)
@@ -1120,17 +1154,44 @@ def sweep_blueprint(mech: Mechanism, scale: float, view: str, duration: float) -
     )
 
 
-def record_file(path: str | Path, mech: Mechanism, freq_hz: float, **kwargs) -> Recorded:
-    """``record`` into an ``.rrd`` file: written to a temporary file beside ``path`` and renamed
-    into place only when the recording is complete (``kwargs`` go to ``record``)."""
-    with outputs.output_file(path, "recording") as tmp:
+def write_recording(
+    path: str | Path, log: Callable[[rr.RecordingStream], T], *, what: str = "recording"
+) -> T:
+    """Run ``log`` on a new recording stream saved to ``path`` (``.rrd``) and return its result. The
+    stream is saved to a temporary file beside ``path`` (``havmj.outputs.output_file``) that is
+    renamed into place only when the recording is complete and flushed: a failed or interrupted run
+    leaves an existing file unchanged and no temporary file behind. ``path`` is checked first."""
+    with outputs.output_file(path, what) as tmp:
         rec = rr.RecordingStream(APPLICATION_ID)
         try:
             rec.save(tmp)
-            done = record(rec, mech, freq_hz, **kwargs)
+            done = log(rec)
             rec.flush()
         except RuntimeError as exc:
-            raise HavmjError(f"recording {str(path)!r}: cannot write: {str(exc).splitlines()[0]}") from None
+            raise HavmjError(f"{what} {str(path)!r}: cannot write: {str(exc).splitlines()[0]}") from None
         finally:
             rec.disconnect()
     return done
+
+
+def spawn_recording(log: Callable[[rr.RecordingStream], T], *, executable: str | None = None) -> T:
+    """Run ``log`` on a recording stream sent to a new rerun viewer (``executable``, default the
+    ``rerun`` on PATH) and return its result; an undelivered recording is a one-line error."""
+    rec = rr.RecordingStream(APPLICATION_ID)
+    try:
+        rr.spawn(recording=rec, executable_path=executable)
+    except RuntimeError as exc:
+        raise HavmjError(f"--spawn: cannot start the rerun viewer: {str(exc).splitlines()[0]}") from None
+    try:
+        done = log(rec)
+        rec.flush()
+    except RuntimeError as exc:
+        raise HavmjError(f"--spawn: the recording was not delivered: {str(exc).splitlines()[0]}") from None
+    finally:
+        rec.disconnect()
+    return done
+
+
+def record_file(path: str | Path, mech: Mechanism, freq_hz: float, **kwargs) -> Recorded:
+    """``record`` into an ``.rrd`` file through ``write_recording`` (``kwargs`` go to ``record``)."""
+    return write_recording(path, lambda rec: record(rec, mech, freq_hz, **kwargs))

@@ -25,40 +25,75 @@ def register(sub) -> None:
     p = common.add_command(
         sub,
         "record",
-        "simulate MODEL under base excitation and log it to rerun: 3D scene (bodies, springs, dampers), "
-        "displacements of every DOF (m) over time (s), FRF (|Z|/Z0 over Hz) and a viewer layout",
+        "simulate MODEL in MuJoCo and log it to rerun: the hand (the MuJoCo model's geoms) and a "
+        "spring/damper diagram moving in 3D, displacements of every DOF (m) over time (s), FRF "
+        "(|Z|/Z0 over Hz) and a viewer layout; or its natural modes (--modes), or a frequency "
+        "sweep (--sweep) with its envelope over the exact |H|",
         run_record,
     )
     common.add_model(p)
-    p.add_argument("--freq", type=_number, required=True, metavar="HZ", help="driving frequency, Hz")
-    p.add_argument("--duration", type=_number, default=2.0, metavar="S", help="simulated time from rest, s")
+    what = p.add_argument_group("what to record (one of)")
+    what.add_argument(
+        "--freq",
+        type=_number,
+        default=None,
+        metavar="HZ",
+        help="driving frequency of z(t) = Z0 cos(2 pi f t), Hz",
+    )
+    what.add_argument(
+        "--modes",
+        action="store_true",
+        help="every natural mode as an animation of one damped period (frequency, damping ratio)",
+    )
+    what.add_argument(
+        "--sweep",
+        default=None,
+        metavar="FMIN:FMAX",
+        help="a logarithmic sweep of the base from FMIN to FMAX Hz over --duration s, its envelope "
+        "over the exact |H|",
+    )
+    p.add_argument(
+        "--duration",
+        type=_number,
+        default=None,
+        metavar="S",
+        help="simulated time from rest, s; None: 2 s for --freq, for --sweep the shortest quasi-static "
+        "sweep (see 'sweep-rate condition' in the recording's info)",
+    )
     p.add_argument(
         "--amplitude",
         type=_number,
-        default=1e-5,
+        default=None,
         metavar="M",
-        help="base displacement amplitude Z0 in z(t) = Z0 cos(2 pi f t), m",
+        help="base displacement amplitude Z0, m; None: 1e-5 m",
     )
     p.add_argument(
         "--rate",
         type=_number,
         default=None,
         metavar="HZ",
-        help="logging (sample) rate, Hz; None: 1000 Hz, or 20 samples per period if that is more",
+        help="logging (sample) rate, Hz; None: 1000 Hz, or 20 samples per period (of FMAX) if that is more",
     )
     p.add_argument(
         "--scale",
         type=_number,
         default=None,
         metavar="X",
-        help="displacement magnification in the 3D scene; None: the 1-2-5 value drawing the "
+        help="displacement magnification in the 3D views; None: the 1-2-5 value drawing the "
         "largest motion as 6-15 mm",
+    )
+    p.add_argument(
+        "--view",
+        default=None,
+        metavar="hand|diagram|both",
+        help="3D views: 'hand' (the MuJoCo model's geoms), 'diagram' (bodies, springs, dampers) or "
+        "'both'; None: both (--modes: hand)",
     )
     p.add_argument(
         "--compare",
         choices=("bare",),
         default=None,
-        help="with MODEL 'gloved': also simulate the bare hand below it and log the relative "
+        help="with MODEL 'gloved' and --freq: also simulate the bare hand below it and log the relative "
         "transmissibility gloved/bare",
     )
     sink = p.add_mutually_exclusive_group(required=True)
@@ -77,32 +112,74 @@ def viewer_executable() -> str | None:
     return found
 
 
-def _check(args: argparse.Namespace) -> None:
-    from havmj.record import check_inputs
+def _kind(args: argparse.Namespace) -> str:
+    """``"freq"``, ``"modes"`` or ``"sweep"``: exactly one must be asked for."""
+    asked = {"--freq": args.freq is not None, "--modes": args.modes, "--sweep": args.sweep is not None}
+    given = [name for name, on in asked.items() if on]
+    if not given:
+        raise HavmjError("give one of --freq HZ, --modes or --sweep FMIN:FMAX")
+    if len(given) > 1:
+        raise HavmjError(f"{' and '.join(given)}: give only one of --freq, --modes and --sweep")
+    return given[0][2:]
 
-    check_inputs(args.freq, args.duration, args.amplitude, args.rate, args.scale)
+
+def _check(args: argparse.Namespace) -> str:
+    """The kind of recording, after every check that needs no simulation (one-line errors)."""
+    from havmj.record import check_inputs, check_samples, check_view, parse_sweep, sample_rate
+
+    kind = _kind(args)
+    if args.view is not None:
+        check_view(args.view)
+    duration = 2.0 if args.duration is None else args.duration
+    amplitude = 1e-5 if args.amplitude is None else args.amplitude
+    if kind == "modes":
+        unused = {"--duration": args.duration, "--amplitude": args.amplitude, "--rate": args.rate}
+        unused |= {"--scale": args.scale, "--compare": args.compare}
+        for flag, value in unused.items():
+            if value is not None:
+                raise HavmjError(f"{flag}: --modes animates one period of each mode; it takes no {flag}")
+        if args.view not in (None, "hand"):
+            raise HavmjError(f"--view {args.view}: --modes draws the hand view only")
+    elif kind == "sweep":
+        _, fmax = parse_sweep(args.sweep)
+        if args.compare is not None:
+            raise HavmjError(f"--compare {args.compare}: only with --freq")
+        check_inputs(fmax, duration, amplitude, args.rate, args.scale)
+        check_samples(duration, sample_rate(fmax, args.rate))
+    else:
+        check_inputs(args.freq, duration, amplitude, args.rate, args.scale)
     if args.compare is not None and args.model != "gloved":
         raise HavmjError(f"--compare {args.compare}: needs MODEL 'gloved', got {args.model!r}")
     if args.out is not None and Path(args.out).suffix != ".rrd":
         raise HavmjError(f"--out: expected a .rrd file name, got {args.out!r}")
+    return kind
 
 
 def run_record(args: argparse.Namespace) -> int:
-    import rerun as rr
+    from havmj import record as R
 
-    from havmj.record import APPLICATION_ID, record
-
-    _check(args)
+    kind = _check(args)
     mech = common.mechanism(args)
     compare = model(args.compare, args.params) if args.compare is not None else None
-    rec = rr.RecordingStream(APPLICATION_ID)
+    options = {k: v for k, v in (("duration", args.duration), ("amplitude", args.amplitude)) if v is not None}
+    view = args.view or ("hand" if kind == "modes" else "both")
+
+    def log(rec):
+        if kind == "modes":
+            return R.record_modes(rec, mech)
+        if kind == "sweep":
+            fmin, fmax = R.parse_sweep(args.sweep)
+            return R.record_sweep(
+                rec, mech, fmin, fmax, rate_hz=args.rate, scale=args.scale, view=view, **options
+            )
+        return R.record(
+            rec, mech, args.freq, rate_hz=args.rate, scale=args.scale, compare=compare, view=view, **options
+        )
+
+    start = time.perf_counter()
     if args.out is not None:
-        out = Path(args.out)
-        try:
-            out.parent.mkdir(parents=True, exist_ok=True)
-            rec.save(out)
-        except (OSError, RuntimeError) as exc:
-            raise HavmjError(f"--out {args.out!r}: cannot write: {exc}") from None
+        done = R.write_recording(args.out, log, what="--out")
+        where = f"wrote {args.out}"
     else:
         if sys.platform.startswith("linux") and not (
             os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")
@@ -110,33 +187,7 @@ def run_record(args: argparse.Namespace) -> int:
             raise HavmjError(
                 "--spawn: no display (DISPLAY and WAYLAND_DISPLAY unset); write --out FILE.rrd instead"
             )
-        try:
-            rr.spawn(recording=rec, executable_path=viewer_executable())
-        except RuntimeError as exc:
-            raise HavmjError(f"--spawn: cannot start the rerun viewer: {str(exc).splitlines()[0]}") from None
-    sink = "--out" if args.out is not None else "--spawn"
-    start = time.perf_counter()
-    done = record(
-        rec,
-        mech,
-        args.freq,
-        duration=args.duration,
-        amplitude=args.amplitude,
-        rate_hz=args.rate,
-        scale=args.scale,
-        compare=compare,
-    )
-    try:
-        rec.flush()
-    except RuntimeError as exc:
-        raise HavmjError(f"{sink}: the recording was not delivered: {str(exc).splitlines()[0]}") from None
-    finally:
-        rec.disconnect()
-    where = f"wrote {args.out}" if args.out is not None else "sent to the rerun viewer"
-    print(
-        f"{where}: {mech.name}{' vs ' + compare.name if compare else ''} at {args.freq:g} Hz, "
-        f"{len(done.response.t)} samples over {done.response.t[-1]:g} s, displacement x {done.scale:g} "
-        f"({time.perf_counter() - start:.2f} s)",
-        file=sys.stderr,
-    )
+        done = R.spawn_recording(log, executable=viewer_executable())
+        where = "sent to the rerun viewer"
+    print(f"{where}: {done.summary()} ({time.perf_counter() - start:.2f} s)", file=sys.stderr)
     return 0
