@@ -1,10 +1,15 @@
-"""Recording speed: a 2 s simulation at 1 kHz, and bulk ``send_columns`` against per-sample ``rr.log``.
+"""Recording speed: ``havmj record`` end to end at its defaults (target: under about 2 s), a 2 s
+simulation at 1 kHz, and bulk ``send_columns`` against per-sample ``rr.log``.
 
-Run with ``python -m benchmarks record``. Times are wall-clock seconds on this machine.
+Run with ``python -m benchmarks record``. Times are wall-clock seconds on this machine; the end-to-end
+runs are separate processes (Python start-up and imports included), the best of a few each, beside
+the start-up of a Python that only imports havmj's command line (the plain baseline).
 """
 
 from __future__ import annotations
 
+import subprocess
+import sys
 import tempfile
 import time
 from pathlib import Path
@@ -40,7 +45,54 @@ def per_sample(rec: rr.RecordingStream, r) -> None:
             rec.log(path, rr.Scalars(float(values[i])))
 
 
+#: End-to-end target for ``havmj record`` at its defaults (s).
+TARGET_S = 2.0
+
+
+def _wall(argv: list[str]) -> float:
+    """Wall time (s) of running ``argv`` as a new process; it must succeed."""
+    t0 = time.perf_counter()
+    subprocess.run(argv, check=True, capture_output=True)
+    return time.perf_counter() - t0
+
+
+def end_to_end(folder: Path, rounds: int = 5) -> None:
+    """``havmj record gloved --freq 60 --out x.rrd`` (defaults: 2 s, both views) and its variants,
+    each as a fresh process, against Pythons that only import havmj's CLI or its recording module
+    (rerun, MuJoCo, numpy). The runs are interleaved over ``rounds`` rounds and the best of each
+    kept, so that load from other jobs on the machine hits every variant alike."""
+    py = sys.executable
+    out = folder / "e2e.rrd"
+    record = [py, "-m", "havmj", "record", "gloved"]
+    runs = {
+        "import havmj.cli (baseline)": [py, "-c", "import havmj.cli"],
+        "import havmj.record (baseline: rerun, mujoco)": [py, "-c", "import havmj.record"],
+        "havmj record gloved --freq 60 (defaults: --view both)": [*record, "--freq", "60", "--out", str(out)],
+        "  --view diagram (the recording before the hand view)": [
+            *record, "--freq", "60", "--view", "diagram", "--out", str(out)
+        ],
+        "  --view hand": [*record, "--freq", "60", "--view", "hand", "--out", str(out)],
+        "  --compare bare": [*record, "--freq", "60", "--compare", "bare", "--out", str(out)],
+        "havmj record gloved --modes": [*record, "--modes", "--out", str(out)],
+    }  # fmt: skip
+    best = dict.fromkeys(runs, float("inf"))
+    sizes = {}
+    for _ in range(rounds):
+        for name, argv in runs.items():
+            best[name] = min(best[name], _wall(argv))
+            if "--out" in argv:
+                sizes[name] = out.stat().st_size / 1e6
+    base = best["import havmj.record (baseline: rerun, mujoco)"]
+    for name, wall in best.items():
+        extra = f", {sizes[name]:.1f} MB, {wall / base:.1f}x the import baseline" if name in sizes else ""
+        if "defaults" in name:
+            extra += f" (target < {TARGET_S:g} s: {'met' if wall < TARGET_S else 'NOT met'})"
+        print(f"{name}: {wall:.2f} s{extra}")
+
+
 def main() -> None:
+    with tempfile.TemporaryDirectory() as tmp:
+        end_to_end(Path(tmp))
     mech = model("gloved")
     freq, duration, rate = 100.0, 2.0, 1000.0
     with tempfile.TemporaryDirectory() as tmp:
