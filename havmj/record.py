@@ -96,6 +96,7 @@ _ROLE_STYLE = {
 #: Curve colour index of each role, so a DOF keeps its colour in every model.
 _SERIES = {"arm": 0, "fingers": 1, "palm": 2, "handle": 3, "palm_tissue": 4, "finger_tissue": 5}
 _PALETTE = [(31, 119, 180), (255, 127, 14), (44, 160, 44), (214, 39, 40), (148, 103, 189), (140, 86, 75)]
+_PALETTE_NAMES = ["blue", "orange", "green", "red", "purple", "brown"]
 _SPRING_COLOR = (90, 140, 230)
 _DAMPER_COLOR = (230, 140, 40)
 _ANCHOR_COLORS = {GROUND: (60, 60, 60), BASE: (200, 40, 40)}
@@ -116,6 +117,14 @@ def color(body: Body, index: int) -> tuple[int, int, int]:
 def series_color(body: Body, index: int) -> tuple[int, int, int]:
     """Colour of a body's curves: distinct per DOF, the same for a role in every model."""
     return _PALETTE[_SERIES.get(body.role, index) % len(_PALETTE)]
+
+
+def colour_key(mech: Mechanism) -> str:
+    """``"z0 blue, zf orange, ..."``: the curve colour of every DOF, in words."""
+    return ", ".join(
+        f"{b.name} {_PALETTE_NAMES[_SERIES.get(b.role, i) % len(_PALETTE)]}"
+        for i, b in enumerate(mech.bodies)
+    )
 
 
 def layout(mech: Mechanism) -> dict[str, np.ndarray]:
@@ -881,6 +890,7 @@ def describe_modes(mech: Mechanism, md: Modes, frames: int, display: float) -> s
                 "decay left out so that it loops",
                 f"- the largest component is drawn with an amplitude of {display * 1e3:g} mm; the table "
                 "gives each DOF's amplitude relative to it and its phase",
+                f"- curves: {colour_key(mech)}",
                 "",
                 head,
                 rule,
@@ -897,6 +907,15 @@ def modes_blueprint(mech: Mechanism, md: Modes, model: mujoco.MjModel) -> rrb.Bl
     """Per mode, its hand seen from the side above the motion of every DOF over one period, in a
     grid above the info table; the ``mode`` timeline playing."""
     eye = _hand_eye([model], [(0.0, 0.0, 0.0)], distance=0.5, direction=(0.12, -1.0, 0.22))
+    if "handle" in mech.roles:  # the modes move the layers around the handle: look at them
+        target = np.asarray(mech.layout()[mech.roles["handle"]], float) - [0.0, 0.0, 0.02]
+        side = np.array([0.12, -1.0, 0.22]) / np.linalg.norm([0.12, -1.0, 0.22])
+        eye = rrb.EyeControls3D(
+            kind=rrb.Eye3DKind.Orbital,
+            position=(target + 0.2 * side).tolist(),
+            look_target=target.tolist(),
+            eye_up=[0.0, 0.0, 1.0],
+        )
     views = [
         rrb.Vertical(
             rrb.Spatial3DView(
@@ -1100,10 +1119,10 @@ def describe_sweep(
         f"Sweep-rate condition: alpha = (df/dt) / (zeta f_n)^2 <= {limit:g} at every crossed mode "
         f"(the envelope then lags |H| by about alpha / 2 pi, within {ENVELOPE_TOLERANCE:.0%}):",
         "",
-        "| f_n (Hz) | zeta | df/dt (Hz/s) | alpha |",
-        "|---|---|---|---|",
+        "| f_n (Hz) | zeta | crossed at t (s) | df/dt (Hz/s) | alpha |",
+        "|---|---|---|---|---|",
         *(
-            f"| {f:.2f} | {z:.3f} | {r:.3g} | {a:.3f} |"
+            f"| {f:.2f} | {z:.3f} | {ch.time_at(f):.2f} | {r:.3g} | {a:.3f} |"
             for f, z, r, a in zip(
                 sw.rate.freq_hz, sw.rate.damping_ratio, sw.rate.rate_hz_per_s, sw.rate.alpha, strict=True
             )

@@ -27,6 +27,7 @@ def test_chirp_frequency_is_the_phase_derivative():
     assert ch.frequency(0.0) == 2.0 and ch.frequency(10.0) == pytest.approx(500.0, rel=1e-12)
     assert ch.time_at(50.0) == pytest.approx(10 * math.log(25) / math.log(250), rel=1e-12)
     z, v = ch.terms(t)
+    np.testing.assert_array_equal(z, ch.displacement(t))
     dz = (ch.displacement(t + h) - ch.displacement(t - h)) / (2 * h)
     np.testing.assert_allclose(dz, v, rtol=0, atol=1e-6 * np.abs(v).max())
     # equal time per octave
