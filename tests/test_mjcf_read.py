@@ -169,7 +169,7 @@ REFUSED = {
         _edit(
             '<flag contact="disable"/>',
             "",
-            _edit('class="visual" size="0.03 0.045 0.04"', 'contype="1" size="0.03 0.045 0.04"'),
+            _edit('name="zp_palm" class="visual"', 'name="zp_palm" contype="1"'),
         ),
         "geom 'zp_palm' can collide",
     ),
