@@ -57,7 +57,16 @@ from havmj import outputs, rerun_mujoco
 from havmj.errors import HavmjError, check_number
 from havmj.mechanism import BASE, GROUND, Body, Mechanism
 from havmj.signals import TimeResponse
-from havmj.sweep import ENVELOPE_TOLERANCE, QUASI_STATIC_RATE, Sweep, quasi_static_duration, run
+from havmj.sweep import (
+    ENVELOPE_TOLERANCE,
+    MIN_COMPARED_CYCLES,
+    QUASI_STATIC_RATE,
+    Sweep,
+    minimum_duration,
+    quasi_static_duration,
+    run,
+    start_time,
+)
 
 T = TypeVar("T")
 
@@ -1011,9 +1020,9 @@ def check_sweep(fmin: float, fmax: float) -> tuple[float, float]:
 
 
 def sweep_duration(mech: Mechanism, fmin: float, fmax: float) -> float:
-    """The default sweep duration (s): the shortest quasi-static one (``havmj.sweep``), rounded up
-    to 0.1 s, at least 20 periods of ``fmin`` and 1 s."""
-    need = max(quasi_static_duration(mech, fmin, fmax), 20.0 / fmin, 1.0)
+    """The default sweep duration (s): the shortest quasi-static one (``havmj.sweep``), and at least
+    ``minimum_duration``, rounded up to 0.1 s."""
+    need = max(quasi_static_duration(mech, fmin, fmax), minimum_duration(mech, fmin, fmax))
     return math.ceil(need * 10 - 1e-9) / 10
 
 
@@ -1047,9 +1056,16 @@ def record_sweep(
     magnitude (``sweep/<dof>/mujoco``, ``sweep/<dof>/hbm``).
     """
     fmin, fmax = check_sweep(fmin, fmax)
-    duration = (
-        sweep_duration(mech, fmin, fmax) if duration is None else check_positive("--duration", duration, "s")
-    )
+    if duration is None:
+        duration = sweep_duration(mech, fmin, fmax)
+    duration = check_positive("--duration", duration, "s")
+    shortest = minimum_duration(mech, fmin, fmax)
+    if duration < shortest:
+        raise HavmjError(
+            f"--duration {duration:g}: a {fmin:g}-{fmax:g} Hz sweep of {mech.name} needs at least "
+            f"{shortest:.2g} s ({MIN_COMPARED_CYCLES} drive cycles after the {start_time(mech):.2f} s "
+            "transient from rest)"
+        )
     amplitude = check_positive("--amplitude", amplitude, "m")
     rate = sample_rate(fmax, rate_hz)
     check_samples(duration, rate)

@@ -44,6 +44,8 @@ QUASI_STATIC_RATE = 0.25
 ENVELOPE_TOLERANCE = 0.05
 #: The comparison starts when the transient from rest has fallen to this fraction.
 START_TRANSIENT = 0.01
+#: Fewest whole drive cycles a sweep must have after the start transient.
+MIN_COMPARED_CYCLES = 10
 
 
 @dataclass(frozen=True)
@@ -87,6 +89,34 @@ def quasi_static_duration(system: Mechanism | Modes, fmin: float, fmax: float) -
     crossed mode, ``max_n ln(fmax / fmin) / (QUASI_STATIC_RATE zeta_n^2 f_n)`` (0 if none)."""
     rate = sweep_rate(system, Chirp(fmin, fmax, 1.0))
     return float(rate.worst / QUASI_STATIC_RATE)
+
+
+def start_time(system: Mechanism | Modes) -> float:
+    """When the comparison starts (s): the transient from rest has decayed to ``START_TRANSIENT``,
+    ``ln(1 / START_TRANSIENT) / sigma`` with ``sigma`` the slowest decay rate (1/s)."""
+    md = system if isinstance(system, Modes) else modes(system)
+    return math.log(1 / START_TRANSIENT) / md.slowest_decay_rate
+
+
+def compared_cycles(chirp: Chirp, start: float) -> float:
+    """Drive cycles of ``chirp`` between ``start`` (s) and its end."""
+    return float(chirp.phase(chirp.duration) - chirp.phase(min(start, chirp.duration))) / (2 * math.pi)
+
+
+def minimum_duration(system: Mechanism | Modes, fmin: float, fmax: float) -> float:
+    """Shortest sweep (s, to 1 %) with ``MIN_COMPARED_CYCLES`` drive cycles after the start transient."""
+    start = start_time(system)
+    low, high = start, 2 * start + 1.0
+    while compared_cycles(Chirp(fmin, fmax, high), start) < MIN_COMPARED_CYCLES:
+        low, high = high, 2 * high
+    while high - low > 0.01 * high:
+        mid = (low + high) / 2
+        low, high = (
+            (mid, high)
+            if compared_cycles(Chirp(fmin, fmax, mid), start) < MIN_COMPARED_CYCLES
+            else (low, mid)
+        )
+    return high
 
 
 @dataclass(frozen=True)
@@ -149,7 +179,7 @@ def run(
     t_cycle, Z = cycle_amplitudes(response.t, response.z, chirp.phase(response.t))
     f_cycle = chirp.frequency(t_cycle)
     exact = np.abs(frequency_response(mech, f_cycle).response).reshape(len(f_cycle), mech.n_dof)
-    start = math.log(1 / START_TRANSIENT) / md.slowest_decay_rate
+    start = start_time(md)
     roles = tuple(mech.roles[r] for r in (PALM, FINGER) if r in mech.roles)
     compare = roles if len(roles) == 2 else mech.dofs
     return Sweep(

@@ -345,6 +345,7 @@ def test_cli_writes_a_recording(tmp_path, capsys):
         (["bare", "--sweep", "2:500", "--duration", "0"], "--duration: must be a finite number > 0"),
         (["bare", "--sweep", "2:500", "--duration", "nan"], "--duration: must be a finite number > 0"),
         (["bare", "--sweep", "2:500", "--duration", "1000"], "at most 5,000,000"),
+        (["bare", "--sweep", "20:100", "--duration", "0.3"], "needs at least 0.4"),
         (["bare", "--sweep", "2:500", "--rate", "900"], "--rate: 900.0 Hz is below twice"),
         (["gloved", "--sweep", "2:500", "--compare", "bare"], "--compare bare: only with --freq"),
         (["bare", "--modes", "--duration", "2"], "--duration: --modes animates one period"),

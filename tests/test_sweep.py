@@ -131,3 +131,11 @@ def test_too_fast_sweep_violates_the_tolerance(sweeps):
     fast = sweeps[0.2]
     assert not fast.rate.quasi_static and fast.rate.worst == pytest.approx(5 * S.QUASI_STATIC_RATE)
     assert fast.max_error() > 2 * S.ENVELOPE_TOLERANCE
+
+
+def test_minimum_duration_leaves_enough_cycles_after_the_start(gloved_optimum):
+    T = S.minimum_duration(gloved_optimum, *BAND)
+    start = S.start_time(gloved_optimum)
+    assert start == pytest.approx(math.log(100) / modes(gloved_optimum).slowest_decay_rate)
+    assert S.compared_cycles(Chirp(*BAND, T), start) >= S.MIN_COMPARED_CYCLES
+    assert S.compared_cycles(Chirp(*BAND, 0.98 * T), start) < S.MIN_COMPARED_CYCLES
