@@ -47,7 +47,6 @@ from typing import TypeVar
 
 import mujoco
 import numpy as np
-import pyarrow as pa
 import rerun as rr
 import rerun.blueprint as rrb
 
@@ -464,9 +463,9 @@ def log_scene(
         )
         path = f"{prefix}scene/links/{link.name}"
         matrix, shift = link_transform(a0, b0, da, db)
-        # rows of 9 (row-major) as one arrow array: rerun converts it in bulk, not matrix by matrix
-        rows = pa.FixedSizeListArray.from_arrays(matrix.reshape(-1).astype(np.float32), 9)
-        rec.send_columns(path, indexes=index, columns=rr.Transform3D.columns(mat3x3=rows, translation=shift))
+        rec.send_columns(
+            path, indexes=index, columns=rr.Transform3D.columns(mat3x3=matrix, translation=shift)
+        )
         perp = _perpendicular(a0, b0)
         both = link.stiffness > 0 and link.damping > 0
         ends = (a0[None], b0[None])
