@@ -68,7 +68,7 @@ def end_to_end(folder: Path, rounds: int = 5) -> None:
         "import havmj.cli (baseline)": [py, "-c", "import havmj.cli"],
         "import havmj.record (baseline: rerun, mujoco)": [py, "-c", "import havmj.record"],
         "havmj record gloved --freq 60 (defaults: --view both)": [*record, "--freq", "60", "--out", str(out)],
-        "  --view diagram (the recording before the hand view)": [
+        "  --view diagram (no hand view)": [
             *record, "--freq", "60", "--view", "diagram", "--out", str(out)
         ],
         "  --view hand": [*record, "--freq", "60", "--view", "hand", "--out", str(out)],
