@@ -273,6 +273,15 @@ def test_mechanism_without_positions_is_laid_out_in_a_row(tmp_path):
     assert "/scene/links/kab/spring" in rb.static and "/scene/links/kab/damper" not in rb.static
     assert "/scene/links/kbc/damper" in rb.static and "/scene/links/kbc/spring" not in rb.static
     assert "/scene/anchors/ground" not in rb.entities
+    # the hand view of a mechanism without roles: one sphere per body, at the same rest positions
+    for d in mech.dofs:
+        (geom,) = [e for e in rb.static if e.startswith(f"/hand/{d}/")]
+        assert "Ellipsoids3D:half_sizes" in rb.static[geom]
+        np.testing.assert_allclose(
+            rb.translations(f"/hand/{d}"),
+            rest[d] + 10.0 * done.response.dof(d)[:, None] * [0, 0, 1],
+            atol=1e-7,
+        )
     none = Mechanism(
         "none",
         (Body("p", 1.0), Body("q", 1.0)),
@@ -577,3 +586,21 @@ def test_cli_records_modes_and_a_sweep(tmp_path, capsys):
     rb = Readback(sweep_out)
     assert "/sweep/zp/mujoco" in rb.temporal and "/scene/bodies/zp" in rb.temporal
     assert not any(e.startswith("/hand/") for e in rb.entities)
+
+
+def test_an_overdamped_mode_is_shown_as_its_real_shape(tmp_path):
+    """A heavily damped 2-DOF chain has real eigenvalues (no period): the recording still shows
+    the shape, oscillating as Re(v) cos(2 pi j / frames), and labels its damping ratio >= 1."""
+    mech = Mechanism(
+        "overdamped",
+        (Body("a", 1.0), Body("b", 1.0)),
+        (Link("ka", "a", "base", 100.0, 500.0), Link("kab", "a", "b", 100.0, 500.0)),
+    )
+    done = R.write_recording(tmp_path / "o.rrd", lambda rec: R.record_modes(rec, mech, frames=8))
+    md = done.modes
+    real = np.flatnonzero(md.damped_freq_hz == 0)
+    assert real.size and np.all(md.damping_ratio[real] >= 1)
+    rb = Readback(tmp_path / "o.rrd")
+    k = int(real[0])
+    z = [x[0] for x in rb.temporal[f"/modes/{k + 1}/shape/a"]["Scalars:scalars"]]
+    np.testing.assert_allclose(z, md.shapes[k, 0].real * np.cos(2 * np.pi * np.arange(8) / 8), atol=1e-12)
