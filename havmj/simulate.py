@@ -613,7 +613,7 @@ def harmonic_steady_state(
             if ns == 0:
                 continue
             th = -dt * np.arange(ns)[::-1]
-            zb, vb = Multisine.sine(float(f[j]), float(z0[j]))._terms(th + m.actuator_delay[i])
+            zb, vb = Multisine.sine(float(f[j]), float(z0[j])).terms(th + m.actuator_delay[i])
             u = np.stack([zb, vb], -1) @ gains[i]
             mujoco.mj_initCtrlHistory(m, d, i, th.copy(), np.ascontiguousarray(u[:, None]))
         x = np.empty(mujoco.mj_stateSize(m, _STATE))
