@@ -12,45 +12,53 @@ DOF ``i`` is
     Z_i(s) / Z0 = e_i (sI-A)^-1 b0 + e_{n+i} (sI-A)^-1 b1 = sum_k r_ik / (s - lambda_k),
 
 a strictly proper rational function of ``s = i w`` whose poles ``lambda_k`` are the eigenvalues of
-``A = V diag(lambda) V^-1`` and whose residues are ``r_ik = V[i,k] (V^-1 b0)_k + V[n+i,k] (V^-1 b1)_k``.
-The poles of a real system come in conjugate pairs (LAPACK's ``geev`` returns them adjacently), and
-any real poles are paired with each other, so the ``2n`` terms merge into ``n`` real second-order
-sections
+``A = V diag(lambda) V^-1`` and whose residues are ``r_ik = V[i,k] (V^-1 b0)_k + V[n+i,k] (V^-1 b1)_k``;
+the columns of ``V`` are ``[phi_k; lambda_k phi_k]`` with ``phi_k`` the mode shapes. The poles of a
+real system come in conjugate pairs and any real poles are paired with each other, so the ``2n``
+terms merge into ``n`` real second-order sections
 
     Z_i(i w) / Z0 = sum_j (b_ij + i w a_ij) / (q_j - w^2 + i p_j w),
 
 with ``p = -(l1 + l2)``, ``q = l1 l2``, ``a = r1 + r2``, ``b = -(r1 l2 + r2 l1)`` (all real). The cost per
-design and frequency is ``n`` real reciprocals and one small real matrix product
-(:func:`evaluate_sections`), with no Python loop over designs or frequencies.
+design and frequency is about ``n / 3`` real divisions and ``10 n K`` multiply-adds.
 
-Safety. Every design is re-solved by the plain solver at two check frequencies; a design whose
-modal answer differs there by more than ``CHECK_RTOL`` (an ill-conditioned eigenvector basis, a
-near-defective pole) is recomputed with the plain batched solve over the whole grid.
+The decomposition and the evaluation are compiled loops (``analytics.kernel``, numba): the
+decomposition costs a fixed amount per design (eigenvalues, mode shapes, residues), the evaluation
+a few flops per section, output and frequency, and when only integrals over frequency are wanted
+(:func:`output_integrals`) the magnitudes are summed as they are made, with no ``(N, K, F)`` array.
+
+Safety. Every design is re-solved directly (complex LU of the dynamic stiffness) at two check
+frequencies of the grid; a design whose modal answer differs there by more than ``CHECK_RTOL``
+(an ill-conditioned eigenvector basis, a near-defective pole, a QR iteration that did not
+converge), or whose answer is not finite, is recomputed with the plain batched solve
+(``analytics.hbm.frequency_response``) over the whole grid.
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
 
+from analytics import kernel
 from analytics.hbm import check_frequencies, frequency_response
-from analytics.modes import state_matrix
 from havmj.errors import HavmjError
 from havmj.mechanism import SystemMatrices
 
-#: Relative mismatch with the plain solve, at the check frequencies, above which a design falls
+#: Relative mismatch with the direct solve, at the check frequencies, above which a design falls
 #: back to the plain batched solve.
 CHECK_RTOL = 1e-9
 
 
 @dataclass(frozen=True)
 class Sections:
-    """Real second-order sections of ``Z_i / Z0`` for a batch of designs.
+    """Real second-order sections of ``Z_i / Z0`` for a batch of ``N`` designs.
 
-    Shapes: ``p, q`` are ``(..., J)`` (1/s and 1/s^2), ``a, b`` are ``(..., K, J)`` (1/s and 1/s^2
-    per unit base amplitude) for ``K`` output DOFs and ``J = n`` sections. ``ok`` ``(...)`` is False
-    where the poles could not be paired (then the plain solve must be used).
+    Shapes: ``p, q`` are ``(N, J)`` (1/s and 1/s^2), ``a, b`` are ``(N, K, J)`` (1/s and 1/s^2
+    per unit base amplitude) for ``K`` output DOFs and ``J = n`` sections. ``ok`` ``(N,)`` is False
+    where the modal answer failed the guard (then the plain solve must be used); ``check_error``
+    ``(N,)`` is the largest relative mismatch at the check frequencies (inf where not computed).
     """
 
     p: np.ndarray
@@ -58,86 +66,29 @@ class Sections:
     a: np.ndarray
     b: np.ndarray
     ok: np.ndarray
+    check_error: np.ndarray
+
+    def padded(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """``p, q, a, b`` in the layout of the evaluation kernels (``analytics.kernel.pad``)."""
+        return kernel.pad(self.p, self.q, self.a, self.b)
 
 
-def sections(system: SystemMatrices, outputs: tuple[int, ...]) -> Sections:
-    """Pole-residue expansion of the displacements ``outputs`` (DOF indices) of a batch of systems.
-
-    ``system`` has matrices ``(..., n, n)``; the result has ``J = n`` sections per design.
-    """
+def sections(
+    system: SystemMatrices, outputs: Sequence[int], check_hz: np.ndarray | Sequence[float]
+) -> Sections:
+    """Pole-residue expansion of the displacements ``outputs`` (DOF indices) of a batch of systems
+    ``(N, n, n)``, each checked against the direct solve at ``check_hz`` (Hz)."""
     n = system.n_dof
-    idx = np.asarray(outputs, dtype=int)
-    A = state_matrix(system)
-    forcing = np.stack([system.kb, system.cb], axis=-1)  # (..., n, 2)
-    B = np.zeros((*A.shape[:-1], 2))
-    B[..., n:, :] = np.linalg.solve(system.M, forcing)
-    lam, V = np.linalg.eig(A)
-    lam = lam.astype(complex)
-    W = np.linalg.solve(V, B.astype(complex))  # (..., 2n, 2): V^-1 [b0, b1]
-    R = V[..., idx, :] * W[..., None, :, 0] + V[..., n + idx, :] * W[..., None, :, 1]  # (..., K, 2n)
-
-    # Complex poles first (each followed by its conjugate, as geev returns them), real poles after.
-    order = np.argsort(lam.imag == 0, axis=-1, kind="stable")
-    lam = np.take_along_axis(lam, order, axis=-1)
-    R = np.take_along_axis(R, order[..., None, :], axis=-1)
-    l1, l2 = lam[..., 0::2], lam[..., 1::2]
-    r1, r2 = R[..., 0::2], R[..., 1::2]
-    real1, real2 = l1.imag == 0, l2.imag == 0
-    paired = (real1 & real2) | (~real1 & ~real2 & (l2 == np.conj(l1)))
-    ok = np.all(paired, axis=-1)
-    p = -(l1 + l2).real
-    q = (l1 * l2).real
-    a = (r1 + r2).real
-    b = -(r1 * l2[..., None, :] + r2 * l1[..., None, :]).real
-    return Sections(p, q, a, b, ok)
-
-
-def _section_sums(sec: Sections, omega: np.ndarray) -> np.ndarray:
-    """``m`` ``(..., 4K, F)``: the sums over sections of ``[b q, a p - b, a q - b p, a] / g``."""
-    w2 = omega * omega
-    g = (sec.p * sec.p - 2 * sec.q)[..., :, None] + w2  # (..., J, F), Horner in w2
-    g *= w2
-    g += (sec.q * sec.q)[..., :, None]
-    np.reciprocal(g, out=g)
-    p, q = sec.p[..., None, :], sec.q[..., None, :]
-    coef = np.concatenate([sec.b * q, sec.a * p - sec.b, sec.a * q - sec.b * p, sec.a], axis=-2)
-    return coef @ g
-
-
-def evaluate_sections(sec: Sections, omega: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Real and imaginary parts of ``Z_i / Z0`` at angular frequencies ``omega`` (rad/s, ``(F,)``).
-
-    Returns two arrays of shape ``(..., K, F)``. With ``w2 = w^2`` each section is
-    ``(b + i w a) / (q - w2 + i p w) = [b q + w2 (a p - b) + i w (a q - b p - w2 a)] / g`` where
-    ``g = |q - w2 + i p w|^2 = w2^2 + (p^2 - 2 q) w2 + q^2``: one real reciprocal per section and
-    frequency, then one real matrix product sums the sections of every output.
-    """
-    omega = np.asarray(omega, dtype=float)
-    w2 = omega * omega
-    m = _section_sums(sec, omega)
-    k = sec.a.shape[-2]
-    re = m[..., :k, :] + w2 * m[..., k : 2 * k, :]
-    im = omega * (m[..., 2 * k : 3 * k, :] - w2 * m[..., 3 * k :, :])
-    return re, im
-
-
-def evaluate_magnitude(sec: Sections, omega: np.ndarray) -> np.ndarray:
-    """``|Z_i| / Z0`` at ``omega`` (rad/s, ``(F,)``), shape ``(..., K, F)``; the in-place form of
-    ``np.abs(re + 1j im)`` from :func:`evaluate_sections`."""
-    omega = np.asarray(omega, dtype=float)
-    w2 = omega * omega
-    m = _section_sums(sec, omega)
-    k = sec.a.shape[-2]
-    re, c2, c3, c4 = (m[..., i * k : (i + 1) * k, :] for i in range(4))
-    c2 *= w2
-    re += c2  # b q + w2 (a p - b)
-    c4 *= w2
-    c3 -= c4  # (a q - b p) - w2 a, times w below
-    re *= re
-    c3 *= c3
-    c3 *= w2
-    re += c3
-    return np.sqrt(re, out=re)
+    N = system.M.shape[0]
+    idx = np.asarray(outputs, dtype=np.int64)
+    k = idx.size
+    p, q = np.empty((N, n)), np.empty((N, n))
+    a, b = np.empty((N, k, n)), np.empty((N, k, n))
+    ok, err = np.empty(N, bool), np.empty(N)
+    mats = [np.ascontiguousarray(x, dtype=float) for x in (system.M, system.C, system.K, system.kb, system.cb)]
+    omega = 2 * np.pi * np.asarray(check_hz, float)
+    kernel.decompose(*mats, idx, omega, float(CHECK_RTOL), p, q, a, b, ok, err)
+    return Sections(p, q, a, b, ok, err)
 
 
 def _check_points(f: np.ndarray) -> np.ndarray:
@@ -146,20 +97,13 @@ def _check_points(f: np.ndarray) -> np.ndarray:
 
 
 def _modal(system: SystemMatrices, f: np.ndarray, dofs: tuple[str, ...]):
-    """Flattened system, output indices, sections and the mask of designs that need the plain solve."""
+    """Flattened system, output indices and checked sections."""
     missing = [d for d in dofs if d not in system.dofs]
     if missing:
         raise HavmjError(f"unknown DOF {missing[0]!r} (model has {', '.join(system.dofs)})")
     idx = [system.dofs.index(d) for d in dofs]
     flat = _flatten(system)
-    sec = sections(flat, tuple(idx))
-    fc = f[_check_points(f)]
-    re, im = evaluate_sections(sec, 2 * np.pi * fc)
-    modal = np.swapaxes(re + 1j * im, -1, -2)  # (N, 2, K)
-    exact = frequency_response(flat, fc).response[..., idx]
-    err = np.abs(modal - exact) / np.maximum(np.abs(exact), np.finfo(float).tiny)
-    bad = ~sec.ok | ~np.all(err <= CHECK_RTOL, axis=(-1, -2))
-    return flat, idx, sec, bad
+    return flat, idx, sections(flat, idx, f[_check_points(f)])
 
 
 def _plain(flat: SystemMatrices, bad: np.ndarray, f: np.ndarray, idx: list[int]) -> np.ndarray:
@@ -199,9 +143,13 @@ def output_response(
     ``analytics.hbm.frequency_response(system, freq_hz).dof(d)`` for each ``d`` to rounding error.
     """
     f = check_frequencies(freq_hz)
-    flat, idx, sec, bad = _modal(system, f, tuple(dofs))
-    re, im = evaluate_sections(sec, 2 * np.pi * f)
+    flat, idx, sec = _modal(system, f, tuple(dofs))
+    w = 2 * np.pi * f
+    re = np.empty((len(sec.ok), len(idx), f.size))
+    im = np.empty_like(re)
+    kernel.response(*sec.padded(), w, re, im)
     Z = re + 1j * im  # (N, K, F)
+    bad = ~sec.ok | ~np.all(np.isfinite(Z), axis=(-1, -2))
     if bad.any():
         Z[bad] = _plain(flat, bad, f, idx)
     Z = np.swapaxes(Z, -1, -2).reshape(*system.M.shape[:-2], len(f), len(idx))
@@ -211,15 +159,101 @@ def output_response(
 def output_magnitude(
     system: SystemMatrices, freq_hz: np.ndarray | list[float] | float, dofs: tuple[str, ...]
 ) -> tuple[np.ndarray, int]:
-    """Transmissibility ``|Z_i| / Z0`` (m/m) of ``dofs``, shape ``(..., K, F)`` (outputs before
-    frequencies, ready to integrate over the last axis), and how many designs fell back to the plain
-    solve. The hot path of the glove optimisation."""
+    """Transmissibility ``|Z_i| / Z0`` (m/m) of ``dofs`` on any grid ``freq_hz`` (Hz), shape
+    ``(..., K, F)`` (outputs before frequencies, ready to integrate over the last axis), and how
+    many designs fell back to the plain solve."""
     f = check_frequencies(freq_hz)
-    flat, idx, sec, bad = _modal(system, f, tuple(dofs))
-    mag = evaluate_magnitude(sec, 2 * np.pi * f)
+    flat, idx, sec = _modal(system, f, tuple(dofs))
+    mag = np.empty((len(sec.ok), len(idx), f.size))
+    kernel.magnitude(*sec.padded(), 2 * np.pi * f, mag)
+    bad = ~sec.ok | ~np.all(np.isfinite(mag), axis=(-1, -2))
     if bad.any():
         mag[bad] = np.abs(_plain(flat, bad, f, idx))
     return mag.reshape(*system.M.shape[:-2], len(idx), len(f)), int(bad.sum())
+
+
+@dataclass(frozen=True)
+class Integrals:
+    """Weighted sums and peaks over frequency of ``v = scale |Z_i| / |Z_ref,i|`` per design.
+
+    ``sums`` ``(..., K)`` is ``sum_f weights_f v_f`` (e.g. the trapezoid area in Hz of a relative
+    transmissibility), ``peak`` ``(..., K)`` the largest ``v`` and ``peak_freq_hz`` ``(..., K)`` the
+    grid frequency where it occurs; ``n_fallback`` designs (or references) were recomputed by the
+    plain solve.
+    """
+
+    sums: np.ndarray
+    peak: np.ndarray
+    peak_freq_hz: np.ndarray
+    n_fallback: int
+
+
+def output_integrals(
+    system: SystemMatrices,
+    freq_hz: np.ndarray | list[float],
+    dofs: tuple[str, ...],
+    weights: np.ndarray,
+    *,
+    scale: np.ndarray | None = None,
+    reference: SystemMatrices | None = None,
+    reference_of: np.ndarray | None = None,
+    reference_dofs: tuple[str, ...] | None = None,
+) -> Integrals:
+    """Fused ``sum_f weights_f v_f`` and ``max_f v_f`` of ``v = scale * |Z| / |Z_ref|`` for every
+    design, with no ``(N, K, F)`` array.
+
+    Parameters
+    ----------
+    system : ``N`` designs (any leading axes), ``(..., n, n)``.
+    freq_hz : frequency grid in Hz, ``(F,)``.
+    dofs : the ``K`` output DOFs of ``system``.
+    weights : ``(F,)``, e.g. ``analytics.optimize.trapezoid_weights(freq_hz)`` (Hz).
+    scale : ``(K, F)`` factor on ``|Z|`` (default 1), e.g. ``1 / |Z_bare|`` of one fixed hand.
+    reference, reference_of, reference_dofs : optional second batch of systems ``(R, m, m)`` whose
+        DOFs ``reference_dofs`` divide ``|Z|``: design ``i`` (in flattened order) is divided by
+        reference ``reference_of[i]`` (e.g. the bare hand of each glove-hand pair). Designs that
+        share a reference should be consecutive: its magnitudes are computed once per run of them.
+    """
+    f = check_frequencies(freq_hz)
+    k = len(dofs)
+    weights = np.ascontiguousarray(weights, float)
+    if weights.shape != f.shape:
+        raise HavmjError(f"weights: expected shape {f.shape}, got {weights.shape}")
+    scale = np.ones((k, f.size)) if scale is None else np.ascontiguousarray(np.broadcast_to(scale, (k, f.size)))
+    flat, idx, sec = _modal(system, f, tuple(dofs))
+    n = len(sec.ok)
+    w = 2 * np.pi * f
+    if reference is None:
+        ref_of = np.full(n, -1, np.int64)
+        ref = sec
+        ref_bad = np.zeros(0, bool)
+    else:
+        ref_of = np.asarray(reference_of, np.int64).reshape(n)
+        rflat, ridx, ref = _modal(reference, f, tuple(reference_dofs or dofs))
+        ref_bad = ~ref.ok
+    sums, peak = np.empty((n, k)), np.empty((n, k))
+    ipeak = np.empty((n, k), np.int64)
+    kernel.integrals(*sec.padded(), w, weights, scale, *ref.padded(), ref_of, sums, peak, ipeak)
+    bad = ~sec.ok | ~np.all(np.isfinite(sums) & np.isfinite(peak), axis=-1)
+    if ref_bad.size:
+        bad |= ref_bad[ref_of]
+    if bad.any():
+        mag = np.abs(_plain(flat, bad, f, idx)) * scale
+        if reference is not None:
+            rsel = ref_of[bad]
+            mag /= np.abs(_plain(rflat, np.isin(np.arange(len(ref.ok)), rsel), f, ridx))[
+                np.searchsorted(np.unique(rsel), rsel)
+            ]
+        sums[bad] = mag @ weights
+        peak[bad] = mag.max(axis=-1)
+        ipeak[bad] = mag.argmax(axis=-1)
+    shape = system.M.shape[:-2]
+    return Integrals(
+        sums.reshape(*shape, k),
+        peak.reshape(*shape, k),
+        f[ipeak].reshape(*shape, k),
+        int(bad.sum() + ref_bad.sum()),
+    )
 
 
 def _flatten(system: SystemMatrices) -> SystemMatrices:

@@ -5,9 +5,10 @@ Objectives (ERRATA point 8), both minimised: the areas, in Hz, under the palm (`
 rule on the grid). Decision vector: ``GLOVE_PARAMETERS`` ``{mg1..mg6 [kg], k4..k7 [N/m],
 c4..c7 [N s/m]}`` within the paper's bounds (or a bounds file). The paper used Matlab's
 ``gamultiobj``; here a pymoo algorithm (NSGA-II by default) drives :class:`GloveProblem`, whose
-``_evaluate`` takes the whole population at once: one batched assembly, one batched
-eigendecomposition and a closed-form pole-residue evaluation (``analytics.fast_response``). The
-bare hand does not depend on the glove, so its response is solved once, exactly.
+``_evaluate`` takes the whole population at once: one batched assembly, then one compiled loop
+that decomposes each design into pole-residue sections and sums their magnitudes with the
+trapezoid weights (``analytics.fast_response``, ``analytics.kernel``). The bare hand does not
+depend on the glove, so its response is solved once, exactly.
 
 Other objectives (``OptimizeSettings.objectives``, any two of ``OBJECTIVE_KINDS``): the ISO 10819
 figures ``tr_m`` and ``tr_h`` and ``exposure:TOOL``, the glove's daily exposure A(8) for a tool used
@@ -36,7 +37,7 @@ from pymoo.operators.mutation.pm import PM
 from pymoo.optimize import minimize
 
 from analytics import iso
-from analytics.fast_response import output_magnitude
+from analytics.fast_response import output_integrals, output_magnitude
 from analytics.hbm import FINGER, PALM, frequency_grid, frequency_response, relative_transmissibility
 from analytics.modes import modes
 from havmj.errors import HavmjError, check_integer, check_number
@@ -293,7 +294,7 @@ class GloveProblem(Problem):
         self.bare_magnitude = np.abs(np.stack([bare.dof(bare_system.dof_of(r)) for r in (PALM, FINGER)]))
         #: The gloved model's palm and finger DOFs (``zp``, ``zf``).
         self.outputs = tuple(GLOVED.role_dofs[r] for r in (PALM, FINGER))
-        self._weights_over_bare = self.weights / self.bare_magnitude
+        self._over_bare = 1.0 / self.bare_magnitude
         self.tools = objective_tools(self.objectives)
         needs_iso = any(o in ISO_FIGURES for o in self.objectives) or bool(self.tools)
         #: The ISO fast path (band nodes, W_h-weighted tool spectra), if an objective needs it.
@@ -308,9 +309,9 @@ class GloveProblem(Problem):
         return GLOVED.matrices(glove_parameters(np.atleast_2d(x), self.hand))
 
     def _area_columns(self, system) -> np.ndarray:
-        mag, n_fallback = output_magnitude(system, self.freq_hz, self.outputs)
-        self.n_fallback += n_fallback
-        return np.einsum("nkf,kf->nk", mag, self._weights_over_bare)
+        out = output_integrals(system, self.freq_hz, self.outputs, self.weights, scale=self._over_bare)
+        self.n_fallback += out.n_fallback
+        return out.sums
 
     def relative(self, x: np.ndarray) -> np.ndarray:
         """Relative transmissibility of palm and fingers, ``(N, 2, F)``, for designs ``x`` ``(N, 14)``."""

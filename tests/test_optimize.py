@@ -13,6 +13,7 @@ import scipy.linalg
 import analytics.fast_response as fr
 from analytics.fast_response import output_magnitude, output_response
 from analytics.hbm import frequency_grid, frequency_response, relative_transmissibility
+from analytics.modes import state_matrix
 from analytics.optimize import (
     ALGORITHMS,
     TABLE1_GLOVE,
@@ -94,7 +95,7 @@ def test_fast_response_with_real_poles_and_batch_axes():
     # Heavy damping on the bare hand makes some state-space eigenvalues real (overdamped modes).
     p = {**TABLE1, "c0": 5e3, "cs": 2e4, "cw": 4e3}
     s = BARE.matrices({k: np.full((2, 3), v) * np.linspace(0.5, 1.5, 3) for k, v in p.items()})
-    lam = np.linalg.eigvals(fr.state_matrix(s))
+    lam = np.linalg.eigvals(state_matrix(s))
     assert np.any(lam.imag == 0) and np.any(lam.imag != 0)
     r = output_response(s, F_GRID, (PALM, FINGER))
     ref = frequency_response(s, F_GRID)
