@@ -85,7 +85,7 @@ def sections(
     p, q = np.empty((N, n)), np.empty((N, n))
     a, b = np.empty((N, k, n)), np.empty((N, k, n))
     ok, err = np.empty(N, bool), np.empty(N)
-    mats = [np.ascontiguousarray(x, dtype=float) for x in (system.M, system.C, system.K, system.kb, system.cb)]
+    mats = [np.ascontiguousarray(x, float) for x in (system.M, system.C, system.K, system.kb, system.cb)]
     omega = 2 * np.pi * np.asarray(check_hz, float)
     kernel.decompose(*mats, idx, omega, float(CHECK_RTOL), p, q, a, b, ok, err)
     return Sections(p, q, a, b, ok, err)
@@ -219,7 +219,7 @@ def output_integrals(
     weights = np.ascontiguousarray(weights, float)
     if weights.shape != f.shape:
         raise HavmjError(f"weights: expected shape {f.shape}, got {weights.shape}")
-    scale = np.ones((k, f.size)) if scale is None else np.ascontiguousarray(np.broadcast_to(scale, (k, f.size)))
+    scale = np.ascontiguousarray(np.broadcast_to(1.0 if scale is None else scale, (k, f.size)), float)
     flat, idx, sec = _modal(system, f, tuple(dofs))
     n = len(sec.ok)
     w = 2 * np.pi * f

@@ -399,7 +399,6 @@ def decompose(M, C, K, kb, cb, idx, check_omega, rtol, p, q, a, b, ok, err):
     wi = np.zeros(n2 + 1)
     Mf = np.empty((nd, nd))
     R = np.empty((nd, 2 * nd + 2))
-    piv = np.empty(nd, np.int64)
     cpiv = np.empty(nd, np.int64)
     P = np.empty((nd, nd), np.complex128)
     phi = np.empty(nd, np.complex128)
