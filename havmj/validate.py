@@ -8,6 +8,7 @@ independent ``scipy`` integration (``analytics.time_domain.steady_state``) must 
 
 from __future__ import annotations
 
+import functools
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
@@ -191,25 +192,25 @@ def validate_many(
     freq_hz: np.ndarray | list[float],
     *,
     workers: int = 1,
+    scheduler: str | None = None,
+    progress: Callable[[int, int], None] | None = None,
     **kwargs: Any,
 ) -> list[Any]:
     """``validate`` for many mechanisms (e.g. every design of a Pareto front), in input order; an
     item that is a path is an MJCF file, validated as it stands (``validate_one``: a
     ``FileValidation`` instead of a ``Validation``).
 
-    With ``workers > 1`` the mechanisms are spread over that many processes with dask (each MuJoCo
-    run is single-threaded, so processes, not threads, scale). ``kwargs`` go to ``validate``
-    (no ``progress``: it does not cross processes).
+    With ``workers > 1`` the mechanisms are spread over a local dask.distributed cluster of that
+    many processes; with ``scheduler`` (``tcp://host:port``) over a running cluster
+    (``havmj.engine``). ``progress(done, total)`` counts mechanisms. ``kwargs`` go to ``validate``
+    (not its per-run ``progress``).
     """
-    check_integer(workers, "workers", 1)
-    if "progress" in kwargs:
-        raise HavmjError("validate_many: progress callbacks are not supported")
-    if workers == 1 or len(mechs) < 2:
-        return [validate_one(m, freq_hz, **kwargs) for m in mechs]
-    import dask
+    from havmj.engine import run
 
-    tasks = [dask.delayed(validate_one)(m, freq_hz, **kwargs) for m in mechs]
-    return list(dask.compute(*tasks, scheduler="processes", num_workers=min(workers, len(mechs))))
+    check_integer(workers, "workers", 1)
+    job = functools.partial(validate_one, freq_hz=freq_hz, **kwargs)
+    # One mechanism per task: each costs far more than a task's scheduling round trip.
+    return run(job, list(mechs), scheduler=scheduler, workers=workers, chunk=1, progress=progress)
 
 
 # --- nonlinear mechanisms: MuJoCo, solve_ivp and multi-harmonic balance, per harmonic ------------

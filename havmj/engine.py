@@ -1,0 +1,350 @@
+"""Scale-out on dask.distributed: one engine for every job that maps a function over many items.
+
+``Engine(scheduler=None)`` starts an in-process ``LocalCluster`` sized to the machine: one worker
+process per core, one thread each (a MuJoCo run and a numba kernel call are single-threaded, so
+processes, not threads, scale). ``Engine("tcp://host:port")`` connects to a running cluster
+instead (``dask scheduler`` and ``dask worker`` started by hand, dask-jobqueue on a batch system,
+dask-kubernetes or dask-gateway on Kubernetes): the code is the same.
+
+Chunking. Every task costs a fixed scheduling round trip (``TASK_OVERHEAD_S``, measured by
+:func:`task_overhead` on a ``LocalCluster``; see ``benchmarks/bench_engine.py``). Items are packed
+into chunks of ``TARGET_TASK_S`` of work, so that the overhead stays near
+``TASK_OVERHEAD_S / TARGET_TASK_S`` of the run, but never so large that a worker gets fewer than
+``CHUNKS_PER_WORKER`` chunks (load balance). The per-item cost is given by the caller or timed on
+the first item, which is then computed locally (its result is kept).
+
+Results come back in input order and equal a serial run: the same function on the same items,
+with no reduction across chunks. Progress is reported as ``progress(done_items, total_items)``.
+
+Interrupts. Worker processes are started with SIGINT ignored (a terminal's Ctrl-C goes to the whole
+process group; a worker killed by it would be restarted by its nanny while the cluster shuts down),
+so Ctrl-C raises ``KeyboardInterrupt`` in the caller only. Leaving the engine's context, for any
+reason, cancels the outstanding tasks, closes the client and the cluster with short timeouts and
+then ends whatever worker process is still alive, so that nothing is left behind.
+"""
+
+from __future__ import annotations
+
+import logging
+import math
+import os
+import signal
+import threading
+import time
+from collections.abc import Callable, Mapping, Sequence
+from typing import Any
+
+from havmj.errors import HavmjError
+
+#: Round trip of one trivial task on a 2-worker ``LocalCluster`` (s), from ``task_overhead``:
+#: 1.5-4 ms on the project's 2-core machine depending on load (see the README's scale-out part).
+TASK_OVERHEAD_S = 3e-3
+#: Work per chunk (s): with ``TASK_OVERHEAD_S`` the scheduling overhead is about 1%.
+TARGET_TASK_S = 0.3
+#: Fewest chunks per worker when there are enough items (so that no worker idles at the end).
+CHUNKS_PER_WORKER = 4
+#: Seconds allowed for the client and the cluster to close before worker processes are ended.
+CLOSE_TIMEOUT_S = 3.0
+
+Progress = Callable[[int, int], None]
+
+
+def default_workers() -> int:
+    """Worker processes for a local cluster: the cores this process may run on."""
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # pragma: no cover - not Linux
+        return max(1, os.cpu_count() or 1)
+
+
+def chunk_size(n_items: int, n_workers: int, item_seconds: float) -> int:
+    """Items per task: enough for ``TARGET_TASK_S`` of work, at most ``n_items / (CHUNKS_PER_WORKER
+    * n_workers)`` (rounded up), at least 1."""
+    if n_items <= 0:
+        return 1
+    by_cost = math.ceil(TARGET_TASK_S / max(float(item_seconds), 1e-12))
+    by_balance = math.ceil(n_items / (CHUNKS_PER_WORKER * max(1, n_workers)))
+    return max(1, min(by_cost, by_balance))
+
+
+def _check_workers(workers: int | None) -> None:
+    if workers is not None and (isinstance(workers, bool) or not isinstance(workers, int) or workers < 1):
+        raise HavmjError(f"workers: must be an integer >= 1, got {workers!r}")
+
+
+def _check_scheduler(scheduler: str | None) -> None:
+    if scheduler is None:
+        return
+    if not isinstance(scheduler, str) or "://" not in scheduler or not scheduler.split("://", 1)[1]:
+        raise HavmjError(f"scheduler: expected an address like tcp://host:8786, got {scheduler!r}")
+
+
+def _apply(fn: Callable[[Any], Any], chunk: Sequence[Any]) -> list[Any]:
+    return [fn(x) for x in chunk]
+
+
+def _apply_slices(fn: Callable[..., Any], arrays: Mapping[str, Any], static: Mapping[str, Any]) -> Any:
+    return fn(**arrays, **static)
+
+
+class Engine:
+    """A dask.distributed client on a local or remote cluster (see the module docstring).
+
+    Parameters
+    ----------
+    scheduler : address of a running scheduler (``tcp://host:port``), or ``None`` for an
+        in-process ``LocalCluster``.
+    workers : worker processes of the local cluster (default: one per core); ignored with a
+        ``scheduler`` address (the cluster has the workers it has).
+
+    Use as a context manager; the cluster (if local) lives until the context ends.
+    """
+
+    def __init__(self, scheduler: str | None = None, workers: int | None = None) -> None:
+        _check_scheduler(scheduler)
+        _check_workers(workers)
+        self.scheduler = scheduler
+        self.requested_workers = workers
+        self.client = None
+        self.cluster = None
+        self._pids: set[tuple[int, float]] = set()
+        self.start_seconds = 0.0
+
+    # --- lifetime ---------------------------------------------------------------------------------
+    def start(self) -> Engine:
+        from distributed import Client, LocalCluster
+
+        t0 = time.perf_counter()
+        if self.scheduler is None:
+            n = self.requested_workers or default_workers()
+            with _sigint_ignored():
+                self.cluster = LocalCluster(
+                    n_workers=n,
+                    threads_per_worker=1,
+                    processes=True,
+                    dashboard_address=None,
+                    silence_logs=logging.ERROR,
+                )
+            self._pids = _worker_pids(self.cluster)
+            self.client = Client(self.cluster)
+        else:
+            try:
+                self.client = Client(self.scheduler, timeout=10)
+            except (OSError, TimeoutError) as exc:
+                raise HavmjError(f"scheduler: cannot connect to {self.scheduler!r} ({exc})") from None
+        self.start_seconds = time.perf_counter() - t0
+        return self
+
+    def __enter__(self) -> Engine:
+        return self.start() if self.client is None else self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    def close(self) -> None:
+        """Close the client and (if local) the cluster; end any worker process still alive."""
+        client, cluster = self.client, self.cluster
+        self.client = self.cluster = None
+        for obj in (client, cluster):
+            if obj is None:
+                continue
+            try:
+                obj.close(timeout=CLOSE_TIMEOUT_S)
+            except BaseException:  # closing after an interrupt must not raise
+                pass
+        _end_processes(self._pids)
+        self._pids = set()
+
+    @property
+    def n_workers(self) -> int:
+        """Workers connected to the scheduler now."""
+        if self.client is None:
+            raise HavmjError("engine: not started (use 'with Engine(...) as engine')")
+        return max(1, len(self.client.scheduler_info(n_workers=-1).get("workers", {})))
+
+    # --- work -------------------------------------------------------------------------------------
+    def map(
+        self,
+        fn: Callable[[Any], Any],
+        items: Sequence[Any],
+        *,
+        item_seconds: float | None = None,
+        chunk: int | None = None,
+        progress: Progress | None = None,
+    ) -> list[Any]:
+        """``[fn(x) for x in items]`` on the cluster, in input order, in chunks (module docstring).
+
+        ``fn`` must be picklable (a module-level function or a ``functools.partial`` of one).
+        ``item_seconds``: the cost of one item, if known; else the first item is timed here.
+        ``chunk``: items per task, overriding the rule.
+        """
+        items = list(items)
+        total = len(items)
+        if total == 0:
+            return []
+        head: list[Any] = []
+        if chunk is None and item_seconds is None:
+            t0 = time.perf_counter()
+            head = [fn(items[0])]
+            item_seconds = time.perf_counter() - t0
+            if progress is not None:
+                progress(1, total)
+        rest = items[len(head) :]
+        size = chunk or chunk_size(len(rest), self.n_workers, item_seconds or TARGET_TASK_S)
+        chunks = [rest[i : i + size] for i in range(0, len(rest), size)]
+        out = self._run([(_apply, (fn, c), len(c)) for c in chunks], progress, len(head), total)
+        return head + [y for part in out for y in part]
+
+    def map_slices(
+        self,
+        fn: Callable[..., Any],
+        arrays: Mapping[str, Any],
+        *,
+        item_seconds: float,
+        static: Mapping[str, Any] | None = None,
+        progress: Progress | None = None,
+    ) -> list[Any]:
+        """``fn(**{k: v[i:j]}, **static)`` for consecutive slices ``i:j`` along the first axis of
+        every array of ``arrays`` (all the same length), in order; the caller joins the parts.
+
+        ``static`` values are sent to every worker once (e.g. the glove designs), not per task.
+        ``item_seconds``: the cost of one row, which sets the slice length.
+        """
+        lengths = {len(v) for v in arrays.values()}
+        if len(lengths) != 1:
+            raise HavmjError("map_slices: every array must have the same first-axis length")
+        total = lengths.pop()
+        if total == 0:
+            return []
+        size = chunk_size(total, self.n_workers, item_seconds)
+        shared = {}
+        if static:
+            shared = {k: self.client.scatter(v, broadcast=True, hash=False) for k, v in static.items()}
+        tasks = []
+        for i in range(0, total, size):
+            part = {k: v[i : i + size] for k, v in arrays.items()}
+            tasks.append((_apply_slices, (fn, part, shared), len(next(iter(part.values())))))
+        return self._run(tasks, progress, 0, total)
+
+    def _run(self, tasks, progress: Progress | None, done: int, total: int) -> list[Any]:
+        from distributed import as_completed
+
+        if self.client is None:
+            raise HavmjError("engine: not started (use 'with Engine(...) as engine')")
+        futures = [self.client.submit(f, *args, pure=False) for f, args, _ in tasks]
+        index = {f.key: i for i, f in enumerate(futures)}
+        out: list[Any] = [None] * len(futures)
+        try:
+            for fut in as_completed(futures):
+                i = index[fut.key]
+                out[i] = fut.result()
+                done += tasks[i][2]
+                if progress is not None:
+                    progress(done, total)
+        except BaseException:
+            self.client.cancel(futures)
+            raise
+        return out
+
+
+def run(
+    fn: Callable[[Any], Any],
+    items: Sequence[Any],
+    *,
+    scheduler: str | None = None,
+    workers: int | None = None,
+    item_seconds: float | None = None,
+    chunk: int | None = None,
+    progress: Progress | None = None,
+) -> list[Any]:
+    """``[fn(x) for x in items]``: in this process when ``workers == 1`` and no ``scheduler`` is
+    given (or there is one item), else on an :class:`Engine` (``item_seconds``, ``chunk`` as in
+    :meth:`Engine.map`); results in input order."""
+    _check_scheduler(scheduler)
+    _check_workers(workers)
+    items = list(items)
+    if scheduler is None and (workers == 1 or len(items) < 2):
+        out = []
+        for i, x in enumerate(items):
+            out.append(fn(x))
+            if progress is not None:
+                progress(i + 1, len(items))
+        return out
+    with Engine(scheduler, workers) as engine:
+        return engine.map(fn, items, item_seconds=item_seconds, chunk=chunk, progress=progress)
+
+
+def task_overhead(engine: Engine, n_tasks: int = 200) -> float:
+    """Measured round trip of one trivial task on ``engine`` (s): ``n_tasks`` no-op tasks
+    submitted at once and gathered, wall time over ``n_tasks``."""
+    client = engine.client
+    client.submit(_noop, -1, pure=False).result()
+    t0 = time.perf_counter()
+    client.gather(client.map(_noop, range(n_tasks), pure=False))
+    return (time.perf_counter() - t0) / n_tasks
+
+
+def _noop(x: int) -> int:
+    return x
+
+
+# --- processes ------------------------------------------------------------------------------------
+class _sigint_ignored:
+    """Ignore SIGINT while worker processes are spawned, so that they start with it ignored
+    (Python keeps an inherited SIG_IGN); a no-op outside the main thread."""
+
+    def __enter__(self):
+        self.previous = None
+        if threading.current_thread() is threading.main_thread():
+            self.previous = signal.signal(signal.SIGINT, signal.SIG_IGN)
+        return self
+
+    def __exit__(self, *exc):
+        if self.previous is not None:
+            signal.signal(signal.SIGINT, self.previous)
+
+
+def _worker_pids(cluster) -> set[tuple[int, float]]:
+    """``(pid, create_time)`` of the local cluster's worker processes."""
+    import psutil
+
+    pids = set()
+    for nanny in getattr(cluster, "workers", {}).values():
+        proc = getattr(getattr(nanny, "process", None), "process", None)
+        pid = getattr(proc, "pid", None)
+        if pid:
+            try:
+                pids.add((int(pid), psutil.Process(pid).create_time()))
+            except psutil.NoSuchProcess:
+                continue
+    return pids
+
+
+def _end_processes(pids: set[tuple[int, float]]) -> None:
+    """End the worker processes ``pids`` (and their children) that are still alive; a pid now
+    used by another process (a different start time) is left alone."""
+    if not pids:
+        return
+    import psutil
+
+    procs = []
+    for pid, created in pids:
+        try:
+            p = psutil.Process(pid)
+            if p.create_time() != created:
+                continue
+            procs += [*p.children(recursive=True), p]
+        except psutil.NoSuchProcess:
+            continue
+    for p in procs:
+        try:
+            p.terminate()
+        except psutil.NoSuchProcess:
+            pass
+    _, alive = psutil.wait_procs(procs, timeout=2)
+    for p in alive:
+        try:
+            p.kill()
+        except psutil.NoSuchProcess:
+            pass
+    psutil.wait_procs(alive, timeout=2)

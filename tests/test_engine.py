@@ -1,0 +1,191 @@
+"""The dask.distributed engine: a real scheduler and two workers started as separate processes on
+127.0.0.1, a job run through the address equal to the serial run, Ctrl-C ending a long job
+promptly, and no process left behind."""
+
+from __future__ import annotations
+
+import os
+import signal
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import numpy as np
+import psutil
+import pytest
+
+from analytics.hands import HAND_PARAMETERS, glove_on_hands
+from havmj.engine import Engine, chunk_size, run
+from havmj.errors import HavmjError
+from havmj.hand_arm import PAPER_OPTIMUM, TABLE1, model
+from havmj.validate import validate, validate_many
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def dask_cli(*args: str) -> subprocess.Popen:
+    return subprocess.Popen(
+        [sys.executable, "-m", "dask", *args],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+        cwd=ROOT,
+    )
+
+
+def wait_for_workers(address: str, n: int, timeout: float = 60.0) -> None:
+    from distributed import Client
+
+    with Client(address, timeout=timeout) as client:
+        client.wait_for_workers(n, timeout=timeout)
+
+
+def all_processes(procs: list[subprocess.Popen]) -> list[psutil.Process]:
+    out = []
+    for p in procs:
+        try:
+            root = psutil.Process(p.pid)
+            out += [root, *root.children(recursive=True)]
+        except psutil.NoSuchProcess:
+            continue
+    return out
+
+
+def rows(m) -> np.ndarray:
+    return np.stack([m.area_palm, m.area_finger, m.peak_palm, m.peak_finger, m.peak_freq_palm_hz], axis=-1)
+
+
+def test_scheduler_and_two_workers_on_localhost_equal_the_serial_run():
+    """`dask scheduler` and two `dask worker` processes (random free ports, no dashboard, one
+    thread each): MuJoCo validations and a 3000-hand population run through the address give the
+    serial results exactly, in input order; afterwards every process is gone."""
+    port = free_port()
+    address = f"tcp://127.0.0.1:{port}"
+    scheduler = dask_cli("scheduler", "--host", "127.0.0.1", "--port", str(port), "--no-dashboard")
+    procs = [scheduler]
+    try:
+        for _ in range(2):
+            worker = ("worker", address, "--nthreads", "1", "--no-dashboard", "--host", "127.0.0.1")
+            procs.append(dask_cli(*worker))
+        wait_for_workers(address, 2)
+        started = all_processes(procs)
+        assert len(started) >= 5  # scheduler, two nannies, two worker processes
+
+        mechs = [model("bare"), model("gloved", "paper-optimum"), model("gloved")]
+        f = [20.0, 240.0]
+        seen = []
+        remote = validate_many(mechs, f, scheduler=address, progress=lambda d, t: seen.append(d))
+        assert [v.model for v in remote] == [m.name for m in mechs] and seen[-1] == len(mechs)
+        for v, m in zip(remote, mechs, strict=True):
+            np.testing.assert_array_equal(v.mujoco, validate(m, f).mujoco)
+
+        rng = np.random.default_rng(5)
+        n = 3000
+        person = [p for p in HAND_PARAMETERS if p not in ("mH", "ks", "cs")]
+        hands = {p: TABLE1[p] * rng.lognormal(0.0, 0.15, n) for p in person}
+        gloves = np.stack([PAPER_OPTIMUM, PAPER_OPTIMUM * 1.2])
+        with Engine(address) as engine:
+            assert engine.n_workers == 2
+            parts = engine.map_slices(
+                glove_on_hands, {"hands": _HandRows(hands)}, item_seconds=2e-4, static={"gloves": gloves}
+            )
+        assert len(parts) > 2  # the work was really split
+        joined = np.concatenate([rows(m) for m in parts], axis=1)
+        np.testing.assert_array_equal(joined, rows(glove_on_hands(hands, gloves)))
+    finally:
+        everything = all_processes(procs)
+        for p in reversed(procs):
+            p.send_signal(signal.SIGTERM)
+        for p in procs:
+            try:
+                p.wait(timeout=20)
+            except subprocess.TimeoutExpired:
+                p.kill()
+        _, alive = psutil.wait_procs(everything, timeout=10)
+    assert alive == []
+    assert all(p.poll() is not None for p in procs)
+
+
+class _HandRows:
+    """A dict of equal-length arrays that slices row-wise (for ``Engine.map_slices``)."""
+
+    def __init__(self, arrays: dict[str, np.ndarray]) -> None:
+        self.arrays = arrays
+
+    def __len__(self) -> int:
+        return len(next(iter(self.arrays.values())))
+
+    def __getitem__(self, s: slice) -> dict[str, np.ndarray]:
+        return {k: v[s] for k, v in self.arrays.items()}
+
+
+LONG_JOB = """
+import sys, time
+from havmj.engine import Engine
+
+def tick(done, total):
+    if done == 1:
+        print("started", flush=True)
+
+try:
+    with Engine(workers=2) as engine:
+        engine.map(time.sleep, [0.25] * 4000, chunk=1, progress=tick)
+except KeyboardInterrupt:
+    print("interrupted", file=sys.stderr)
+    sys.exit(130)
+"""
+
+
+def test_ctrl_c_ends_a_long_job_promptly_and_leaves_no_process():
+    """SIGINT to the whole process group (what a terminal's Ctrl-C does) while a local cluster
+    runs a long job: exit 130 within a few seconds, and every worker process is gone."""
+    proc = subprocess.Popen(
+        [sys.executable, "-c", LONG_JOB],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+        cwd=ROOT,
+        start_new_session=True,
+    )
+    try:
+        line = proc.stdout.readline()
+        assert line.strip() == "started", proc.stderr.read()
+        children = psutil.Process(proc.pid).children(recursive=True)
+        assert len(children) >= 2  # the two worker processes (and multiprocessing's tracker)
+        t0 = time.monotonic()
+        os.killpg(proc.pid, signal.SIGINT)
+        code = proc.wait(timeout=30)
+        elapsed = time.monotonic() - t0
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
+    assert code == 130 and elapsed < 10, (code, elapsed)
+    assert "interrupted" in proc.stderr.read()
+    _, alive = psutil.wait_procs(children, timeout=5)
+    assert alive == []
+
+
+def test_chunk_size_rule():
+    assert chunk_size(100_000, 2, 1e-4) == 3000  # 0.3 s of work per task
+    assert chunk_size(10_000, 2, 1e-4) == 1250  # ... but at least 4 tasks per worker
+    assert chunk_size(100, 2, 1.0) == 1
+    assert chunk_size(0, 2, 1.0) == 1
+
+
+def test_serial_run_and_bad_settings():
+    seen = []
+    assert run(abs, [-1, 2, -3], workers=1, progress=lambda d, t: seen.append((d, t))) == [1, 2, 3]
+    assert seen == [(1, 3), (2, 3), (3, 3)]
+    with pytest.raises(HavmjError, match="workers"):
+        Engine(workers=0)
+    with pytest.raises(HavmjError, match="scheduler"):
+        Engine("localhost")
+    with pytest.raises(HavmjError, match="cannot connect"):
+        Engine(f"tcp://127.0.0.1:{free_port()}").start()
