@@ -14,6 +14,18 @@ window of whole periods: of the one frequency (``method="sine"``), or of the com
 multisine whose frequencies lie on a grid of step ``r`` (window ``1/r``, ``method="multisine"``).
 A multisine excites all frequencies in one run with Schroeder phases and is fitted jointly; it is
 exact for a linear model and as many times cheaper as there are frequencies.
+
+Free response instead of settling (``method="transient"``). Most of a settled run only waits for
+the transient. From rest, the sampled response of the linear discrete-time model is exactly
+``y(k) = y_ss(k) + sum_m c_m mu_m^k``, where ``y_ss`` repeats every ``N`` steps (the window) and the
+``mu_m`` are the eigenvalues of MuJoCo's own one-step map ``x_{k+1} = Phi x_k`` (``step_modes``:
+RK4 on this very model, found by stepping it from unit states, not from the analytic solver). So
+``y(k + N) - y(k) = sum_m c_m mu_m^k (mu_m^N - 1)`` holds for the free response alone: a small least
+squares over ``TRANSIENT_EXTRA * N`` steps gives the ``c_m``, the free response is subtracted over
+the next ``N`` steps, and the window is fitted as before. The run is ``(1 + TRANSIENT_EXTRA) N``
+steps instead of ``N`` plus the settling time (``2.2 s -> 0.3 s`` on the 5 Hz front grid). If the
+model is not what the fit assumes (the difference is not a free response to within
+``TRANSIENT_RESIDUAL`` of the signal), that run is repeated with settling.
 """
 
 from __future__ import annotations
@@ -28,6 +40,7 @@ from typing import Protocol
 import mujoco
 import numpy as np
 from mujoco import rollout
+from threadpoolctl import threadpool_limits
 
 from analytics.hbm import check_frequencies
 from analytics.modes import modes
@@ -44,6 +57,18 @@ MAX_WINDOW = 2.0
 FIT_SAMPLES_PER_PERIOD = 4
 #: Steps per ``rollout`` call, bounding memory on long runs.
 CHUNK_STEPS = 200_000
+#: ``method="transient"``: steps simulated beyond one window to identify the free response, as a
+#: fraction of the window (0.25 leaves the least squares ill-conditioned for the two slow arm
+#: modes of the paper's models; 0.5 gives condition numbers below 100).
+TRANSIENT_EXTRA = 0.25
+#: ``method="transient"``: largest RMS misfit of the free-response model, relative to the RMS of
+#: the response, before a run falls back to settling.
+TRANSIENT_RESIDUAL = 1e-9
+#: Mechanisms packed side by side into one MuJoCo model by ``steady_states`` (``pack``).
+PACK = 10
+#: Packed models per batched ``rollout`` call (bounds the memory of the recorded states: about
+#: 20 MB per packed model on the 5 Hz front grid).
+BATCH_MODELS = 4
 
 _STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
 
@@ -161,6 +186,62 @@ class Excitation(Protocol):
     def f_max_hz(self) -> float: ...
 
 
+def _start(
+    m: mujoco.MjModel, gains: np.ndarray, excitation: Multisine
+) -> tuple[mujoco.MjData, np.ndarray, Callable]:
+    """Data at rest on ``m`` (actuator ``gains`` ``(nu, 2)``, see ``MjcfModel.base_gains``), its full
+    physics state and the control function ``ctrl(t)`` ``(T, nu)``."""
+    dt = m.opt.timestep
+    d = mujoco.MjData(m)
+    delay = m.actuator_delay.copy()
+
+    def ctrl(t: np.ndarray) -> np.ndarray:
+        """``u_i(t) = a_z z_b(t + delay_i) + a_v z_b'(t + delay_i)`` per actuator, ``(T, nu)``:
+        an actuator reading its history ``delay_i`` late sees the base motion at its own time."""
+        z, v = excitation.terms(np.add.outer(np.asarray(t, float), delay))
+        return z * gains[:, 0] + v * gains[:, 1]
+
+    # Prefill the history with the (smooth) signal before t = 0 so that the cubic interpolation
+    # at t in [0, dt] is as accurate as later on; forces before t = 0 never act.
+    for i in range(m.nu):
+        ns = int(m.actuator_history[i, 0])
+        if ns == 0:
+            continue
+        th = -dt * np.arange(ns)[::-1]
+        mujoco.mj_initCtrlHistory(m, d, i, th.copy(), np.ascontiguousarray(ctrl(th)[:, [i]]))
+    x = np.empty(mujoco.mj_stateSize(m, _STATE))
+    mujoco.mj_getState(m, d, x, _STATE)
+    return d, x, ctrl
+
+
+def pack(mechs: list[Mechanism], timestep: float) -> tuple[mujoco.MjModel, list[np.ndarray], np.ndarray]:
+    """Several mechanisms side by side in one MuJoCo model (``havmj.mjcf.build`` of each, attached
+    under the prefixes ``m0_``, ``m1_``, ...; nothing couples them), with time step ``timestep`` s.
+
+    Returns the model, the ``qpos`` indices of each mechanism's DOFs and the actuator gains
+    ``(nu, 2)``. One step of the packed model costs less than one step of each mechanism apart
+    (MuJoCo's fixed cost per step is shared)."""
+    parent = mujoco.MjSpec()
+    parent.compiler.degree = False
+    for i, mech in enumerate(mechs):
+        child = build(mech, timestep=timestep).spec
+        if i == 0:
+            for name in ("timestep", "integrator", "gravity", "disableflags"):
+                setattr(parent.option, name, getattr(child.option, name))
+        for key in list(child.keys):
+            child.delete(key)
+        parent.attach(child, prefix=f"m{i}_", frame=parent.worldbody.add_frame())
+    m = parent.compile()
+    joint = mujoco.mjtObj.mjOBJ_JOINT
+    qpos = [
+        np.array([m.jnt_qposadr[mujoco.mj_name2id(m, joint, f"m{i}_{dof}")] for dof in mech.dofs])
+        for i, mech in enumerate(mechs)
+    ]
+    names = [mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_ACTUATOR, a) for a in range(m.nu)]
+    gains = np.array([(1.0, 0.0) if n.endswith("_spring") else (0.0, 1.0) for n in names]).reshape(-1, 2)
+    return m, qpos, gains
+
+
 class Simulator:
     """A MuJoCo model recompiled from its ``MjSpec`` when the time step changes: built from a
     mechanism (``havmj.mjcf.build``), or an ``MjcfModel`` given as it is, e.g. a file's
@@ -187,6 +268,11 @@ class Simulator:
             self._compiled[dt] = self.mjcf.compile()
         return self._compiled[dt]
 
+    def start(self, m: mujoco.MjModel, excitation: Multisine) -> tuple[mujoco.MjData, np.ndarray, Callable]:
+        """Data at rest on ``m``, its full physics state ``(nstate,)`` and the control function
+        ``ctrl(t)`` ``(T, nu)`` of ``excitation`` (the base motion at ``t + delay``)."""
+        return _start(m, self.gains, excitation)
+
     def run(
         self,
         excitation: Excitation,
@@ -202,25 +288,7 @@ class Simulator:
         many steps (a multisine on a grid), so its samples are computed for one period only."""
         m = self.model(timestep)
         dt = m.opt.timestep
-        d = mujoco.MjData(m)
-        delay = m.actuator_delay.copy()
-
-        def ctrl(t: np.ndarray) -> np.ndarray:
-            """``u_i(t) = a_z z_b(t + delay_i) + a_v z_b'(t + delay_i)`` per actuator, ``(T, nu)``:
-            an actuator reading its history ``delay_i`` late sees the base motion at its own time."""
-            z, v = excitation.terms(np.add.outer(np.asarray(t, float), delay))
-            return z * self.gains[:, 0] + v * self.gains[:, 1]
-
-        # Prefill the history with the (smooth) signal before t = 0 so that the cubic interpolation
-        # at t in [0, dt] is as accurate as later on; forces before t = 0 never act.
-        for i in range(m.nu):
-            ns = int(m.actuator_history[i, 0])
-            if ns == 0:
-                continue  # a static-force actuator: no history
-            th = -dt * np.arange(ns)[::-1]
-            mujoco.mj_initCtrlHistory(m, d, i, th.copy(), np.ascontiguousarray(ctrl(th)[:, [i]]))
-        x = np.empty(mujoco.mj_stateSize(m, _STATE))
-        mujoco.mj_getState(m, d, x, _STATE)
+        d, x, ctrl = self.start(m, excitation)
         keep = np.arange(n_steps + 1) if record is None else np.asarray(record(np.arange(n_steps + 1)))
         t_out = [np.zeros(0)]
         q_out = [np.zeros((0, m.nq))]
@@ -382,6 +450,90 @@ def fit_periodic(t: np.ndarray, y: np.ndarray, freq_hz: np.ndarray, window: floa
     return 2 * Y / n * np.exp(-2j * np.pi * f * t[0]).reshape(-1, *([1] * (y.ndim - 1)))
 
 
+def step_modes(m: mujoco.MjModel) -> np.ndarray:
+    """Eigenvalues ``mu`` ``(2 nv,)`` of MuJoCo's one-step map ``x_{k+1} = Phi x_k``, ``x = [qpos, qvel]``,
+    with zero controls: ``Phi`` column by column from ``mj_step`` on unit states (``mjd_transitionFD``
+    does not support RK4). For a linear model the free response after ``k`` steps is
+    ``sum_m c_m mu_m^k`` exactly."""
+    d = mujoco.MjData(m)
+    nv = m.nv
+    Phi = np.zeros((2 * nv, 2 * nv))
+    for col in range(2 * nv):
+        mujoco.mj_resetData(m, d)
+        (d.qpos if col < nv else d.qvel)[col % nv] = 1.0
+        mujoco.mj_step(m, d)
+        Phi[:, col] = np.concatenate([d.qpos, d.qvel])
+    return np.linalg.eigvals(Phi)
+
+
+def _free_basis(mu: np.ndarray, k: np.ndarray, shift: int | None = None) -> np.ndarray:
+    """Real basis ``(K, 2n)`` of free responses ``sum_m c_m mu_m^k`` over steps ``k`` (``2 Re``,
+    ``-2 Im`` of ``mu^k`` for each complex pair with ``Im mu > 0``, ``mu^k`` for each real ``mu``);
+    with ``shift = N``, of their differences ``y(k + N) - y(k)``, i.e. ``mu^k (mu^N - 1)``."""
+    pairs = mu[mu.imag > 0].astype(complex)
+    lam = np.concatenate([pairs, mu[mu.imag == 0].real.astype(complex)])
+    log = np.log(lam)
+    P = np.exp(np.multiply.outer(np.asarray(k, float), log))
+    if shift is not None:
+        P *= np.exp(shift * log) - 1
+    npair = pairs.size
+    return np.concatenate([2 * P[:, :npair].real, -2 * P[:, :npair].imag, P[:, npair:].real], axis=1)
+
+
+def remove_free_response(y: np.ndarray, mu: np.ndarray, n_win: int, n_extra: int) -> tuple[np.ndarray, float]:
+    """Steady part of ``y`` over steps ``n_extra .. n_extra + n_win - 1``, and the relative RMS misfit.
+
+    ``y`` ``(n_win + n_extra + 1, n)`` holds the DOF positions at steps ``0 .. n_win + n_extra`` of a
+    run from rest whose excitation repeats every ``n_win`` steps; ``mu`` are the model's step
+    eigenvalues (:func:`step_modes`). The differences ``y(k + n_win) - y(k)``, ``k < n_extra``, are
+    the free response alone; their least-squares fit gives its coefficients, and the free response
+    is subtracted over the window."""
+    diff = y[n_win : n_win + n_extra] - y[:n_extra]
+    A = _free_basis(mu, np.arange(n_extra), shift=n_win)
+    scale = np.linalg.norm(A, axis=0)
+    scale[scale == 0] = 1.0
+    coef, *_ = np.linalg.lstsq(A / scale, diff, rcond=1e-12)
+    coef /= scale[:, None]
+    rms_y = max(float(np.sqrt(np.mean(y**2))), np.finfo(float).tiny)
+    misfit = float(np.sqrt(np.mean((diff - A @ coef) ** 2))) / rms_y
+    window = np.arange(n_extra, n_extra + n_win)
+    return y[window] - _free_basis(mu, window) @ coef, misfit
+
+
+def _excitation(fr: np.ndarray) -> Multisine:
+    return Multisine.schroeder(fr) if fr.size > 1 else Multisine.sine(float(fr[0]))
+
+
+def _run_step(mech: Mechanism, fr: np.ndarray, window: float, timestep: float | None) -> float:
+    """Time step (s) of a run: the default (or given) step shortened to a whole number per window."""
+    dt0 = timestep or default_timestep(mech, float(fr.max()))
+    return window / math.ceil(window / dt0 - 1e-9)
+
+
+def _periodic(fr: np.ndarray, window: float) -> bool:
+    cycles = fr * window
+    return bool(np.all(np.abs(cycles - np.round(cycles)) < 1e-9 * np.maximum(1, cycles)))
+
+
+def _settled_run(sim: Simulator, fr: np.ndarray, window: float, dt: float, t_settle: float) -> np.ndarray:
+    """Complex amplitudes ``(len(fr), n)`` per unit base amplitude from one run that settles for
+    ``t_settle`` s and is then fitted over ``window`` s."""
+    n_win = round(window / dt)
+    n_start = math.ceil(t_settle / window - 1e-9) * n_win
+    excitation = _excitation(fr)
+    periodic = _periodic(fr, window)
+    stride = 1 if periodic else max(1, int(1.0 / (FIT_SAMPLES_PER_PERIOD * fr.max() * dt)))
+
+    def record(k, n_start=n_start, n_win=n_win, stride=stride):
+        return k[n_start : n_start + n_win : stride]
+
+    t, q = sim.run(
+        excitation, n_start + n_win, timestep=dt, record=record, period_steps=n_win if periodic else None
+    )
+    amp = fit_periodic(t, q, fr, window) if periodic else fit_harmonics(t, q, fr)
+    return amp * (np.exp(-1j * excitation.phase) / excitation.amplitude)[:, None]
+
+
 def steady_state(
     mech: Mechanism,
     freq_hz: np.ndarray | list[float] | float,
@@ -400,66 +552,47 @@ def steady_state(
     ----------
     mech : the mechanism.
     freq_hz : frequencies in Hz, shape ``(F,)``, each > 0 (duplicates allowed).
-    method : ``"multisine"`` (few runs, all frequencies at once) or ``"sine"`` (one run each).
+    method : ``"multisine"`` (few runs, all frequencies at once, fitted after settling),
+        ``"transient"`` (the same runs, fitted with the free response instead of settling; see the
+        module docstring) or ``"sine"`` (one settled run per frequency).
     timestep : RK4 step in s; default ``havmj.mjcf.default_timestep`` for the highest frequency
         of a run (then shortened so that the fit window is a whole number of steps).
-    tolerance : remaining fraction of the slowest transient at the start of the fit.
+    tolerance : remaining fraction of the slowest transient at the start of a settled fit.
     max_window : longest multisine fit window in s.
     simulator : the model to run (default ``Simulator(mech)``), e.g. a file's.
     progress : called as ``progress(done_runs, total_runs)``.
     exact_timestep : run at exactly ``timestep`` (a file's own step) instead of shortening it to a
         whole number of steps per window; the fit window is then the whole steps that cover it,
-        fitted by least squares (``fit_harmonics``) when that is not whole periods.
+        fitted by least squares (``fit_harmonics``) when that is not whole periods (settled
+        methods only).
     """
-    f_in = check_frequencies(freq_hz, positive=True)
-    if not mech.is_linear:
-        raise HavmjError(
-            f"mechanism {mech.name!r} stiffens (links {', '.join(mech.stiffening_links)}): a multisine or "
-            "unit-amplitude steady state is meaningless; use harmonic_steady_state with an amplitude"
-        )
-    if method not in ("multisine", "sine"):
-        raise HavmjError(f"method: expected 'multisine' or 'sine', got {method!r}")
-    if not (0 < tolerance < 1):
-        raise HavmjError(f"tolerance: the remaining transient fraction must be in (0, 1), got {tolerance!r}")
-    check_number(max_window, "max_window", "s")
-    if timestep is not None:
-        check_number(timestep, "timestep", "s")
+    f_in = _check_settings(freq_hz, method, timestep, tolerance, max_window)
+    _check_linear(mech)
+    if exact_timestep and timestep is None:
+        raise HavmjError("exact_timestep: needs a timestep")
+    if exact_timestep and method == "transient":
+        raise HavmjError("exact_timestep: not with method 'transient' (it needs whole periods per window)")
+    if method == "transient":
+        return steady_states(
+            [mech], f_in, timestep=timestep, tolerance=tolerance, max_window=max_window, progress=progress,
+            simulators=None if simulator is None else [simulator],
+        )[0]  # fmt: skip
     f, inverse = np.unique(f_in, return_inverse=True)
     sim = simulator or Simulator(mech)
-    sigma = modes(mech).slowest_decay_rate
-    t_settle = settling_time(sigma, tolerance)
+    t_settle = settling_time(modes(mech).slowest_decay_rate, tolerance)
     runs = [(np.array([i]), 1.0 / f[i]) for i in range(f.size)] if method == "sine" else plan(f, max_window)
     Z = np.empty((f.size, mech.n_dof), complex)
     start_steps = sim.steps
     t0 = time.perf_counter()
     dts = []
     for done, (idx, window) in enumerate(runs):
-        fr = f[idx]
-        dt0 = timestep or default_timestep(mech, float(fr.max()))
         if exact_timestep:
-            if timestep is None:
-                raise HavmjError("exact_timestep: needs a timestep")
             dt = float(timestep)
-            n_win = math.ceil(window / dt - 1e-9)
-            window = n_win * dt
+            window = math.ceil(window / dt - 1e-9) * dt
         else:
-            dt = window / math.ceil(window / dt0 - 1e-9)
-            n_win = round(window / dt)
+            dt = _run_step(mech, f[idx], window, timestep)
         dts.append(dt)
-        n_start = math.ceil(t_settle / window - 1e-9) * n_win
-        excitation = Multisine.schroeder(fr) if fr.size > 1 else Multisine.sine(float(fr[0]))
-        cycles = fr * window
-        periodic = bool(np.all(np.abs(cycles - np.round(cycles)) < 1e-9 * np.maximum(1, cycles)))
-        stride = 1 if periodic else max(1, int(1.0 / (FIT_SAMPLES_PER_PERIOD * fr.max() * dt)))
-
-        def record(k, n_start=n_start, n_win=n_win, stride=stride):
-            return k[n_start : n_start + n_win : stride]
-
-        t, q = sim.run(
-            excitation, n_start + n_win, timestep=dt, record=record, period_steps=n_win if periodic else None
-        )
-        amp = fit_periodic(t, q, fr, window) if periodic else fit_harmonics(t, q, fr)
-        Z[idx] = amp * (np.exp(-1j * excitation.phase) / excitation.amplitude)[:, None]
+        Z[idx] = _settled_run(sim, f[idx], window, dt, t_settle)
         if progress is not None:
             progress(done + 1, len(runs))
     return SteadyState(
@@ -473,6 +606,178 @@ def steady_state(
         len(runs),
         time.perf_counter() - t0,
     )
+
+
+def _check_linear(mech: Mechanism) -> None:
+    if not mech.is_linear:
+        raise HavmjError(
+            f"mechanism {mech.name!r} stiffens (links {', '.join(mech.stiffening_links)}): a multisine or "
+            "unit-amplitude steady state is meaningless; use harmonic_steady_state with an amplitude"
+        )
+
+
+def _check_settings(freq_hz, method: str, timestep, tolerance, max_window) -> np.ndarray:
+    f_in = check_frequencies(freq_hz, positive=True)
+    if method not in METHODS:
+        raise HavmjError(f"method: expected one of {', '.join(map(repr, METHODS))}, got {method!r}")
+    if not (0 < tolerance < 1):
+        raise HavmjError(f"tolerance: the remaining transient fraction must be in (0, 1), got {tolerance!r}")
+    check_number(max_window, "max_window", "s")
+    if timestep is not None:
+        check_number(timestep, "timestep", "s")
+    return f_in
+
+
+#: Steady-state methods of :func:`steady_state`.
+METHODS = ("multisine", "transient", "sine")
+
+
+def _signature(m: mujoco.MjModel) -> tuple[int, ...]:
+    """Sizes that ``rollout`` needs equal across a list of models."""
+    names = ("nq", "nv", "nu", "na", "nbody", "njnt", "ngeom", "ntendon", "nwrap", "nsensordata", "nmat")
+    return (*(int(getattr(m, a)) for a in names), mujoco.mj_stateSize(m, _STATE))
+
+
+def _packs(members: list[tuple], threads: int, most: int = PACK) -> list[list[list[tuple]]]:
+    """``members`` (all alike) in equal packs of at most about ``most``, as many packs as a multiple
+    of ``threads`` where there are enough members (so that every thread gets the same work), the
+    last slots filled with copies of the last member marked as padding; grouped into batches of
+    ``BATCH_MODELS`` packs, one ``rollout`` call each."""
+    n = len(members)
+    n_packs = math.ceil(n / most)
+    if n >= threads:
+        n_packs = math.ceil(n_packs / threads) * threads
+    n_packs = min(n_packs, n)
+    size = math.ceil(n / n_packs)
+    slots = members + [(*members[-1][:-1], True)] * (n_packs * size - n)
+    packs = [slots[p * size : (p + 1) * size] for p in range(n_packs)]
+    per_call = max(threads, BATCH_MODELS // threads * threads)
+    return [packs[b : b + per_call] for b in range(0, len(packs), per_call)]
+
+
+def steady_states(
+    mechs: list[Mechanism],
+    freq_hz: np.ndarray | list[float] | float,
+    *,
+    threads: int = 1,
+    timestep: float | None = None,
+    tolerance: float = SETTLE_TOLERANCE,
+    max_window: float = MAX_WINDOW,
+    progress: Callable[[int, int], None] | None = None,
+    simulators: list[Simulator] | None = None,
+) -> list[SteadyState]:
+    """``steady_state(mech, freq_hz, method="transient")`` for many mechanisms at once.
+
+    The runs of all mechanisms with the same time step and length go through batched ``rollout``
+    calls (``BATCH_MODELS`` models each) over ``threads`` threads of MuJoCo's own pool; the
+    results are those of one mechanism at a time, exactly. A run whose frequencies do not fill whole
+    periods of its window, or whose free-response fit misses by more than ``TRANSIENT_RESIDUAL``,
+    is settled instead (``method="multisine"``). ``progress(done, total)`` counts mechanism runs.
+    ``simulators``: run these models as they are (e.g. files' own), one per model, not packed.
+    """
+    f_in = _check_settings(freq_hz, "transient", timestep, tolerance, max_window)
+    for mech in mechs:
+        _check_linear(mech)
+    if isinstance(threads, bool) or not isinstance(threads, int) or threads < 1:
+        raise HavmjError(f"threads: must be an integer >= 1, got {threads!r}")
+    # The fits are small least squares: a multi-threaded BLAS only adds synchronisation (100x
+    # slower on a loaded 2-core machine); MuJoCo's own threads do the parallel work.
+    with threadpool_limits(limits=1, user_api="blas"):
+        return _steady_states(mechs, f_in, threads, timestep, tolerance, max_window, progress, simulators)
+
+
+def _steady_states(mechs, f_in, threads, timestep, tolerance, max_window, progress, simulators):
+    f, inverse = np.unique(f_in, return_inverse=True)
+    own = simulators is not None
+    sims = simulators or [Simulator(m) for m in mechs]
+    start_steps = [s.steps for s in sims]
+    runs = plan(f, max_window)
+    Z = [np.empty((f.size, m.n_dof), complex) for m in mechs]
+    dts: list[list[float]] = [[] for _ in mechs]
+    settled: set[int] = set()
+    t0 = time.perf_counter()
+    total, done = len(mechs) * len(runs), 0
+
+    def settle(i: int, idx: np.ndarray, window: float, dt: float) -> None:
+        t_settle = settling_time(modes(mechs[i]).slowest_decay_rate, tolerance)
+        Z[i][idx] = _settled_run(sims[i], f[idx], window, dt, t_settle)
+        settled.add(i)
+
+    def finish(i, single, q, idx, window, n_win, n_extra, excitation) -> None:
+        """Amplitudes of mechanism ``i`` from its positions ``q`` at steps ``0 .. n_win + n_extra``."""
+        dt = single.opt.timestep
+        sims[i].steps += n_win + n_extra
+        if not np.all(np.isfinite(q)):
+            raise HavmjError(
+                f"MuJoCo simulation of {mechs[i].name!r} became unstable at timestep {dt!r} s; "
+                "use a smaller timestep"
+            )
+        steady, misfit = remove_free_response(q, step_modes(single), n_win, n_extra)
+        if misfit > TRANSIENT_RESIDUAL:
+            settle(i, idx, window, dt)
+            return
+        amp = fit_periodic(dt * np.arange(n_extra, n_extra + n_win), steady, f[idx], window)
+        Z[i][idx] = amp * (np.exp(-1j * excitation.phase) / excitation.amplitude)[:, None]
+
+    for idx, window in runs:
+        fr = f[idx]
+        excitation = _excitation(fr)
+        groups: dict[tuple, list[tuple[int, mujoco.MjModel, int, int, bool]]] = {}
+        for i, mech in enumerate(mechs):
+            dt = _run_step(mech, fr, window, timestep)
+            dts[i].append(dt)
+            if not _periodic(fr, window):
+                settle(i, idx, window, dt)
+                done += 1
+                continue
+            m = sims[i].model(dt)
+            n_win = round(window / dt)
+            n_extra = math.ceil(TRANSIENT_EXTRA * n_win)
+            groups.setdefault((dt, n_win, n_extra, *_signature(m)), []).append((i, m, n_win, n_extra, False))
+        for members in groups.values():
+            n_win, n_extra = members[0][2], members[0][3]
+            n_steps = n_win + n_extra
+            dt = members[0][1].opt.timestep
+            for batch in _packs(members, threads, 1 if own else PACK):
+                if own:  # the simulators' own models, e.g. files' (packing would rebuild them)
+                    built = [(mp[0][1], [np.arange(mp[0][1].nq)], sims[mp[0][0]].gains) for mp in batch]
+                else:
+                    built = [pack([mechs[i] for i, *_ in mp], dt) for mp in batch]
+                x0, u = [], []
+                for m, _, gains in built:
+                    _, x, ctrl = _start(m, gains, excitation)
+                    x0.append(x)
+                    u.append(ctrl(dt * np.arange(n_win))[np.arange(n_steps) % n_win])
+                models = [m for m, _, _ in built]
+                datas = [mujoco.MjData(models[0]) for _ in range(min(threads, len(models)))]
+                states, _ = rollout.rollout(models, datas, np.array(x0), np.array(u))
+                for mp, (_, qpos, _), st in zip(batch, built, states, strict=True):
+                    for (i, single, *_, pad), qi in zip(mp, qpos, strict=True):
+                        if pad:
+                            continue
+                        q = np.concatenate([np.zeros((1, qi.size)), st[:, 1 + qi]])
+                        finish(i, single, q, idx, window, n_win, n_extra, excitation)
+                        done += 1
+                        if progress is not None:
+                            progress(done, total)
+    wall = time.perf_counter() - t0
+    out = []
+    for i, mech in enumerate(mechs):
+        t_settle = settling_time(modes(mech).slowest_decay_rate, tolerance) if i in settled else 0.0
+        out.append(
+            SteadyState(
+                f_in,
+                Z[i][inverse],
+                mech.dofs,
+                "transient",
+                float(min(dts[i])),
+                float(t_settle),
+                sims[i].steps - start_steps[i],
+                len(runs),
+                wall / len(mechs),
+            )
+        )
+    return out
 
 
 # --- nonlinear mechanisms: harmonics of the periodic steady state ----------------------------------

@@ -17,11 +17,11 @@ from typing import Any
 
 import numpy as np
 
-from analytics.hbm import frequency_grid, frequency_response
+from analytics.hbm import check_frequencies, frequency_grid, frequency_response
 from analytics.time_domain import steady_state as ivp_steady_state
 from havmj.errors import HavmjError, check_integer, check_number
 from havmj.mechanism import Mechanism
-from havmj.simulate import steady_state
+from havmj.simulate import steady_state, steady_states
 
 #: Default largest relative error of the complex amplitude, for every DOF and frequency.
 TOLERANCE = 1e-4
@@ -58,6 +58,7 @@ class Validation:
     mujoco_seconds: float = 0.0
     solve_ivp_seconds: float = 0.0
     integrator: str = "RK4"
+    method: str = "multisine"
 
     @property
     def max_rel_error(self) -> float:
@@ -84,6 +85,7 @@ class Validation:
             "passed": self.passed,
             "mujoco": {
                 "integrator": self.integrator,
+                "method": self.method,
                 "timestep_s": self.timestep,
                 "settling_time_s": self.settling_time,
                 "steps": self.steps,
@@ -99,6 +101,11 @@ class Validation:
             }
         return out
 
+    def _how(self) -> str:
+        if self.method == "transient" and self.settling_time == 0:
+            return "fitted with MuJoCo's free response, no settling"
+        return f"settling {self.settling_time:.3g} s"
+
     def table(self) -> str:
         """A text table: per frequency, the relative error of every DOF (MuJoCo vs HBM)."""
         head = f"{'freq_hz':>9}  " + "  ".join(f"{d:>9}" for d in self.dofs) + f"  {'max':>9}"
@@ -106,8 +113,7 @@ class Validation:
             head += f"  {'ivp_max':>9}"
         lines = [
             f"model {self.model}: relative error |Z_mujoco - Z_hbm| / |Z_hbm| per DOF "
-            f"({self.integrator}, dt = {self.timestep:g} s, settling {self.settling_time:.3g} s, "
-            f"{self.steps} steps)",
+            f"({self.integrator}, dt = {self.timestep:g} s, {self._how()}, {self.steps} steps)",
             head,
         ]
         for j, f in enumerate(self.freq_hz):
@@ -173,6 +179,7 @@ def validate(
         ss.runs,
         ss.wall_time,
         ivp_seconds,
+        method=ss.method,
     )
 
 
@@ -187,6 +194,17 @@ def validate_one(item: Mechanism | str | Path, freq_hz: np.ndarray | list[float]
     return validate_as_is(item, freq_hz, **kwargs)
 
 
+#: ``validate`` settings the batched path of ``validate_many`` understands.
+_BATCH_SETTINGS = {"tolerance", "timestep", "solve_ivp"}
+
+
+def _validate_item(item: Mechanism | str | Path, freq_hz, method: str, **kwargs: Any) -> Any:
+    """``validate_one`` with ``method`` for a mechanism (a file is run as it stands)."""
+    if isinstance(item, Mechanism):
+        return validate(item, freq_hz, method=method, **kwargs)
+    return validate_one(item, freq_hz, **kwargs)
+
+
 def validate_many(
     mechs: Sequence[Mechanism | str | Path],
     freq_hz: np.ndarray | list[float],
@@ -194,23 +212,80 @@ def validate_many(
     workers: int = 1,
     scheduler: str | None = None,
     progress: Callable[[int, int], None] | None = None,
+    method: str = "transient",
     **kwargs: Any,
 ) -> list[Any]:
     """``validate`` for many mechanisms (e.g. every design of a Pareto front), in input order; an
     item that is a path is an MJCF file, validated as it stands (``validate_one``: a
     ``FileValidation`` instead of a ``Validation``).
 
-    With ``workers > 1`` the mechanisms are spread over a local dask.distributed cluster of that
-    many processes; with ``scheduler`` (``tcp://host:port``) over a running cluster
-    (``havmj.engine``). ``progress(done, total)`` counts mechanisms. ``kwargs`` go to ``validate``
-    (not its per-run ``progress``).
+    Without ``scheduler``, the mechanisms run in this process with ``method="transient"`` (the
+    default: MuJoCo's free response fitted instead of settling, ``havmj.simulate``) as batched,
+    packed MuJoCo rollouts over ``workers`` threads of MuJoCo's own pool (no process start-up); the
+    results are those of ``validate(mech, freq_hz, method="transient")`` exactly. Files (and other
+    methods) go to a local dask.distributed cluster of ``workers`` processes (one at a time when
+    ``workers == 1``). With ``scheduler`` (``tcp://host:port``) every item goes to that running
+    cluster, one per task (``havmj.engine``). ``kwargs`` go to ``validate`` / ``validate_one``;
+    ``progress(done, total)`` counts items.
     """
     from havmj.engine import run
 
     check_integer(workers, "workers", 1)
-    job = functools.partial(validate_one, freq_hz=freq_hz, **kwargs)
-    # One mechanism per task: each costs far more than a task's scheduling round trip.
-    return run(job, list(mechs), scheduler=scheduler, workers=workers, chunk=1, progress=progress)
+    items = list(mechs)
+    job = functools.partial(_validate_item, freq_hz=freq_hz, method=method, **kwargs)
+    if scheduler is not None:
+        # One item per task: each costs far more than a task's scheduling round trip.
+        return run(job, items, scheduler=scheduler, chunk=1, progress=progress)
+    batchable = method == "transient" and not kwargs.get("solve_ivp") and set(kwargs) <= _BATCH_SETTINGS
+    batch = [i for i, m in enumerate(items) if batchable and isinstance(m, Mechanism)]
+    rest = [i for i in range(len(items)) if i not in set(batch)]
+    out: list[Any] = [None] * len(items)
+    done = [0]
+
+    def tick(n: int, _total: int) -> None:
+        if progress is not None:
+            progress(done[0] + n, len(items))
+
+    if batch:
+        tolerance = kwargs.get("tolerance", TOLERANCE)
+        check_number(tolerance, "tolerance", "(relative)")
+        f = check_frequencies(freq_hz, positive=True)
+        mech_batch = [items[i] for i in batch]
+        states = steady_states(
+            mech_batch,
+            f,
+            threads=workers,
+            timestep=kwargs.get("timestep"),
+            progress=_per_mechanism(tick, len(batch)),
+        )
+        for i, m, ss in zip(batch, mech_batch, states, strict=True):
+            hbm = frequency_response(m, ss.freq_hz).response
+            error = relative_error(ss.response, hbm)
+            out[i] = Validation(
+                m.name, ss.freq_hz, m.dofs, ss.response, hbm, error, float(tolerance),
+                timestep=ss.timestep, settling_time=ss.settling_time, steps=ss.steps, runs=ss.runs,
+                mujoco_seconds=ss.wall_time, method=ss.method,
+            )  # fmt: skip
+        done[0] = len(batch)
+    if rest:
+        for i, v in zip(
+            rest, run(job, [items[i] for i in rest], workers=workers, chunk=1, progress=tick), strict=True
+        ):
+            out[i] = v
+    return out
+
+
+def _per_mechanism(progress: Callable[[int, int], None], n: int) -> Callable[[int, int], None]:
+    """``steady_states`` counts mechanism runs; report whole mechanisms (``n`` in all) instead."""
+    last = [0]
+
+    def tick(done: int, total: int) -> None:
+        mechanisms = done * n // total
+        if mechanisms != last[0]:
+            last[0] = mechanisms
+            progress(mechanisms, n)
+
+    return tick
 
 
 # --- nonlinear mechanisms: MuJoCo, solve_ivp and multi-harmonic balance, per harmonic ------------

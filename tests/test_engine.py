@@ -83,8 +83,10 @@ def test_scheduler_and_two_workers_on_localhost_equal_the_serial_run():
         seen = []
         remote = validate_many(mechs, f, scheduler=address, progress=lambda d, t: seen.append(d))
         assert [v.model for v in remote] == [m.name for m in mechs] and seen[-1] == len(mechs)
-        for v, m in zip(remote, mechs, strict=True):
-            np.testing.assert_array_equal(v.mujoco, validate(m, f).mujoco)
+        local = validate_many(mechs, f)
+        for v, w, m in zip(remote, local, mechs, strict=True):
+            np.testing.assert_array_equal(v.mujoco, validate(m, f, method="transient").mujoco)
+            np.testing.assert_array_equal(v.mujoco, w.mujoco)
 
         rng = np.random.default_rng(5)
         n = 3000

@@ -106,8 +106,8 @@ def test_cli_bad_input_has_no_traceback(tmp_path):
 
 
 def test_validate_many_in_processes_equals_one_at_a_time():
-    """A local dask.distributed cluster gives the same answers as a plain loop, in input order,
-    with progress counted in mechanisms."""
+    """Two threads of batched MuJoCo rollouts give the same answers as a plain loop, in input
+    order, with progress counted in mechanisms."""
     from havmj.validate import validate_many
 
     mechs = [model("bare"), model("gloved", "paper-optimum"), model("gloved")]
@@ -117,8 +117,8 @@ def test_validate_many_in_processes_equals_one_at_a_time():
     assert [v.model for v in parallel] == [m.name for m in mechs]
     assert seen[-1] == (3, 3) and [d for d, _ in seen] == sorted(d for d, _ in seen)
     for v, m in zip(parallel, mechs, strict=True):
-        np.testing.assert_array_equal(v.mujoco, validate(m, f).mujoco)
-        assert v.passed
+        np.testing.assert_array_equal(v.mujoco, validate(m, f, method="transient").mujoco)
+        assert v.passed and v.method == "transient"
 
 
 def test_validate_many_rejects_bad_workers():

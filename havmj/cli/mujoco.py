@@ -65,8 +65,10 @@ def register(sub) -> None:
     common.add_grid(p, fmin=5.0, fmax=500.0, df=5.0)
     p.add_argument("--tolerance", type=float, default=1e-4, help="largest relative error |dZ|/|Z| allowed")
     p.add_argument(
-        "--method", choices=("multisine", "sine"), default="multisine",
-        help="one multisine run for all frequencies, or one single-sine run per frequency",
+        "--method", choices=("multisine", "transient", "sine"), default="multisine",
+        help="one multisine run for all frequencies fitted after settling; the same run fitted "
+        "together with MuJoCo's own free response instead of settling (about 6x fewer steps on "
+        "the default grid); or one settled single-sine run per frequency",
     )  # fmt: skip
     p.add_argument(
         "--timestep", type=float, default=None, help="RK4 time step in s (default: from the modes)"
