@@ -202,13 +202,15 @@ class Engine:
         *,
         item_seconds: float,
         static: Mapping[str, Any] | None = None,
+        chunk: int | None = None,
         progress: Progress | None = None,
     ) -> list[Any]:
         """``fn(**{k: v[i:j]}, **static)`` for consecutive slices ``i:j`` along the first axis of
         every array of ``arrays`` (all the same length), in order; the caller joins the parts.
 
         ``static`` values are sent to every worker once (e.g. the glove designs), not per task.
-        ``item_seconds``: the cost of one row, which sets the slice length.
+        ``item_seconds``: the cost of one row, which sets the slice length (``chunk`` rows per
+        task overrides the rule).
         """
         lengths = {len(v) for v in arrays.values()}
         if len(lengths) != 1:
@@ -216,7 +218,7 @@ class Engine:
         total = lengths.pop()
         if total == 0:
             return []
-        size = chunk_size(total, self.n_workers, item_seconds)
+        size = chunk or chunk_size(total, self.n_workers, item_seconds)
         shared = {}
         if static:
             shared = {k: self.client.scatter(v, broadcast=True, hash=False) for k, v in static.items()}
