@@ -72,11 +72,15 @@ def _check_workers(workers: int | None) -> None:
         raise HavmjError(f"workers: must be an integer >= 1, got {workers!r}")
 
 
-def _check_scheduler(scheduler: str | None) -> None:
-    if scheduler is None:
+def _check_scheduler(scheduler) -> None:
+    if scheduler is None or _is_client(scheduler):
         return
     if not isinstance(scheduler, str) or "://" not in scheduler or not scheduler.split("://", 1)[1]:
         raise HavmjError(f"scheduler: expected an address like tcp://host:8786, got {scheduler!r}")
+
+
+def _is_client(obj: object) -> bool:
+    return type(obj).__name__ == "Client" and hasattr(obj, "submit") and hasattr(obj, "scheduler_info")
 
 
 def _apply(fn: Callable[[Any], Any], chunk: Sequence[Any]) -> list[Any]:
@@ -92,15 +96,17 @@ class Engine:
 
     Parameters
     ----------
-    scheduler : address of a running scheduler (``tcp://host:port``), or ``None`` for an
-        in-process ``LocalCluster``.
+    scheduler : address of a running scheduler (``tcp://host:port``), a ``distributed.Client``
+        already connected to one (e.g. from dask-gateway's ``cluster.get_client()``; it is left
+        open), or ``None`` for an in-process ``LocalCluster``.
     workers : worker processes of the local cluster (default: one per core); ignored with a
         ``scheduler`` address (the cluster has the workers it has).
+    connect_timeout : seconds to wait for a ``scheduler`` address to answer.
 
     Use as a context manager; the cluster (if local) lives until the context ends.
     """
 
-    def __init__(self, scheduler: str | None = None, workers: int | None = None) -> None:
+    def __init__(self, scheduler=None, workers: int | None = None, connect_timeout: float = 10.0) -> None:
         _check_scheduler(scheduler)
         _check_workers(workers)
         self.scheduler = scheduler
@@ -108,6 +114,8 @@ class Engine:
         self.client = None
         self.cluster = None
         self._pids: set[tuple[int, float]] = set()
+        self._own_client = not _is_client(scheduler)
+        self.connect_timeout = float(connect_timeout)
         self.start_seconds = 0.0
 
     # --- lifetime ---------------------------------------------------------------------------------
@@ -127,11 +135,14 @@ class Engine:
                 )
             self._pids = _worker_pids(self.cluster)
             self.client = Client(self.cluster)
+        elif not self._own_client:
+            self.client = self.scheduler
         else:
             try:
-                self.client = Client(self.scheduler, timeout=10)
-            except (OSError, TimeoutError) as exc:
-                raise HavmjError(f"scheduler: cannot connect to {self.scheduler!r} ({exc})") from None
+                self.client = Client(self.scheduler, timeout=self.connect_timeout)
+            except Exception as exc:  # OSError, TimeoutError or a group of them
+                reason = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
+                raise HavmjError(f"scheduler: cannot connect to {self.scheduler!r} ({reason})") from None
         self.start_seconds = time.perf_counter() - t0
         return self
 
@@ -145,6 +156,8 @@ class Engine:
         """Close the client and (if local) the cluster; end any worker process still alive."""
         client, cluster = self.client, self.cluster
         self.client = self.cluster = None
+        if not self._own_client:
+            client = None
         for obj in (client, cluster):
             if obj is None:
                 continue
@@ -253,7 +266,7 @@ def run(
     fn: Callable[[Any], Any],
     items: Sequence[Any],
     *,
-    scheduler: str | None = None,
+    scheduler=None,
     workers: int | None = None,
     item_seconds: float | None = None,
     chunk: int | None = None,

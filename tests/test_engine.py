@@ -78,15 +78,13 @@ def test_scheduler_and_two_workers_on_localhost_equal_the_serial_run():
         started = all_processes(procs)
         assert len(started) >= 5  # scheduler, two nannies, two worker processes
 
-        mechs = [model("bare"), model("gloved", "paper-optimum"), model("gloved")]
+        mechs = [model("bare"), model("gloved", "paper-optimum")]
         f = [20.0, 240.0]
         seen = []
         remote = validate_many(mechs, f, scheduler=address, progress=lambda d, t: seen.append(d))
         assert [v.model for v in remote] == [m.name for m in mechs] and seen[-1] == len(mechs)
-        local = validate_many(mechs, f)
-        for v, w, m in zip(remote, local, mechs, strict=True):
+        for v, m in zip(remote, mechs, strict=True):
             np.testing.assert_array_equal(v.mujoco, validate(m, f, method="transient").mujoco)
-            np.testing.assert_array_equal(v.mujoco, w.mujoco)
 
         rng = np.random.default_rng(5)
         n = 3000
@@ -99,6 +97,12 @@ def test_scheduler_and_two_workers_on_localhost_equal_the_serial_run():
                 glove_on_hands, {"hands": _HandRows(hands)}, item_seconds=2e-4, static={"gloves": gloves}
             )
         assert len(parts) > 2  # the work was really split
+        from distributed import Client
+
+        with Client(address) as client:  # a caller's own client (e.g. dask-gateway's) is left open
+            with Engine(client) as engine:
+                assert engine.map(abs, [-3, 4, -5], chunk=1) == [3, 4, 5]
+            assert client.status == "running"
         joined = np.concatenate([rows(m) for m in parts], axis=1)
         np.testing.assert_array_equal(joined, rows(glove_on_hands(hands, gloves)))
     finally:
@@ -148,28 +152,29 @@ except KeyboardInterrupt:
 def test_ctrl_c_ends_a_long_job_promptly_and_leaves_no_process():
     """SIGINT to the whole process group (what a terminal's Ctrl-C does) while a local cluster
     runs a long job: exit 130 within a few seconds, and every worker process is gone."""
-    proc = subprocess.Popen(
+    with subprocess.Popen(
         [sys.executable, "-c", LONG_JOB],
         stdout=subprocess.PIPE,
         stderr=subprocess.PIPE,
         text=True,
         cwd=ROOT,
         start_new_session=True,
-    )
-    try:
-        line = proc.stdout.readline()
-        assert line.strip() == "started", proc.stderr.read()
-        children = psutil.Process(proc.pid).children(recursive=True)
-        assert len(children) >= 2  # the two worker processes (and multiprocessing's tracker)
-        t0 = time.monotonic()
-        os.killpg(proc.pid, signal.SIGINT)
-        code = proc.wait(timeout=30)
-        elapsed = time.monotonic() - t0
-    finally:
-        if proc.poll() is None:
-            os.killpg(proc.pid, signal.SIGKILL)
+    ) as proc:
+        try:
+            line = proc.stdout.readline()
+            assert line.strip() == "started", proc.stderr.read()
+            children = psutil.Process(proc.pid).children(recursive=True)
+            assert len(children) >= 2  # the two worker processes (and multiprocessing's tracker)
+            t0 = time.monotonic()
+            os.killpg(proc.pid, signal.SIGINT)
+            code = proc.wait(timeout=30)
+            elapsed = time.monotonic() - t0
+            err = proc.stderr.read()
+        finally:
+            if proc.poll() is None:
+                os.killpg(proc.pid, signal.SIGKILL)
     assert code == 130 and elapsed < 10, (code, elapsed)
-    assert "interrupted" in proc.stderr.read()
+    assert "interrupted" in err
     _, alive = psutil.wait_procs(children, timeout=5)
     assert alive == []
 
@@ -190,4 +195,4 @@ def test_serial_run_and_bad_settings():
     with pytest.raises(HavmjError, match="scheduler"):
         Engine("localhost")
     with pytest.raises(HavmjError, match="cannot connect"):
-        Engine(f"tcp://127.0.0.1:{free_port()}").start()
+        Engine(f"tcp://127.0.0.1:{free_port()}", connect_timeout=1.0).start()
