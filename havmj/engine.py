@@ -125,14 +125,21 @@ class Engine:
         t0 = time.perf_counter()
         if self.scheduler is None:
             n = self.requested_workers or default_workers()
-            with _sigint_ignored():
-                self.cluster = LocalCluster(
-                    n_workers=n,
-                    threads_per_worker=1,
-                    processes=True,
-                    dashboard_address=None,
-                    silence_logs=logging.ERROR,
-                )
+            for attempt in range(2):  # a worker process can fail to start on a loaded machine
+                try:
+                    with _sigint_ignored():
+                        self.cluster = LocalCluster(
+                            n_workers=n,
+                            threads_per_worker=1,
+                            processes=True,
+                            dashboard_address=None,
+                            silence_logs=logging.ERROR,
+                        )
+                    break
+                except Exception as exc:
+                    if attempt:
+                        reason = f"could not start {n} local worker processes ({exc})"
+                        raise HavmjError(f"workers: {reason}") from None
             self._pids = _worker_pids(self.cluster)
             self.client = Client(self.cluster)
         elif not self._own_client:
