@@ -65,7 +65,7 @@ class FrontValidation:
     """Every front design simulated in MuJoCo against its exact solution.
 
     ``max_rel_error`` ``(P,)``: each design's largest relative error of the complex amplitude over
-    every DOF and ``freq_hz`` (Hz); ``tolerance`` the pass bound; ``workers`` the processes used.
+    every DOF and ``freq_hz`` (Hz); ``tolerance`` the pass bound; ``workers`` the threads used.
     """
 
     freq_hz: np.ndarray
@@ -214,12 +214,13 @@ def validate_knee(run_result: OptimizeResult, check: Recheck) -> Validation:
     return validate(mech, sorted(x for x in freqs if 0 < x <= f[-1]))
 
 
-def validate_front(result: OptimizeResult, workers: int = 2) -> FrontValidation:
-    """Every front design in MuJoCo at ``DEFAULT_FREQS_HZ`` against its exact solution, spread over
-    ``workers`` processes."""
+def validate_front(result: OptimizeResult, workers: int = 2, scheduler: str | None = None) -> FrontValidation:
+    """Every front design in MuJoCo at ``DEFAULT_FREQS_HZ`` against its exact solution
+    (``havmj.validate.validate_many``: batched rollouts over ``workers`` threads, or the running
+    dask.distributed cluster at ``scheduler``, ``tcp://host:port``)."""
     t0 = time.perf_counter()
     mechs = [GLOVED.mechanism(result.parameters(i), name=f"gloved-front-{i}") for i in range(len(result.F))]
-    checks = validate_many(mechs, DEFAULT_FREQS_HZ, workers=workers)
+    checks = validate_many(mechs, DEFAULT_FREQS_HZ, workers=workers, scheduler=scheduler)
     return FrontValidation(
         DEFAULT_FREQS_HZ,
         np.array([v.max_rel_error for v in checks]),
@@ -237,13 +238,15 @@ def run(
     validate_knee_design: bool = False,
     validate_front_designs: bool = False,
     workers: int = 2,
+    scheduler: str | None = None,
     progress: Callable[[Progress], None] | None = None,
     step: Callable[[str], None] | None = None,
 ) -> DesignRun:
     """The whole design job: optimise (``settings``, ``bounds``) for the hand of ``params`` (a set
     name, a parameter file or a mapping; default Table 1's), re-check the front, and optionally
-    validate the knee or every front design in MuJoCo (``workers`` processes). ``progress`` gets
-    every generation, ``step`` a line before each MuJoCo stage."""
+    validate the knee or every front design in MuJoCo (``workers`` threads, or the cluster at
+    ``scheduler``, see ``validate_front``). ``progress`` gets every generation, ``step`` a line
+    before each MuJoCo stage."""
     settings.check()
     check_integer(workers, "workers", 1)
     hand = parameters(params)
@@ -256,8 +259,9 @@ def run(
         knee = validate_knee(result, check)
     if validate_front_designs:
         if step is not None:
-            step(f"validate every front design in MuJoCo ({len(result.F)} designs, {workers} processes)")
-        front = validate_front(result, workers)
+            where = scheduler or f"{workers} threads"
+            step(f"validate every front design in MuJoCo ({len(result.F)} designs, {where})")
+        front = validate_front(result, workers, scheduler)
     label = "table1" if params is None else params if isinstance(params, str) else "custom"
     return DesignRun(result, check, str(label), knee, front)
 
