@@ -240,10 +240,10 @@ def _hqr(a, n, wr, wi):
 
 # --- small dense complex LU ----------------------------------------------------------------------
 @njit(cache=True, error_model="numpy")
-def _lu(P, piv, n):
+def _lu(P, piv, inv, n):
     """LU factorisation with partial pivoting of complex ``P[:n, :n]`` in place (pivots chosen by
-    ``|Re| + |Im|``); a zero pivot is replaced by ``eps * max|P|`` (so that inverse iteration on a
-    singular matrix works)."""
+    ``|Re| + |Im|``, their reciprocals in ``inv``); a zero pivot is replaced by ``eps * max|P|``
+    (so that inverse iteration on a singular matrix works)."""
     scale = 0.0
     for i in range(n):
         for j in range(n):
@@ -263,16 +263,18 @@ def _lu(P, piv, n):
                 P[k, j], P[best, j] = P[best, j], P[k, j]
         if big < tiny:
             P[k, k] = tiny
-        inv = 1.0 / P[k, k]
+        d = P[k, k]
+        r = 1.0 / (d.real * d.real + d.imag * d.imag)
+        inv[k] = complex(d.real * r, -d.imag * r)
         for i in range(k + 1, n):
-            f = P[i, k] * inv
+            f = P[i, k] * inv[k]
             P[i, k] = f
             for j in range(k + 1, n):
                 P[i, j] -= f * P[k, j]
 
 
 @njit(cache=True, error_model="numpy")
-def _lu_solve(P, piv, x, n, lower):
+def _lu_solve(P, piv, inv, x, n, lower):
     """Solve with the factors of :func:`_lu` in place of ``x`` (``lower=False``: ``U x = b`` only)."""
     if lower:
         for k in range(n):
@@ -288,7 +290,7 @@ def _lu_solve(P, piv, x, n, lower):
         acc = x[i]
         for j in range(i + 1, n):
             acc -= P[i, j] * x[j]
-        x[i] = acc / P[i, i]
+        x[i] = acc * inv[i]
 
 
 @njit(cache=True, error_model="numpy")
@@ -309,6 +311,7 @@ def direct_solve(M, C, K, kb, cb, omega, out):
     N, nd = kb.shape
     P = np.empty((nd, nd), np.complex128)
     piv = np.empty(nd, np.int64)
+    inv = np.empty(nd, np.complex128)
     x = np.empty(nd, np.complex128)
     for d in range(N):
         for jf in range(omega.size):
@@ -317,34 +320,35 @@ def direct_solve(M, C, K, kb, cb, omega, out):
                 for j in range(nd):
                     P[i, j] = complex(K[d, i, j] - w * w * M[d, i, j], w * C[d, i, j])
                 x[i] = complex(kb[d, i], w * cb[d, i])
-            _lu(P, piv, nd)
-            _lu_solve(P, piv, x, nd, True)
+            _lu(P, piv, inv, nd)
+            _lu_solve(P, piv, inv, x, nd, True)
             for i in range(nd):
                 out[d, jf, i] = x[i]
 
 
 # --- decomposition -------------------------------------------------------------------------------
 @njit(cache=True, error_model="numpy")
-def _mode(M, C, K, lam, P, piv, phi, nd, scale):
+def _mode(M, C, K, lam, P, piv, inv, phi, nd, scale):
     """Mode shape ``phi`` ``(n,)`` (max-abs 1) at the pole ``lam``: the null vector of
     ``P(lam) = lam^2 M + lam C + K`` by two steps of inverse iteration. ``P`` is equilibrated
     (``D P D``, ``D = |diag P|^-1/2``) before its LU, so that bodies with very different masses and
     stiffnesses are resolved alike."""
+    lam2 = lam * lam
     for i in range(nd):
         for j in range(nd):
-            P[i, j] = lam * lam * M[i, j] + lam * C[i, j] + K[i, j]
+            P[i, j] = lam2 * M[i, j] + lam * C[i, j] + K[i, j]
     for i in range(nd):
         di = abs(P[i, i])
         scale[i] = 1.0 / math.sqrt(di) if di > 0.0 else 1.0
     for i in range(nd):
         for j in range(nd):
             P[i, j] *= scale[i] * scale[j]
-    _lu(P, piv, nd)
+    _lu(P, piv, inv, nd)
     for i in range(nd):
         phi[i] = 1.0
-    _lu_solve(P, piv, phi, nd, False)
+    _lu_solve(P, piv, inv, phi, nd, False)
     _normalise(phi, nd)
-    _lu_solve(P, piv, phi, nd, True)
+    _lu_solve(P, piv, inv, phi, nd, True)
     for i in range(nd):
         phi[i] *= scale[i]
     _normalise(phi, nd)
@@ -400,6 +404,7 @@ def decompose(M, C, K, kb, cb, idx, check_omega, rtol, p, q, a, b, ok, err):
     Mf = np.empty((nd, nd))
     R = np.empty((nd, 2 * nd + 2))
     cpiv = np.empty(nd, np.int64)
+    cinv = np.empty(nd, np.complex128)
     P = np.empty((nd, nd), np.complex128)
     phi = np.empty(nd, np.complex128)
     lams = np.empty(n2, np.complex128)
@@ -482,7 +487,7 @@ def decompose(M, C, K, kb, cb, idx, check_omega, rtol, p, q, a, b, ok, err):
         # for all modes at once (rather than one residue formula per mode) keeps sum_k r_k and the
         # other moments exact, which the response at high frequency depends on.
         for k in range(nc + nr):
-            _mode(M[d], C[d], K[d], lams[k], P, cpiv, phi, nd, dscale)
+            _mode(M[d], C[d], K[d], lams[k], P, cpiv, cinv, phi, nd, dscale)
             big = max(1.0, abs(lams[k]))
             for i in range(nd):
                 Phi[k, i] = phi[i] / big
@@ -546,8 +551,8 @@ def decompose(M, C, K, kb, cb, idx, check_omega, rtol, p, q, a, b, ok, err):
                 for j in range(nd):
                     P[i, j] = complex(K[d, i, j] - w * w * M[d, i, j], w * C[d, i, j])
                 x[i] = complex(kb[d, i], w * cb[d, i])
-            _lu(P, cpiv, nd)
-            _lu_solve(P, cpiv, x, nd, True)
+            _lu(P, cpiv, cinv, nd)
+            _lu_solve(P, cpiv, cinv, x, nd, True)
             for k in range(nk):
                 z = 0j
                 for j in range(nd):
