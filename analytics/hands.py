@@ -127,7 +127,7 @@ def glove_on_hands(
         n_fallback += out.n_fallback
 
     def arrange(a: np.ndarray, k: int) -> np.ndarray:
-        return np.moveaxis(a[..., k], 0, 1).reshape(*gshape, *hshape)
+        return np.moveaxis(a[..., k], 0, 1).reshape((*gshape, *hshape))
 
     return GloveMetrics(
         f,

@@ -56,6 +56,7 @@ def test_nominal_hand_gives_the_optimisation_objectives_and_shapes_follow_the_in
     X = np.vstack([PAPER_OPTIMUM, TABLE1_GLOVE])
     nominal = glove_on_hands({}, X, F)
     assert nominal.area_palm.shape == (2,)
+    assert glove_on_hands({}, PAPER_OPTIMUM, F).area_palm.shape == ()  # one glove, one hand
     np.testing.assert_allclose(
         np.stack([nominal.area_palm, nominal.area_finger], -1), problem.areas(X), rtol=1e-12
     )
