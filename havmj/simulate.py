@@ -193,13 +193,14 @@ def _start(
     physics state and the control function ``ctrl(t)`` ``(T, nu)``."""
     dt = m.opt.timestep
     d = mujoco.MjData(m)
-    delay = m.actuator_delay.copy()
+    delays, which = np.unique(m.actuator_delay, return_inverse=True)
 
     def ctrl(t: np.ndarray) -> np.ndarray:
         """``u_i(t) = a_z z_b(t + delay_i) + a_v z_b'(t + delay_i)`` per actuator, ``(T, nu)``:
-        an actuator reading its history ``delay_i`` late sees the base motion at its own time."""
-        z, v = excitation.terms(np.add.outer(np.asarray(t, float), delay))
-        return z * gains[:, 0] + v * gains[:, 1]
+        an actuator reading its history ``delay_i`` late sees the base motion at its own time (the
+        multisine is evaluated once per distinct delay)."""
+        z, v = excitation.terms(np.add.outer(np.asarray(t, float), delays))
+        return z[:, which] * gains[:, 0] + v[:, which] * gains[:, 1]
 
     # Prefill the history with the (smooth) signal before t = 0 so that the cubic interpolation
     # at t in [0, dt] is as accurate as later on; forces before t = 0 never act.
@@ -215,8 +216,9 @@ def _start(
 
 
 def pack(mechs: list[Mechanism], timestep: float) -> tuple[mujoco.MjModel, list[np.ndarray], np.ndarray]:
-    """Several mechanisms side by side in one MuJoCo model (``havmj.mjcf.build`` of each, attached
-    under the prefixes ``m0_``, ``m1_``, ...; nothing couples them), with time step ``timestep`` s.
+    """Several mechanisms side by side in one MuJoCo model (``havmj.mjcf.build`` of each without its
+    visual geoms, attached under the prefixes ``m0_``, ``m1_``, ...; nothing couples them), with
+    time step ``timestep`` s.
 
     Returns the model, the ``qpos`` indices of each mechanism's DOFs and the actuator gains
     ``(nu, 2)``. One step of the packed model costs less than one step of each mechanism apart
@@ -228,8 +230,11 @@ def pack(mechs: list[Mechanism], timestep: float) -> tuple[mujoco.MjModel, list[
         if i == 0:
             for name in ("timestep", "integrator", "gravity", "disableflags"):
                 setattr(parent.option, name, getattr(child.option, name))
-        for key in list(child.keys):
-            child.delete(key)
+        # Visual geoms carry no mass (explicit inertials) and no contacts, but cost time in every
+        # step; the packed model for the check leaves them out (test_transient_fit shows that it
+        # moves bit for bit like each full model alone).
+        for element in [*child.keys, *child.geoms, *child.meshes]:
+            child.delete(element)
         parent.attach(child, prefix=f"m{i}_", frame=parent.worldbody.add_frame())
     m = parent.compile()
     joint = mujoco.mjtObj.mjOBJ_JOINT
@@ -687,6 +692,15 @@ def steady_states(
 
 
 def _steady_states(mechs, f_in, threads, timestep, tolerance, max_window, progress, simulators):
+    # One persistent pool of MuJoCo threads for every batch (a pool made per call starts slowly).
+    args = (mechs, f_in, threads, timestep, tolerance, max_window, progress, simulators)
+    if threads == 1:
+        return _steady_states_on(None, *args)
+    with rollout.Rollout(nthread=threads) as pool:
+        return _steady_states_on(pool, *args)
+
+
+def _steady_states_on(pool, mechs, f_in, threads, timestep, tolerance, max_window, progress, simulators):
     f, inverse = np.unique(f_in, return_inverse=True)
     own = simulators is not None
     sims = simulators or [Simulator(m) for m in mechs]
@@ -736,6 +750,7 @@ def _steady_states(mechs, f_in, threads, timestep, tolerance, max_window, progre
             groups.setdefault((dt, n_win, n_extra, *_signature(m)), []).append((i, m, n_win, n_extra, False))
         for members in groups.values():
             n_win, n_extra = members[0][2], members[0][3]
+            controls: dict[tuple, np.ndarray] = {}
             n_steps = n_win + n_extra
             dt = members[0][1].opt.timestep
             for batch in _packs(members, threads, 1 if own else PACK):
@@ -746,11 +761,15 @@ def _steady_states(mechs, f_in, threads, timestep, tolerance, max_window, progre
                 x0, u = [], []
                 for m, _, gains in built:
                     _, x, ctrl = _start(m, gains, excitation)
+                    key = (gains.tobytes(), m.actuator_delay.tobytes())
+                    if key not in controls:  # the same samples for every model of the group
+                        controls[key] = ctrl(dt * np.arange(n_win))[np.arange(n_steps) % n_win]
                     x0.append(x)
-                    u.append(ctrl(dt * np.arange(n_win))[np.arange(n_steps) % n_win])
+                    u.append(controls[key])
                 models = [m for m, _, _ in built]
-                datas = [mujoco.MjData(models[0]) for _ in range(min(threads, len(models)))]
-                states, _ = rollout.rollout(models, datas, np.array(x0), np.array(u))
+                datas = [mujoco.MjData(models[0]) for _ in range(threads)]  # one per pool thread
+                run = pool.rollout if pool is not None else rollout.rollout
+                states, _ = run(models, datas, np.array(x0), np.array(u))
                 for mp, (_, qpos, _), st in zip(batch, built, states, strict=True):
                     for (i, single, *_, pad), qi in zip(mp, qpos, strict=True):
                         if pad:
