@@ -107,8 +107,11 @@ def test_scheduler_and_two_workers_on_localhost_equal_the_serial_run():
         np.testing.assert_array_equal(joined, rows(glove_on_hands(hands, gloves)))
     finally:
         everything = all_processes(procs)
-        for p in reversed(procs):
-            p.send_signal(signal.SIGTERM)
+        for p in everything:  # scheduler, nannies and their worker processes at once (fastest)
+            try:
+                p.send_signal(signal.SIGTERM)
+            except psutil.NoSuchProcess:
+                pass
         for p in procs:
             try:
                 p.wait(timeout=20)
@@ -195,4 +198,4 @@ def test_serial_run_and_bad_settings():
     with pytest.raises(HavmjError, match="scheduler"):
         Engine("localhost")
     with pytest.raises(HavmjError, match="cannot connect"):
-        Engine(f"tcp://127.0.0.1:{free_port()}", connect_timeout=1.0).start()
+        Engine(f"tcp://127.0.0.1:{free_port()}", connect_timeout=0.3).start()
