@@ -36,11 +36,12 @@ from typing import Any
 
 from havmj.errors import HavmjError
 
-#: Round trip of one trivial task on a 2-worker ``LocalCluster`` (s), from ``task_overhead``:
-#: 1.5-4 ms on the project's 2-core machine depending on load (see the README's scale-out part).
+#: Round trip of one trivial task on a 2-worker ``LocalCluster`` (s), as ``task_overhead``
+#: measures it on the project's machine (``benchmarks/bench_engine.py``; the measured range is in
+#: the README's scale-out part).
 TASK_OVERHEAD_S = 3e-3
-#: Work per chunk (s): with ``TASK_OVERHEAD_S`` the scheduling overhead is about 1%.
-TARGET_TASK_S = 0.3
+#: Work per chunk (s): a hundred round trips, so that scheduling costs about 1% of the run.
+TARGET_TASK_S = 100 * TASK_OVERHEAD_S
 #: Fewest chunks per worker when there are enough items (so that no worker idles at the end).
 CHUNKS_PER_WORKER = 4
 #: Seconds allowed for the client and the cluster to close before worker processes are ended.

@@ -23,7 +23,7 @@ RK4 on this very model, found by stepping it from unit states, not from the anal
 ``y(k + N) - y(k) = sum_m c_m mu_m^k (mu_m^N - 1)`` holds for the free response alone: a small least
 squares over ``TRANSIENT_EXTRA * N`` steps gives the ``c_m``, the free response is subtracted over
 the next ``N`` steps, and the window is fitted as before. The run is ``(1 + TRANSIENT_EXTRA) N``
-steps instead of ``N`` plus the settling time (``2.2 s -> 0.3 s`` on the 5 Hz front grid). If the
+steps instead of ``N`` plus the settling time (``2.2 s -> 0.25 s`` on the 5 Hz front grid). If the
 model is not what the fit assumes (the difference is not a free response to within
 ``TRANSIENT_RESIDUAL`` of the signal), that run is repeated with settling.
 """
@@ -58,8 +58,9 @@ FIT_SAMPLES_PER_PERIOD = 4
 #: Steps per ``rollout`` call, bounding memory on long runs.
 CHUNK_STEPS = 200_000
 #: ``method="transient"``: steps simulated beyond one window to identify the free response, as a
-#: fraction of the window (0.25 leaves the least squares ill-conditioned for the two slow arm
-#: modes of the paper's models; 0.5 gives condition numbers below 100).
+#: fraction of the window. On the front designs the amplitudes do not change between 0.15 and 0.5
+#: (to 1e-7 of |Z|, the difference to a settled run); a shorter record would leave the two slow
+#: arm modes poorly separated, which ``TRANSIENT_RESIDUAL`` catches.
 TRANSIENT_EXTRA = 0.25
 #: ``method="transient"``: largest RMS misfit of the free-response model, relative to the RMS of
 #: the response, before a run falls back to settling.
