@@ -34,12 +34,9 @@ from analytics.optimize import (
 )
 from havmj import outputs
 from havmj.errors import check_integer
-from havmj.hand_arm import GLOVE_PARAMETERS, GLOVED, PAPER_OPTIMUM, parameters, unit
+from havmj.hand_arm import GLOVE_PARAMETERS, GLOVED, PAPER_OPTIMUM, column, parameters, unit
 from havmj.mechanism import Mechanism
 from havmj.validate import DEFAULT_FREQS_HZ, TOLERANCE, Validation, validate, validate_many
-
-#: Column-name suffix of each unit in ``pareto.csv``.
-UNIT_TAGS = {"kg": "kg", "N/m": "N_per_m", "N s/m": "N_s_per_m"}
 
 #: The files a design run writes.
 FILES = ("pareto.csv", "summary.json", "pareto.png")
@@ -47,11 +44,6 @@ FILES = ("pareto.csv", "summary.json", "pareto.png")
 
 #: Column-name suffix of each objective unit in ``pareto.csv`` (the ISO figures are ratios).
 OBJECTIVE_TAGS = {"Hz": "_Hz", "-": "", "m/s^2": "_m_per_s2"}
-
-
-def column(name: str) -> str:
-    """``pareto.csv`` column of a glove parameter, e.g. ``k4_N_per_m``."""
-    return f"{name}_{UNIT_TAGS[unit(name)]}"
 
 
 def objective_column(name: str) -> str:

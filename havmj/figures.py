@@ -634,3 +634,91 @@ def plot_grip_study(study) -> Figure:
         fontsize=10,
     )
     return fig
+
+
+# --- populations of hands -----------------------------------------------------------------------
+@dataclass(frozen=True)
+class Histogram:
+    """One metric over a population: ``edges`` ``(B + 1,)`` and ``counts`` ``(B,)`` (hands per
+    bin), its 5th/50th/95th percentiles, the nominal hand's value and, for ``TR_M``/``TR_H``, the
+    ISO 10819 limit (else None). Units in ``label``."""
+
+    name: str
+    label: str
+    edges: np.ndarray
+    counts: np.ndarray
+    percentiles: tuple[float, float, float]
+    nominal: float
+    limit: float | None = None
+
+
+@dataclass(frozen=True)
+class PopulationHistograms:
+    """What the population figure shows: one ``Histogram`` per metric and a title."""
+
+    title: str
+    panels: tuple[Histogram, ...]
+
+
+#: The metrics of the population figure, with axis labels.
+POPULATION_PANELS = {
+    "area_palm": "area under relative palm transmissibility (Hz)",
+    "area_finger": "area under relative finger transmissibility (Hz)",
+    "peak_palm": "peak relative palm transmissibility (-)",
+    "peak_finger": "peak relative finger transmissibility (-)",
+    "tr_m": "ISO 10819 TR_M, 25-200 Hz (-)",
+    "tr_h": "ISO 10819 TR_H, 200-1250 Hz (-)",
+}
+
+
+def population_data(run, bins: int = 40) -> PopulationHistograms:
+    """Histograms of a ``havmj.population.PopulationRun``'s metrics (``POPULATION_PANELS``), each
+    with its percentiles, the nominal hand's value and the ISO 10819 limits."""
+    m = run.metrics
+    panels = []
+    for name, label in POPULATION_PANELS.items():
+        x = m.get(name)
+        counts, edges = np.histogram(x, bins=bins)
+        p5, p50, p95 = np.percentile(x, [5, 50, 95])
+        limit = CRITERIA.get(name)
+        panels.append(
+            Histogram(
+                name,
+                label,
+                edges,
+                counts,
+                (float(p5), float(p50), float(p95)),
+                float(run.nominal.get(name)[0]),
+                limit,
+            )
+        )
+    title = (
+        f"glove {run.glove} on {run.n} hands ({run.population.get('source', '')}, seed {run.seed}): "
+        f"{100 * m.pass_fraction:.1f}% meet ISO 10819 (model-based estimate)"
+    )
+    return PopulationHistograms(title, tuple(panels))
+
+
+def plot_population(data: PopulationHistograms) -> Figure:
+    """One histogram per metric, the nominal hand (black) and the 5th/50th/95th percentiles (grey
+    dashed) marked, and the ISO 10819 limit (red) on TR_M and TR_H."""
+    fig = Figure(figsize=(11, 6.5), layout="constrained")
+    axes = fig.subplots(2, 3).ravel()
+    for ax, h in zip(axes, data.panels, strict=False):
+        ax.stairs(h.counts, h.edges, fill=True, color="tab:blue", alpha=0.6)
+        for v in h.percentiles:
+            ax.axvline(v, color="0.4", ls="--", lw=0.9)
+        ax.axvline(h.nominal, color="black", lw=1.6, label=f"nominal hand {h.nominal:.3g}")
+        if h.limit is not None:
+            ax.axvline(h.limit, color="tab:red", lw=1.6, label=f"ISO 10819 limit {h.limit:g}")
+        ax.set_xlabel(h.label, fontsize=9)
+        ax.set_ylabel("hands")
+        ax.set_title(
+            f"p5 {h.percentiles[0]:.3g}, p50 {h.percentiles[1]:.3g}, p95 {h.percentiles[2]:.3g}", fontsize=9
+        )
+        ax.legend(fontsize=7)
+        ax.grid(alpha=0.3)
+    for ax in axes[len(data.panels) :]:
+        ax.set_visible(False)
+    fig.suptitle(fill(data.title, 120), fontsize=10)
+    return fig

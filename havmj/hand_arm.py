@@ -95,6 +95,15 @@ def unit(name: str) -> str:
     return UNITS[name[0]]
 
 
+#: Column-name suffix of each unit in CSV files (``pareto.csv``, ``subjects.csv``).
+UNIT_TAGS = {"kg": "kg", "N/m": "N_per_m", "N s/m": "N_s_per_m"}
+
+
+def column(name: str) -> str:
+    """CSV column of a parameter, its SI unit in the name, e.g. ``k4_N_per_m``."""
+    return f"{name}_{UNIT_TAGS[unit(name)]}"
+
+
 @dataclass(frozen=True)
 class Template:
     """A model whose element values are sums of named parameters.
@@ -262,6 +271,36 @@ def check_parameters(params: Mapping[str, float], where: str = "parameters") -> 
         if name not in params:
             raise HavmjError(f"{where}: missing parameter {name!r}")
         out[name] = check_number(params[name], f"{where}: {name}", unit(name), positive=False)
+    unknown = set(params) - set(TABLE1)
+    if unknown:
+        raise HavmjError(f"{where}: unknown parameter {sorted(unknown)[0]!r}")
+    return out
+
+
+def check_parameter_arrays(
+    params: Mapping[str, float | np.ndarray], where: str = "parameters"
+) -> dict[str, np.ndarray]:
+    """:func:`check_parameters` for a batch (e.g. a population of hands): every name of ``TABLE1``
+    present, each a scalar or an array, every element finite and >= 0. The first bad element is
+    named with its index and value in a one-line ``HavmjError``. Returns float arrays."""
+    out: dict[str, np.ndarray] = {}
+    for name in TABLE1:
+        if name not in params:
+            raise HavmjError(f"{where}: missing parameter {name!r}")
+        try:
+            v = np.asarray(params[name], dtype=float)
+        except (TypeError, ValueError):
+            raise HavmjError(
+                f"{where}: {name}: expected numbers in {unit(name)}, got {params[name]!r}"
+            ) from None
+        bad = ~np.isfinite(v) | (v < 0)
+        if bad.any():
+            i = np.argwhere(bad)[0]
+            at = f"[{', '.join(str(int(j)) for j in i)}]" if v.ndim else ""
+            raise HavmjError(
+                f"{where}: {name}{at}: must be a finite number >= 0 {unit(name)}, got {float(v[tuple(i)])!r}"
+            )
+        out[name] = v
     unknown = set(params) - set(TABLE1)
     if unknown:
         raise HavmjError(f"{where}: unknown parameter {sorted(unknown)[0]!r}")

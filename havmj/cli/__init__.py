@@ -21,6 +21,7 @@ COMMAND_MODULES = (
     "havmj.cli.iso",
     "havmj.cli.mujoco",
     "havmj.cli.optimize",
+    "havmj.cli.population",
     "havmj.cli.record",
     "havmj.cli.report",
 )

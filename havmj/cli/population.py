@@ -1,0 +1,90 @@
+"""``havmj population``: one glove on a population of hands (areas, peaks, ISO 10819)."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+
+from havmj import outputs, population
+from havmj.cli import common, progress
+
+DESCRIPTION = (
+    f"""\
+Evaluate one glove on every hand of a population: for each person, the areas (Hz) under the palm
+and finger relative transmissibility (gloved over that person's own bare hand, 0-500 Hz), their
+peaks and peak frequencies, and the ISO 10819 TR_M, TR_H and verdict (TR_M <= 0.90 and
+TR_H <= 0.60). Model-based estimates, not measurements. Writes into --out:
+  subjects.csv    one row per hand: its parameters (SI unit in each column name, e.g. m0_kg)
+                  and its metrics (area_palm_Hz, ..., tr_m, tr_h, iso10819_pass)
+  summary.json    n, seed, glove, each metric's mean, p5, p50, p95, the pass fraction, the
+                  nominal hand's metrics, the population description
+  population.png  a histogram of each metric with the nominal hand marked
+The files are replaced together only when the run succeeds. Same seed, same hands.
+The built-in population '{population.DEFAULT_POPULATION}' is ILLUSTRATIVE, NOT MEASURED.
+
+"""
+    + population.POPULATION_HELP
+)
+
+
+def register(sub) -> None:
+    p = sub.add_parser(
+        "population",
+        help="one glove on a population of hands: areas, peaks, ISO 10819 TR_M/TR_H, pass fraction",
+        description=DESCRIPTION,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    p.set_defaults(run=run_population)
+    p.add_argument(
+        "--glove",
+        metavar="SET|FILE",
+        default=None,
+        help="the glove: 'table1' (default), 'paper-optimum', or a TOML file of glove parameters "
+        "(mg1..mg6 kg, k4..k7 N/m, c4..c7 N s/m) over Table 1's glove",
+    )
+    p.add_argument(
+        "--population",
+        metavar="FILE",
+        default=None,
+        help=f"a TOML variation file or a CSV file of subjects (format below; default: the built-in "
+        f"'{population.DEFAULT_POPULATION}', not measured)",
+    )
+    p.add_argument(
+        "--n",
+        type=int,
+        default=None,
+        help=f"hands to sample ({population.DEFAULT_N}; for a CSV file: every subject)",
+    )
+    p.add_argument("--seed", type=int, default=1, help="random seed of the sample (1)")
+    p.add_argument(
+        "--scheduler",
+        metavar="ADDR",
+        default=None,
+        help="address of a running dask.distributed scheduler (tcp://host:8786); default: this process",
+    )
+    p.add_argument("--out", metavar="DIR", default="out/population", help="output folder (out/population)")
+    p.add_argument(
+        "--format", choices=("table", "json"), default="table", help="what to print on stdout (table)"
+    )
+    p.add_argument("-q", "--quiet", action="store_true", help="no progress display")
+
+
+def run_population(args: argparse.Namespace) -> int:
+    outputs.check_folder(args.out)
+    quiet = args.quiet or args.format == "json"
+    with progress.bar("population (%)", 100, quiet=quiet) as update:
+
+        def report(done: int, total: int) -> None:
+            update(round(100 * done / total), f"{done} of {total} hands")
+
+        run = population.run(
+            args.glove, args.population, args.n, args.seed, scheduler=args.scheduler, progress=report
+        )
+    written = population.write_outputs(run, args.out)
+    if args.format == "json":
+        sys.stdout.write(common.to_json(run.summary()))
+    else:
+        sys.stdout.write(run.table())
+    if not args.quiet:
+        print(f"wrote {', '.join(str(p) for p in written)}", file=sys.stderr)
+    return 0
