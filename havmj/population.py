@@ -466,6 +466,11 @@ def glove_design(spec: str | Path | Mapping[str, float] | np.ndarray | None = No
     if spec is None or (isinstance(spec, (str, Path)) and str(spec) in PARAMETER_SETS):
         name = "table1" if spec is None else str(spec)
         return name, np.array([PARAMETER_SETS[name][k] for k in GLOVE_PARAMETERS])
+    if not isinstance(spec, Mapping) and Path(spec).suffix != ".toml" and not Path(spec).exists():
+        raise HavmjError(
+            f"glove: unknown parameter set {str(spec)!r} (built-in: {', '.join(PARAMETER_SETS)}; or a "
+            ".toml file of glove parameters)"
+        )
     data = dict(spec) if isinstance(spec, Mapping) else read_toml(spec)
     where = "glove" if isinstance(spec, Mapping) else f"glove file {str(spec)!r}"
     for name in data:
@@ -748,6 +753,77 @@ def _on_cluster(scheduler, chunks, glove, f, progress, total) -> list[HandMetric
     raise HavmjError("scheduler: the dask.distributed engine is not wired in yet")
 
 
+@dataclass(frozen=True)
+class PopulationJob:
+    """A checked population job, ready to run: the sampled ``hands``, the glove (``glove`` its
+    name, ``glove_params`` ``(14,)``, SI units), the population's description, the seed, the grid
+    (Hz) and where to run (``scheduler`` address, or None for this process)."""
+
+    hands: Hands
+    glove: str
+    glove_params: np.ndarray
+    population: dict[str, Any]
+    seed: int
+    freq_hz: np.ndarray
+    scheduler: str | None = None
+
+    @property
+    def n(self) -> int:
+        return len(self.hands)
+
+
+def plan(
+    glove: str | Path | Mapping[str, float] | np.ndarray | None = None,
+    population: str | Path | Population | None = None,
+    n: int | None = None,
+    seed: int = 1,
+    *,
+    scheduler: str | None = None,
+    freq_hz: np.ndarray | None = None,
+) -> PopulationJob:
+    """Check every input and the cost, and sample the hands: ``n`` hands (seeded) from
+    ``population`` (a built-in name, a TOML or CSV file, or a population; default
+    ``DEFAULT_POPULATION``; ``n`` None: ``DEFAULT_N`` hands of a lognormal population, every
+    subject of a CSV file) for ``glove`` (see :func:`glove_design`)."""
+    label, x = glove_design(glove)
+    if n is not None:
+        n = check_integer(n, "n", 1)
+    seed = check_integer(seed, "seed", 0)
+    if scheduler is not None:
+        _check_scheduler(scheduler)
+    f = DEFAULTS.grid() if freq_hz is None else check_frequencies(freq_hz)
+    if isinstance(population, (LognormalPopulation, SubjectPopulation)):
+        pop = population
+    else:
+        pop = load_population(population)
+    if n is None and pop.kind == "lognormal":
+        n = DEFAULT_N
+    check_cost(len(pop.hands) if n is None else n, f.size)
+    return PopulationJob(pop.sample(n, seed), label, x, pop.to_dict(), seed, f, scheduler)
+
+
+def execute(job: PopulationJob, progress: Callable[[int, int], None] | None = None) -> PopulationRun:
+    """Run a planned job: the glove on every hand (``progress(done, total)`` after each chunk) and
+    on the nominal hand."""
+    t0 = time.perf_counter()
+    x, f = job.glove_params, job.freq_hz
+    metrics = evaluate(job.hands, x, f, scheduler=job.scheduler, progress=progress)
+    nominal = hand_metrics(Hands(nominal_hand()[None, :], "nominal"), x, f)
+    return PopulationRun(
+        hands=job.hands,
+        metrics=metrics,
+        nominal=nominal,
+        glove=job.glove,
+        glove_params=x,
+        population=job.population,
+        n=job.n,
+        seed=job.seed,
+        freq_hz=f,
+        wall_time_s=time.perf_counter() - t0,
+        scheduler=job.scheduler,
+    )
+
+
 def run(
     glove: str | Path | Mapping[str, float] | np.ndarray | None = None,
     population: str | Path | Population | None = None,
@@ -758,39 +834,14 @@ def run(
     freq_hz: np.ndarray | None = None,
     progress: Callable[[int, int], None] | None = None,
 ) -> PopulationRun:
-    """The population job: sample ``n`` hands (seeded) from ``population`` (a built-in name, a TOML
-    or CSV file, or a population; default ``DEFAULT_POPULATION``; for a CSV, ``n`` None means every
-    subject) and evaluate ``glove`` (see :func:`glove_design`) on each, and on the nominal hand."""
-    t0 = time.perf_counter()
-    label, x = glove_design(glove)
-    pop = (
-        population
-        if isinstance(population, (LognormalPopulation, SubjectPopulation))
-        else load_population(population)
-    )
-    if n is None and pop.kind == "lognormal":
-        n = DEFAULT_N
-    if n is not None:
-        n = check_integer(n, "n", 1)
-    seed = check_integer(seed, "seed", 0)
-    f = DEFAULTS.grid() if freq_hz is None else check_frequencies(freq_hz)
-    check_cost(len(pop.hands) if n is None else n, f.size)
-    hands = pop.sample(n, seed)
-    metrics = evaluate(hands, x, f, scheduler=scheduler, progress=progress)
-    nominal = hand_metrics(Hands(nominal_hand()[None, :], "nominal"), x, f)
-    return PopulationRun(
-        hands=hands,
-        metrics=metrics,
-        nominal=nominal,
-        glove=label,
-        glove_params=x,
-        population=pop.to_dict(),
-        n=len(hands),
-        seed=seed,
-        freq_hz=f,
-        wall_time_s=time.perf_counter() - t0,
-        scheduler=scheduler,
-    )
+    """The population job, :func:`plan` then :func:`execute`."""
+    job = plan(glove, population, n, seed, scheduler=scheduler, freq_hz=freq_hz)
+    return execute(job, progress)
+
+
+def _check_scheduler(scheduler: object) -> None:
+    if not isinstance(scheduler, str) or "://" not in scheduler or not scheduler.split("://", 1)[1]:
+        raise HavmjError(f"scheduler: expected an address like tcp://host:8786, got {scheduler!r}")
 
 
 #: The files a population job writes.

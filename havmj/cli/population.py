@@ -71,15 +71,10 @@ def register(sub) -> None:
 
 def run_population(args: argparse.Namespace) -> int:
     outputs.check_folder(args.out)
+    job = population.plan(args.glove, args.population, args.n, args.seed, scheduler=args.scheduler)
     quiet = args.quiet or args.format == "json"
-    with progress.bar("population (%)", 100, quiet=quiet) as update:
-
-        def report(done: int, total: int) -> None:
-            update(round(100 * done / total), f"{done} of {total} hands")
-
-        run = population.run(
-            args.glove, args.population, args.n, args.seed, scheduler=args.scheduler, progress=report
-        )
+    with progress.bar(f"glove {job.glove} on hands", job.n, quiet=quiet) as update:
+        run = population.execute(job, progress=lambda done, total: update(done))
     written = population.write_outputs(run, args.out)
     if args.format == "json":
         sys.stdout.write(common.to_json(run.summary()))
