@@ -158,6 +158,8 @@ class OptimizeSettings:
     df: float = 1.0
     algorithm: str = "nsga2"
     objectives: tuple[str, ...] = OBJECTIVES
+    robust: int | None = None
+    quantile: float = 0.9
 
     def check(self) -> OptimizeSettings:
         """One-line ``HavmjError`` for impossible settings, before any work starts; returns self."""
@@ -167,6 +169,16 @@ class OptimizeSettings:
             raise HavmjError(
                 f"algorithm: unknown algorithm {self.algorithm!r} (choose from {', '.join(ALGORITHMS)})"
             )
+        if self.robust is not None:
+            check_integer(self.robust, "robust", 1)
+            if tuple(self.objectives) != OBJECTIVES:
+                raise HavmjError(
+                    f"robust: robust design minimises quantiles of the areas ({','.join(OBJECTIVES)}); "
+                    f"got objectives {','.join(self.objectives)}"
+                )
+        q = check_number(self.quantile, "quantile", "(a probability)", positive=True)
+        if q > 1:
+            raise HavmjError(f"quantile: must be in (0, 1], got {self.quantile!r}")
         self.grid()
         parse_objectives(self.objectives)
         self.tools()
@@ -182,15 +194,23 @@ class OptimizeSettings:
 
     def describe(self) -> str:
         """One line, e.g. ``nsga2, pop 100, 200 generations, seed 1, 0-500 Hz every 1 Hz``."""
+        robust = (
+            "" if self.robust is None else f", robust: {self.quantile:g}-quantile over {self.robust} hands"
+        )
         return (
             f"{self.algorithm}, pop {self.pop}, {self.gens} generations, seed {self.seed}, "
             f"{self.fmin:g}-{self.fmax:g} Hz every {self.df:g} Hz"
             + ("" if tuple(self.objectives) == OBJECTIVES else f", objectives {','.join(self.objectives)}")
+            + robust
         )
 
 
 #: The default settings (the paper's setting of the problem, havmj's of the algorithm).
 DEFAULTS = OptimizeSettings()
+#: Hands sampled for robust design when their number is not given (``robust``).
+ROBUST_HANDS = 64
+#: Fresh hands on which the robust and the nominal designs are compared at the end.
+HOLDOUT_HANDS = 10_000
 
 
 # --- bounds -------------------------------------------------------------------------------------
@@ -431,6 +451,19 @@ class OptimizeResult:
     table1_F: np.ndarray
     hypervolume_history: np.ndarray = field(repr=False)
     hand: dict[str, float] = field(default_factory=lambda: dict(TABLE1), repr=False)
+    #: Robust design only: the fixed sample of hands ``{name: (H,)}`` the quantiles are over.
+    design_hands: dict[str, np.ndarray] | None = field(default=None, repr=False)
+
+    @property
+    def robust(self) -> bool:
+        """Whether ``F`` holds robust objectives (quantiles over ``design_hands``)."""
+        return self.design_hands is not None
+
+    @property
+    def quantile_label(self) -> str:
+        """``p90`` for robust design at the 0.9-quantile (the columns of ``F`` are that quantile of
+        ``objectives``), else ``""``."""
+        return f"p{100 * self.settings.quantile:g}" if self.robust else ""
 
     @property
     def algorithm(self) -> str:
@@ -526,16 +559,20 @@ def optimize(
     *,
     bounds: Bounds | None = None,
     hand: Mapping[str, float] | None = None,
+    hands: Mapping[str, np.ndarray] | None = None,
     progress: Callable[[Progress], None] | None = None,
 ) -> OptimizeResult:
     """Run the glove optimisation and return the Pareto front.
 
     Parameters
     ----------
-    settings : population, generations, seed, frequency grid (Hz) and algorithm.
+    settings : population, generations, seed, frequency grid (Hz) and algorithm; with
+        ``settings.robust`` the objectives are the ``settings.quantile``-quantiles over ``hands``.
     bounds : box bounds (default: the paper's).
     hand : the full parameter set whose hand the glove is designed for (default: Table 1's); its
         glove parameters are ignored, except that the comparison designs use their own.
+    hands : robust design only: the fixed sample of hands, ``{name: (H,)}`` with
+        ``H == settings.robust`` (see ``analytics.robust``).
     progress : called with a :class:`Progress` after every generation.
     """
     settings.check()
@@ -543,7 +580,17 @@ def optimize(
     algo = _algorithm(algorithm, int(pop))
     t0 = time.perf_counter()
     f = settings.grid()
-    problem = GloveProblem(f, bounds, hand, settings.objectives)
+    if (settings.robust is None) != (hands is None):
+        raise HavmjError("robust: robust design needs a sample of hands, and a sample needs robust")
+    if hands is not None:
+        from analytics.robust import RobustGloveProblem
+
+        problem = RobustGloveProblem(hands, settings.quantile, f, bounds)
+        if problem.n_hands != settings.robust:
+            raise HavmjError(f"robust: {settings.robust} hands asked for, the sample has {problem.n_hands}")
+        hands = problem.hands
+    else:
+        problem = GloveProblem(f, bounds, hand, settings.objectives)
     ref = problem.ref_point()
     monitor = _Monitor(problem, int(gens), ref, progress)
     res = minimize(problem, algo, ("n_gen", int(gens)), seed=int(seed), callback=monitor, verbose=False)
@@ -566,7 +613,8 @@ def optimize(
         paper_optimum_F=problem.objective_values(PAPER_OPTIMUM)[0],
         table1_F=problem.objective_values(TABLE1_GLOVE)[0],
         hypervolume_history=np.array(monitor.history),
-        hand=dict(problem.hand),
+        hand=dict(TABLE1 if hand is None else hand),
+        design_hands=None if hands is None else dict(hands),
     )
 
 
@@ -685,12 +733,15 @@ def front_iso10819(result: OptimizeResult) -> FrontIso:
 @dataclass(frozen=True)
 class Recheck:
     """A front re-checked with independent computations: ``max_rel_objective_error`` is the largest
-    relative difference between the front's objectives and the plain solver's over every design;
-    ``iso10819`` the ISO 10819 figures of every front design."""
+    relative difference between the front's objectives and the plain solver's over the front rows
+    ``rows`` (every design; for robust design, where each design costs ``H`` plain solves, the knee
+    and the two extremes); ``iso10819`` the ISO 10819 figures of every front design (on the run's
+    nominal hand)."""
 
     max_rel_objective_error: float
     knee: KneeCheck
     iso10819: FrontIso
+    rows: tuple[int, ...] = ()
 
     @property
     def max_rel_area_error(self) -> float:
@@ -698,19 +749,36 @@ class Recheck:
         return self.max_rel_objective_error
 
 
+def result_objectives(result: OptimizeResult, X: np.ndarray, freq_hz: np.ndarray) -> np.ndarray:
+    """The objectives ``(N, 2)`` of ``result`` for designs ``X`` by the plain solver: those of
+    :func:`plain_objectives` on its hand, or for robust design the quantiles of the areas over its
+    sample of hands (``analytics.robust.plain_robust_areas``)."""
+    if result.robust:
+        from analytics.robust import plain_robust_areas
+
+        return plain_robust_areas(X, freq_hz, result.design_hands, result.settings.quantile)
+    return plain_objectives(X, result.objectives, freq_hz, result.hand)
+
+
 def recheck(result: OptimizeResult) -> Recheck:
-    """Re-check a front: every design's objectives by the plain solver, the knee (see
-    ``KneeCheck``), and every design's ISO 10819 figures (``FrontIso``)."""
+    """Re-check a front: the objectives by the plain solver (``Recheck.rows``), the knee (see
+    ``KneeCheck``; its modes and peaks on the run's nominal hand), and every design's ISO 10819
+    figures (``FrontIso``)."""
     f = result.freq_hz
-    plain = plain_objectives(result.X, result.objectives, f, result.hand)
-    err = float(np.max(np.abs(plain - result.F) / np.abs(plain)))
     k = result.knee
+    rows = sorted({k, *result.extremes.values()}) if result.robust else list(range(len(result.F)))
+    plain = result_objectives(result, result.X[rows], f)
+    err = float(np.max(np.abs(plain - result.F[rows]) / np.abs(plain)))
     m = modes(GLOVED.mechanism(result.parameters(k)))
     params = glove_parameters(result.X[k], result.hand)
     t = relative_transmissibility(GLOVED.matrices(params), BARE.matrices(params), f)
     fine = frequency_grid(f[0], f[-1], (f[1] - f[0]) / 2)
-    full = np.array([t.area_palm, t.area_finger])
-    half = plain_areas(result.X[k], fine, result.hand)[0]
+    if result.robust:
+        full = result_objectives(result, result.X[k], f)[0]
+        half = result_objectives(result, result.X[k], fine)[0]
+    else:
+        full = np.array([t.area_palm, t.area_finger])
+        half = plain_areas(result.X[k], fine, result.hand)[0]
     jp, jf = int(np.argmax(t.relative_palm)), int(np.argmax(t.relative_finger))
     return Recheck(
         max_rel_objective_error=err,
@@ -725,4 +793,5 @@ def recheck(result: OptimizeResult) -> Recheck:
             area_rel_change_half_step=np.abs(half - full) / full,
         ),
         iso10819=front_iso10819(result),
+        rows=tuple(rows),
     )

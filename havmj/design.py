@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Any
 
@@ -21,6 +21,7 @@ import numpy as np
 from analytics.optimize import (
     AREAS,
     DEFAULTS,
+    HOLDOUT_HANDS,
     TABLE1_GLOVE,
     Bounds,
     OptimizeResult,
@@ -33,10 +34,14 @@ from analytics.optimize import (
     recheck,
 )
 from havmj import outputs
-from havmj.errors import check_integer
+from havmj.errors import HavmjError, check_integer
 from havmj.hand_arm import GLOVE_PARAMETERS, GLOVED, PAPER_OPTIMUM, column, parameters, unit
 from havmj.mechanism import Mechanism
+from havmj.population import RobustComparison, compare_on_holdout, load_population
 from havmj.validate import DEFAULT_FREQS_HZ, TOLERANCE, Validation, validate, validate_many
+
+#: Held-out hands on which every design of both fronts is compared (robust design).
+FRONT_HOLDOUT_HANDS = 1000
 
 #: The files a design run writes.
 FILES = ("pareto.csv", "summary.json", "pareto.png")
@@ -50,6 +55,13 @@ def objective_column(name: str) -> str:
     """``pareto.csv`` column of an objective: ``area_palm_Hz``, ``tr_m``,
     ``exposure:grinder-illustrative_m_per_s2``."""
     return name + OBJECTIVE_TAGS[objective_unit(name)]
+
+
+def objective_columns(result: OptimizeResult) -> list[str]:
+    """The ``pareto.csv`` columns of a run's objectives; for robust design the quantile is in the
+    name (``area_palm_p90_Hz``)."""
+    q = result.quantile_label
+    return [(f"{o}_{q}" if q else o) + OBJECTIVE_TAGS[objective_unit(o)] for o in result.objectives]
 
 
 @dataclass(frozen=True)
@@ -93,6 +105,9 @@ class DesignRun:
     hand: str
     knee_validation: Validation | None = None
     front_validation: FrontValidation | None = None
+    #: Robust design only: the nominal front of the same settings, and both knees on held-out hands.
+    nominal: OptimizeResult | None = None
+    robust: RobustComparison | None = None
 
     def knee_mechanism(self) -> Mechanism:
         """The knee glove on the run's own hand (the one ``--params`` chose)."""
@@ -128,13 +143,15 @@ class DesignRun:
                 "bounds_source": r.bounds.source,
                 "bounds": r.bounds.to_dict(),
                 "hand": self.hand,
+                "robust": r.settings.robust,
+                "quantile": r.settings.quantile if r.robust else None,
             },
             "seed": r.seed,
             "wall_time_s": r.wall_time_s,
             "n_evals": r.n_evals,
             "n_fallback_plain_solve": r.n_fallback,
             "objectives": list(names),
-            "pareto_csv_columns": [objective_column(o) for o in names],
+            "pareto_csv_columns": objective_columns(r),
             "hypervolume": {
                 "value": r.hypervolume,
                 "ref_point": r.ref_point,
@@ -162,6 +179,9 @@ class DesignRun:
         }
         if self.front_validation is not None:
             out["front_validation"] = self.front_validation.to_dict()
+        if self.robust is not None:
+            out["robust"] = self.robust.summary()
+            out["recheck"]["rows"] = list(self.recheck.rows)
         return out
 
     def _recheck_summary(self) -> dict[str, float]:
@@ -182,9 +202,9 @@ def _design(result: OptimizeResult, row: int) -> dict[str, Any]:
 
 def pareto_csv(result: OptimizeResult) -> str:
     """``pareto.csv``: one row per front design (ascending first objective): the 14 parameters, SI
-    unit in the column name, then the two objectives (``objective_column``: ``area_palm_Hz``,
-    ``area_finger_Hz`` by default)."""
-    header = [column(p) for p in GLOVE_PARAMETERS] + [objective_column(o) for o in result.objectives]
+    unit in the column name, then the two objectives (``objective_columns``: ``area_palm_Hz``,
+    ``area_finger_Hz`` by default, ``area_palm_p90_Hz``, ... for robust design)."""
+    header = [column(p) for p in GLOVE_PARAMETERS] + objective_columns(result)
     cols = [result.X[:, i] for i in range(len(GLOVE_PARAMETERS))] + [result.F[:, 0], result.F[:, 1]]
     return outputs.to_csv(header, cols)
 
@@ -192,7 +212,7 @@ def pareto_csv(result: OptimizeResult) -> str:
 def front_validation_csv(result: OptimizeResult, check: FrontValidation) -> str:
     """``front_validation.csv``: per front row, its objectives and MuJoCo's largest relative error."""
     return outputs.to_csv(
-        ["row", *(objective_column(o) for o in result.objectives), "max_rel_error"],
+        ["row", *objective_columns(result), "max_rel_error"],
         [np.arange(len(result.F)), result.F[:, 0], result.F[:, 1], check.max_rel_error],
     )
 
@@ -231,6 +251,7 @@ def run(
     validate_front_designs: bool = False,
     workers: int = 2,
     scheduler: str | None = None,
+    population: str | Path | None = None,
     progress: Callable[[Progress], None] | None = None,
     step: Callable[[str], None] | None = None,
 ) -> DesignRun:
@@ -238,11 +259,49 @@ def run(
     name, a parameter file or a mapping; default Table 1's), re-check the front, and optionally
     validate the knee or every front design in MuJoCo (``workers`` threads, or the cluster at
     ``scheduler``, see ``validate_front``). ``progress`` gets every generation, ``step`` a line
-    before each MuJoCo stage."""
+    before each later stage.
+
+    With ``settings.robust = N`` the objectives are the ``settings.quantile``-quantiles over ``N``
+    hands drawn once from ``population`` (see ``havmj.population``; default the illustrative one)
+    with ``settings.seed``; the nominal front is searched with the same settings, and both knees
+    are evaluated on ``HOLDOUT_HANDS`` fresh hands of the same population (``DesignRun.robust``)."""
     settings.check()
     check_integer(workers, "workers", 1)
+    if settings.robust is not None and params is not None:
+        raise HavmjError(
+            "params: robust design draws its hands from the population (centred on Table 1's hand); "
+            "give a population file instead of a parameter set"
+        )
+    if settings.robust is None and population is not None:
+        raise HavmjError("population: a population is used only by robust design (set robust)")
     hand = parameters(params)
-    result = optimize(settings, bounds=bounds, hand=hand, progress=progress)
+    if settings.robust is None:
+        result = optimize(settings, bounds=bounds, hand=hand, progress=progress)
+        nominal = comparison = None
+    else:
+        pop = load_population(population)
+        design_hands, holdout = pop.split(settings.robust, HOLDOUT_HANDS, settings.seed)
+        result = optimize(settings, bounds=bounds, hands=design_hands.mapping(), progress=progress)
+        if step is not None:
+            step("optimise for the nominal hand with the same settings, for comparison")
+        nominal = optimize(replace(settings, robust=None), bounds=bounds, hand=hand)
+        if step is not None:
+            step(f"evaluate both knees on {len(holdout)} held-out hands")
+        comparison = compare_on_holdout(
+            result.X[result.knee],
+            nominal.X[nominal.knee],
+            result.F[result.knee],
+            nominal.F[nominal.knee],
+            holdout,
+            quantile=settings.quantile,
+            n_design=settings.robust,
+            population=pop.to_dict(),
+            seed=settings.seed,
+            freq_hz=result.freq_hz,
+            robust_front=result.X,
+            nominal_front=nominal.X,
+            n_front_hands=FRONT_HOLDOUT_HANDS,
+        )
     check = recheck(result)
     knee = front = None
     if validate_knee_design:
@@ -255,7 +314,7 @@ def run(
             step(f"validate every front design in MuJoCo ({len(result.F)} designs, {where})")
         front = validate_front(result, workers, scheduler)
     label = "table1" if params is None else params if isinstance(params, str) else "custom"
-    return DesignRun(result, check, str(label), knee, front)
+    return DesignRun(result, check, str(label), knee, front, nominal, comparison)
 
 
 def write_outputs(run: DesignRun, out: str | Path) -> list[Path]:
@@ -270,5 +329,11 @@ def write_outputs(run: DesignRun, out: str | Path) -> list[Path]:
         plot_pareto(run.result).savefig(tmp / "pareto.png", dpi=120)
         if run.front_validation is not None:
             (tmp / "front_validation.csv").write_text(front_validation_csv(run.result, run.front_validation))
+        if run.robust is not None:
+            from havmj.figures import plot_robust_comparison, robust_comparison_data
+
+            (tmp / "nominal_pareto.csv").write_text(pareto_csv(run.nominal))
+            fig = plot_robust_comparison(robust_comparison_data(run.robust))
+            fig.savefig(tmp / "robust_comparison.png", dpi=110)
         names = sorted(p.name for p in tmp.iterdir())
     return [out / n for n in names]

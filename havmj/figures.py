@@ -376,8 +376,13 @@ def plot_pareto(result) -> Figure:
                 lw=1,
                 label=f"ISO 10819: {name.upper()} ≤ {CRITERIA[name]:.2f}",
             )
-    ax.set_xlabel(objective_label(names[0], result.freq_hz))
-    ax.set_ylabel(objective_label(names[1], result.freq_hz))
+    q = (
+        f"p{100 * result.settings.quantile:g} over {result.settings.robust} hands of the "
+        if result.robust
+        else ""
+    )
+    ax.set_xlabel(q + objective_label(names[0], result.freq_hz))
+    ax.set_ylabel(q + objective_label(names[1], result.freq_hz))
     ax.set_title(
         f"Pareto front: {result.algorithm}, pop {result.pop}, {result.gens} generations, seed {result.seed}"
     )
@@ -721,4 +726,119 @@ def plot_population(data: PopulationHistograms) -> Figure:
     for ax in axes[len(data.panels) :]:
         ax.set_visible(False)
     fig.suptitle(fill(data.title, 120), fontsize=10)
+    return fig
+
+
+# --- robust versus nominal design ---------------------------------------------------------------
+@dataclass(frozen=True)
+class RobustVsNominal:
+    """What the robust-vs-nominal figure shows, from a ``havmj.population.RobustComparison``.
+
+    ``histograms`` maps ``area_palm``/``area_finger`` to ``(edges (B+1,), robust counts (B,),
+    nominal counts (B,))`` over the held-out hands (common bins, Hz); ``holdout_q`` ``(2, 2)`` the
+    held-out ``quantile``-quantiles of the two areas (rows: robust knee, nominal knee; Hz);
+    ``design`` ``(2, 2)`` each knee's own design objectives (robust: quantiles over the design
+    sample; nominal: areas on the nominal hand; Hz); ``verdict`` the comparison in words."""
+
+    quantile: float
+    n_design: int
+    n_holdout: int
+    histograms: dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]]
+    holdout_q: np.ndarray
+    design: np.ndarray
+    verdict: str
+    robust_front: np.ndarray | None = None
+    nominal_front: np.ndarray | None = None
+    n_front_hands: int = 0
+
+
+def robust_comparison_data(comparison, bins: int = 40) -> RobustVsNominal:
+    """Histograms and quantiles of both knees' areas on the held-out hands."""
+    c = comparison
+    hist = {}
+    for name in ("area_palm", "area_finger"):
+        a, b = c.robust.get(name), c.nominal.get(name)
+        edges = np.histogram_bin_edges(np.concatenate([a, b]), bins=bins)
+        hist[name] = (edges, np.histogram(a, edges)[0], np.histogram(b, edges)[0])
+    q = np.array(
+        [
+            [np.quantile(m.get(n), c.quantile) for n in ("area_palm", "area_finger")]
+            for m in (c.robust, c.nominal)
+        ]
+    )
+    design = np.stack([c.robust_objectives, c.nominal_objectives])
+    return RobustVsNominal(
+        c.quantile,
+        c.n_design,
+        c.n_holdout,
+        hist,
+        q,
+        design,
+        c.verdict(),
+        c.robust_front,
+        c.nominal_front,
+        c.n_front_hands,
+    )
+
+
+def plot_robust_comparison(data: RobustVsNominal) -> Figure:
+    """Left and middle: each area's distribution over the held-out hands for the robust knee
+    (blue) and the nominal knee (orange), with their quantiles dashed. Right: both knees in
+    objective space, their design objectives (circles) and their held-out quantiles (stars)."""
+    fig = Figure(figsize=(13, 4.6), layout="constrained")
+    axes = fig.subplots(1, 3)
+    ql = f"p{100 * data.quantile:g}"
+    labels = {"area_palm": "palm", "area_finger": "finger"}
+    for k, (ax, (name, (edges, r, n))) in enumerate(zip(axes[:2], data.histograms.items(), strict=True)):
+        ax.stairs(r, edges, fill=True, alpha=0.5, color="tab:blue", label="robust knee")
+        ax.stairs(n, edges, fill=True, alpha=0.5, color="tab:orange", label="nominal knee")
+        ax.axvline(
+            data.holdout_q[0, k],
+            color="tab:blue",
+            ls="--",
+            lw=1.4,
+            label=f"{ql} {data.holdout_q[0, k]:.1f} Hz",
+        )
+        ax.axvline(
+            data.holdout_q[1, k],
+            color="tab:orange",
+            ls="--",
+            lw=1.4,
+            label=f"{ql} {data.holdout_q[1, k]:.1f} Hz",
+        )
+        ax.set_xlabel(f"area under relative {labels[name]} transmissibility (Hz)")
+        ax.set_ylabel("held-out hands")
+        ax.legend(fontsize=8)
+        ax.grid(alpha=0.3)
+    ax = axes[2]
+    for F, label, color in (
+        (data.robust_front, "robust", "tab:blue"),
+        (data.nominal_front, "nominal", "tab:orange"),
+    ):
+        if F is not None:
+            ax.scatter(
+                *F.T,
+                s=8,
+                color=color,
+                alpha=0.5,
+                label=f"{label} front: {ql} on {data.n_front_hands} held-out hands",
+            )
+    for row, (label, color) in enumerate((("robust knee", "tab:blue"), ("nominal knee", "tab:orange"))):
+        ax.scatter(*data.design[row], s=60, color=color, marker="o", label=f"{label}: design objectives")
+        ax.scatter(*data.holdout_q[row], s=150, color=color, marker="*", label=f"{label}: held-out {ql}")
+        ax.annotate(
+            "", data.holdout_q[row], data.design[row], arrowprops={"arrowstyle": "->", "color": color}
+        )
+    ax.set_xlabel("palm area (Hz)")
+    ax.set_ylabel("finger area (Hz)")
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3)
+    fig.suptitle(
+        fill(
+            f"Robust ({ql} over {data.n_design} hands) vs nominal design, both knees on {data.n_holdout} "
+            f"held-out hands (model-based estimate). {data.verdict}",
+            150,
+        ),
+        fontsize=9,
+    )
     return fig

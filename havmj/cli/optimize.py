@@ -9,6 +9,8 @@ from analytics.optimize import (
     ALGORITHMS,
     BOUNDS_HELP,
     DEFAULTS,
+    HOLDOUT_HANDS,
+    ROBUST_HANDS,
     OptimizeSettings,
     hypervolume_unit,
     load_bounds,
@@ -92,6 +94,28 @@ def register(sub) -> None:
         "writes front_validation.csv and its summary into summary.json",
     )
     p.add_argument("--workers", type=int, default=2, help="processes for --validate-front (2)")
+    r = p.add_argument_group("robust design")
+    r.add_argument(
+        "--robust",
+        metavar="N",
+        type=int,
+        nargs="?",
+        const=ROBUST_HANDS,
+        default=d.robust,
+        help=f"minimise each area's --quantile over N hands sampled once from --population (N: "
+        f"{ROBUST_HANDS}); also searches the nominal front and compares both knees on "
+        f"{HOLDOUT_HANDS} fresh hands (summary.json 'robust', robust_comparison.png, nominal_pareto.csv)",
+    )
+    r.add_argument(
+        "--population",
+        metavar="FILE",
+        default=None,
+        help="population of hands for --robust: a TOML variation file or a CSV file of subjects "
+        "(see 'havmj population --help'; default: the built-in 'illustrative', not measured)",
+    )
+    r.add_argument(
+        "--quantile", type=float, default=d.quantile, help=f"quantile minimised by --robust ({d.quantile:g})"
+    )
     p.add_argument("-q", "--quiet", action="store_true", help="no progress display")
 
 
@@ -107,7 +131,16 @@ def run_optimize(args: argparse.Namespace) -> int:
 
     objectives = parse_objectives(args.objectives)
     settings = OptimizeSettings(
-        args.pop, args.gens, args.seed, args.fmin, args.fmax, args.df, args.algorithm, objectives
+        args.pop,
+        args.gens,
+        args.seed,
+        args.fmin,
+        args.fmax,
+        args.df,
+        args.algorithm,
+        objectives,
+        args.robust,
+        args.quantile,
     )
     settings.check()
     bounds = load_bounds(args.bounds) if args.bounds is not None else None
@@ -120,6 +153,7 @@ def run_optimize(args: argparse.Namespace) -> int:
             validate_knee_design=args.validate_knee,
             validate_front_designs=args.validate_front,
             workers=args.workers,
+            population=args.population,
             progress=lambda p: update(
                 p.generation,
                 f"evals {p.n_evals}  "
@@ -138,5 +172,7 @@ def run_optimize(args: argparse.Namespace) -> int:
             file=sys.stderr,
         )
         print(run.recheck.iso10819.sentence(), file=sys.stderr)
+        if run.robust is not None:
+            print(run.robust.verdict(), file=sys.stderr)
         print(f"wrote {', '.join(str(p) for p in written)}", file=sys.stderr)
     return 0
