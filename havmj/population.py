@@ -957,7 +957,8 @@ class RobustComparison:
             hr, hn = fronts["hypervolume_robust_front"], fronts["hypervolume_nominal_front"]
             text += (
                 f" Whole fronts on {self.n_front_hands} held-out hands: hypervolume of the {q} areas "
-                f"{hr:.0f} Hz^2 (robust) vs {hn:.0f} Hz^2 (nominal), {100 * (hr - hn) / hn:+.1f}%."
+                f"{hr:.0f} Hz^2 (robust) vs {hn:.0f} Hz^2 (nominal)"
+                + (f", {100 * (hr - hn) / hn:+.1f}%." if hn > 0 else ".")
             )
         return text
 
