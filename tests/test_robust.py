@@ -85,7 +85,7 @@ def test_robust_run_designs_on_its_sample_and_judges_on_fresh_hands(robust_run):
         np.testing.assert_array_equal(r.design_hands[k], v)
     assert not np.any(np.isin(holdout.values[:, 0], design_hands.values[:, 0]))
     np.testing.assert_allclose(r.F, plain_robust_areas(r.X, F, r.design_hands, 0.8), rtol=1e-10)
-    assert r.objectives == ("area_palm_p80", "area_finger_p80")
+    assert r.objectives == ("area_palm", "area_finger") and r.quantile_label == "p80"
     assert run.nominal is not None and not run.nominal.robust
     c = run.robust
     np.testing.assert_array_equal(c.robust_knee, r.X[r.knee])
@@ -129,10 +129,8 @@ def test_outputs_and_figure(robust_run, tmp_path, assert_real_png):
         .splitlines()[0]
         .endswith("area_palm_p80_Hz,area_finger_p80_Hz")
     )
-    assert json.loads((tmp_path / "o" / "summary.json").read_text())["objectives"] == [
-        "area_palm_p80",
-        "area_finger_p80",
-    ]
+    summary = json.loads((tmp_path / "o" / "summary.json").read_text())
+    assert summary["pareto_csv_columns"] == ["area_palm_p80_Hz", "area_finger_p80_Hz"]
     assert_real_png(tmp_path / "o" / "robust_comparison.png")
     d = robust_comparison_data(robust_run.robust)
     _edges, r, n = d.histograms["area_palm"]
@@ -145,6 +143,10 @@ def test_settings_and_library_errors():
         (OptimizeSettings(robust=0), "robust: must be an integer >= 1, got 0"),
         (OptimizeSettings(robust=4, quantile=1.5), r"quantile: must be in \(0, 1\], got 1.5"),
         (OptimizeSettings(robust=4, quantile=0.0), "quantile: must be a finite number > 0"),
+        (
+            OptimizeSettings(robust=4, objectives=("tr_m", "tr_h")),
+            "robust: robust design minimises quantiles of the areas",
+        ),
     ):
         with pytest.raises(HavmjError, match=match):
             bad.check()
