@@ -717,9 +717,17 @@ class PopulationRun:
         return "\n".join(lines) + "\n"
 
 
-def _evaluate_chunk(values: np.ndarray, glove: np.ndarray, freq_hz: np.ndarray) -> HandMetrics:
-    """Work unit for a cluster: the metrics of one chunk of hands ``(n, P)``."""
+def _evaluate_rows(values: np.ndarray, glove: np.ndarray, freq_hz: np.ndarray) -> HandMetrics:
+    """Work unit for a cluster: the metrics of the hands ``values`` ``(n, P)``."""
     return hand_metrics(Hands(values), glove, freq_hz)
+
+
+#: Hands timed in this process to measure the cost of one hand before the rest is spread.
+PROBE_HANDS = 256
+#: Without a scheduler, a job whose measured estimate is longer than this (s) runs on an
+#: in-process ``LocalCluster`` sized to the machine (``havmj.engine``); a shorter one here, since
+#: starting the cluster costs seconds.
+LOCAL_CLUSTER_ABOVE_S = 20.0
 
 
 def evaluate(
@@ -728,29 +736,51 @@ def evaluate(
     freq_hz: np.ndarray | None = None,
     *,
     scheduler: str | None = None,
+    workers: int | None = None,
     progress: Callable[[int, int], None] | None = None,
 ) -> HandMetrics:
-    """:func:`hand_metrics` of every hand in chunks of ``CHUNK_HANDS``, in this process or on the
-    dask.distributed cluster at ``scheduler``; ``progress(done, total)`` after each chunk."""
+    """:func:`hand_metrics` of every hand, the results in input order and equal to one serial call.
+
+    The first ``PROBE_HANDS`` hands are evaluated here and timed. The rest runs on the
+    dask.distributed cluster at ``scheduler`` (``havmj.engine.Engine``, which sizes the chunks from
+    the measured cost per hand); without one, here in chunks of ``CHUNK_HANDS`` (``workers == 1``,
+    or an estimate under ``LOCAL_CLUSTER_ABOVE_S``) or on a local cluster of ``workers`` processes
+    (default: one per core). ``progress(done, total)`` counts hands.
+    """
     f = DEFAULTS.grid() if freq_hz is None else check_frequencies(freq_hz)
-    check_cost(len(hands), f.size)
-    starts = range(0, len(hands), CHUNK_HANDS)
-    chunks = [hands.values[i : i + CHUNK_HANDS] for i in starts]
-    parts: list[HandMetrics] = []
-    done = 0
-    if scheduler is None:
-        for c in chunks:
-            parts.append(_evaluate_chunk(c, glove, f))
-            done += len(c)
+    glove = np.asarray(glove, float)
+    n = len(hands)
+    check_cost(n, f.size)
+    t0 = time.perf_counter()
+    parts = [_evaluate_rows(hands.values[:PROBE_HANDS], glove, f)]
+    per_hand = (time.perf_counter() - t0) / len(parts[0])
+    done = len(parts[0])
+    if progress is not None:
+        progress(done, n)
+    rest = hands.values[done:]
+    local = scheduler is None and (workers == 1 or per_hand * len(rest) < LOCAL_CLUSTER_ABOVE_S)
+    if len(rest) and local:
+        for i in range(0, len(rest), CHUNK_HANDS):
+            parts.append(_evaluate_rows(rest[i : i + CHUNK_HANDS], glove, f))
+            done += len(parts[-1])
             if progress is not None:
-                progress(done, len(hands))
-    else:
-        parts = _on_cluster(scheduler, chunks, glove, f, progress, len(hands))
+                progress(done, n)
+    elif len(rest):
+        from havmj.engine import Engine
+
+        def report(k: int, total: int) -> None:
+            if progress is not None:
+                progress(done + k, n)
+
+        with Engine(scheduler, workers) as engine:
+            parts += engine.map_slices(
+                _evaluate_rows,
+                {"values": rest},
+                item_seconds=per_hand,
+                static={"glove": glove, "freq_hz": f},
+                progress=report,
+            )
     return HandMetrics.concat(parts)
-
-
-def _on_cluster(scheduler, chunks, glove, f, progress, total) -> list[HandMetrics]:
-    raise HavmjError("scheduler: the dask.distributed engine is not wired in yet")
 
 
 @dataclass(frozen=True)
@@ -766,6 +796,7 @@ class PopulationJob:
     seed: int
     freq_hz: np.ndarray
     scheduler: str | None = None
+    workers: int | None = None
 
     @property
     def n(self) -> int:
@@ -779,18 +810,21 @@ def plan(
     seed: int = 1,
     *,
     scheduler: str | None = None,
+    workers: int | None = None,
     freq_hz: np.ndarray | None = None,
 ) -> PopulationJob:
     """Check every input and the cost, and sample the hands: ``n`` hands (seeded) from
     ``population`` (a built-in name, a TOML or CSV file, or a population; default
     ``DEFAULT_POPULATION``; ``n`` None: ``DEFAULT_N`` hands of a lognormal population, every
-    subject of a CSV file) for ``glove`` (see :func:`glove_design`)."""
+    subject of a CSV file) for ``glove`` (see :func:`glove_design`). ``scheduler`` (a
+    dask.distributed address) and ``workers`` say where to run (:func:`evaluate`)."""
     label, x = glove_design(glove)
     if n is not None:
         n = check_integer(n, "n", 1)
     seed = check_integer(seed, "seed", 0)
-    if scheduler is not None:
-        _check_scheduler(scheduler)
+    from havmj.engine import Engine
+
+    Engine(scheduler, workers)  # checks the address and the number of workers; starts nothing
     f = DEFAULTS.grid() if freq_hz is None else check_frequencies(freq_hz)
     if isinstance(population, (LognormalPopulation, SubjectPopulation)):
         pop = population
@@ -799,7 +833,7 @@ def plan(
     if n is None and pop.kind == "lognormal":
         n = DEFAULT_N
     check_cost(len(pop.hands) if n is None else n, f.size)
-    return PopulationJob(pop.sample(n, seed), label, x, pop.to_dict(), seed, f, scheduler)
+    return PopulationJob(pop.sample(n, seed), label, x, pop.to_dict(), seed, f, scheduler, workers)
 
 
 def execute(job: PopulationJob, progress: Callable[[int, int], None] | None = None) -> PopulationRun:
@@ -807,7 +841,7 @@ def execute(job: PopulationJob, progress: Callable[[int, int], None] | None = No
     on the nominal hand."""
     t0 = time.perf_counter()
     x, f = job.glove_params, job.freq_hz
-    metrics = evaluate(job.hands, x, f, scheduler=job.scheduler, progress=progress)
+    metrics = evaluate(job.hands, x, f, scheduler=job.scheduler, workers=job.workers, progress=progress)
     nominal = hand_metrics(Hands(nominal_hand()[None, :], "nominal"), x, f)
     return PopulationRun(
         hands=job.hands,
@@ -831,17 +865,13 @@ def run(
     seed: int = 1,
     *,
     scheduler: str | None = None,
+    workers: int | None = None,
     freq_hz: np.ndarray | None = None,
     progress: Callable[[int, int], None] | None = None,
 ) -> PopulationRun:
     """The population job, :func:`plan` then :func:`execute`."""
-    job = plan(glove, population, n, seed, scheduler=scheduler, freq_hz=freq_hz)
+    job = plan(glove, population, n, seed, scheduler=scheduler, workers=workers, freq_hz=freq_hz)
     return execute(job, progress)
-
-
-def _check_scheduler(scheduler: object) -> None:
-    if not isinstance(scheduler, str) or "://" not in scheduler or not scheduler.split("://", 1)[1]:
-        raise HavmjError(f"scheduler: expected an address like tcp://host:8786, got {scheduler!r}")
 
 
 #: The files a population job writes.

@@ -1,0 +1,62 @@
+"""``havmj population --scheduler``: a real dask scheduler and two workers started as separate
+processes on 127.0.0.1 run a population of a few thousand hands; the result equals the serial
+run, and afterwards no process is left. The process helpers are the engine tests' own."""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import signal
+import subprocess
+
+import numpy as np
+import psutil
+from test_engine import all_processes, dask_cli, free_port, wait_for_workers
+
+from havmj import population as P
+
+
+def test_population_through_a_scheduler_and_two_workers_equals_the_serial_run(cli, tmp_path):
+    port = free_port()
+    address = f"tcp://127.0.0.1:{port}"
+    procs = [dask_cli("scheduler", "--host", "127.0.0.1", "--port", str(port), "--no-dashboard")]
+    try:
+        for _ in range(2):
+            procs.append(
+                dask_cli("worker", address, "--nthreads", "1", "--no-dashboard", "--host", "127.0.0.1")
+            )
+        wait_for_workers(address, 2)
+        assert len(all_processes(procs)) >= 5  # scheduler, two nannies, two worker processes
+        from distributed import Client, get_task_stream
+
+        out = tmp_path / "remote"
+        with Client(address, timeout=30) as client, get_task_stream(client) as stream:
+            code, stdout, err = cli(
+                "population", "--glove", "paper-optimum", "--n", "3000", "--seed", "8",
+                "--scheduler", address, "--out", str(out), "--format", "json", "-q",
+            )  # fmt: skip
+        assert code == 0, err
+        tasks = [t for t in stream.data if "apply_slices" in str(t["key"])]
+        assert len(tasks) >= 2 and len({t["worker"] for t in tasks}) == 2  # split, and on both workers
+    finally:
+        everything = all_processes(procs)
+        for p in reversed(procs):
+            p.send_signal(signal.SIGTERM)
+        for p in procs:
+            try:
+                p.wait(timeout=20)
+            except subprocess.TimeoutExpired:
+                p.kill()
+        _, alive = psutil.wait_procs(everything, timeout=10)
+    assert alive == []
+    assert all(p.poll() is not None for p in procs)
+
+    summary = json.loads(stdout)
+    assert summary["scheduler"] == address and summary["n"] == 3000
+    serial = P.run("paper-optimum", n=3000, seed=8, workers=1)
+    rows = list(csv.DictReader(io.StringIO((out / "subjects.csv").read_text())))
+    for name, col in P.METRIC_COLUMNS.items():
+        remote = np.array([float(r[col]) if name != "passes" else r[col] == "true" for r in rows])
+        np.testing.assert_array_equal(remote, serial.metrics.get(name), err_msg=name)
+    assert summary["metrics"] == serial.summary()["metrics"]
