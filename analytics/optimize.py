@@ -560,6 +560,7 @@ def optimize(
     bounds: Bounds | None = None,
     hand: Mapping[str, float] | None = None,
     hands: Mapping[str, np.ndarray] | None = None,
+    engine=None,
     progress: Callable[[Progress], None] | None = None,
 ) -> OptimizeResult:
     """Run the glove optimisation and return the Pareto front.
@@ -573,6 +574,8 @@ def optimize(
         glove parameters are ignored, except that the comparison designs use their own.
     hands : robust design only: the fixed sample of hands, ``{name: (H,)}`` with
         ``H == settings.robust`` (see ``analytics.robust``).
+    engine : robust design only: a started ``havmj.engine.Engine`` to spread each generation's
+        designs over (the front is the same as without it).
     progress : called with a :class:`Progress` after every generation.
     """
     settings.check()
@@ -585,7 +588,7 @@ def optimize(
     if hands is not None:
         from analytics.robust import RobustGloveProblem
 
-        problem = RobustGloveProblem(hands, settings.quantile, f, bounds)
+        problem = RobustGloveProblem(hands, settings.quantile, f, bounds, engine)
         if problem.n_hands != settings.robust:
             raise HavmjError(f"robust: {settings.robust} hands asked for, the sample has {problem.n_hands}")
         hands = problem.hands

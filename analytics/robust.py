@@ -16,6 +16,7 @@ frequencies. :func:`plain_robust_areas` is the independent re-check by the plain
 
 from __future__ import annotations
 
+import time
 from collections.abc import Mapping
 
 import numpy as np
@@ -55,7 +56,11 @@ class RobustGloveProblem(Problem):
         quantile: float = 0.9,
         freq_hz: np.ndarray | None = None,
         bounds: Bounds | None = None,
+        engine=None,
     ) -> None:
+        #: A started ``havmj.engine.Engine`` to spread each generation's designs over, or None.
+        self.engine = engine
+        self._design_seconds: float | None = None
         self.hands, self.n_hands = _hands(hands)
         self.quantile = float(quantile)
         self.glove_bounds = bounds or paper_bounds()
@@ -67,12 +72,26 @@ class RobustGloveProblem(Problem):
         )
 
     def hand_areas(self, x: np.ndarray) -> np.ndarray:
-        """Areas ``(N, H, 2)`` (Hz) of designs ``x`` ``(N, 14)`` on every hand."""
-        from analytics.hands import glove_on_hands
-
-        m = glove_on_hands(self.hands, np.atleast_2d(x), self.freq_hz)
-        self.n_fallback += m.n_fallback
-        return np.stack([m.area_palm, m.area_finger], axis=-1)
+        """Areas ``(N, H, 2)`` (Hz) of designs ``x`` ``(N, 14)`` on every hand: in this process, or
+        with ``engine`` in slices of designs on its cluster (the first call is timed here and sets
+        the slice length). Each glove-hand pair is computed alone, so the result does not depend on
+        where it ran."""
+        x = np.atleast_2d(x)
+        if self.engine is None or self._design_seconds is None:
+            t0 = time.perf_counter()
+            areas, n_fallback = pair_areas(x, self.hands, self.freq_hz)
+            self._design_seconds = (time.perf_counter() - t0) / len(x)
+        else:
+            parts = self.engine.map_slices(
+                pair_areas,
+                {"gloves": x},
+                item_seconds=self._design_seconds,
+                static={"hands": self.hands, "freq_hz": self.freq_hz},
+            )
+            areas = np.concatenate([a for a, _ in parts])
+            n_fallback = sum(n for _, n in parts)
+        self.n_fallback += n_fallback
+        return areas
 
     def areas(self, x: np.ndarray) -> np.ndarray:
         """Robust objectives ``(N, 2)`` (Hz): the quantile over the hands of each area."""
@@ -92,6 +111,17 @@ class RobustGloveProblem(Problem):
     def _evaluate(self, x, out, *args, **kwargs):
         out["F"] = self.areas(x)
         self.n_evals += len(x)
+
+
+def pair_areas(
+    gloves: np.ndarray, hands: Mapping[str, np.ndarray], freq_hz: np.ndarray
+) -> tuple[np.ndarray, int]:
+    """Areas ``(N, H, 2)`` (Hz) of gloves ``(N, 14)`` on hands ``{name: (H,)}`` and the number of
+    plain-solve fallbacks (``analytics.hands.glove_on_hands``); a cluster's unit of work."""
+    from analytics.hands import glove_on_hands
+
+    m = glove_on_hands(hands, np.atleast_2d(gloves), freq_hz)
+    return np.stack([m.area_palm, m.area_finger], axis=-1), m.n_fallback
 
 
 def plain_robust_areas(

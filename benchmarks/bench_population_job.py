@@ -1,4 +1,5 @@
-"""Populations of hands and robust design: wall times against plain baselines in the same run.
+"""The population job and robust design: wall times against plain baselines in the same run
+(``analytics.hands`` itself is benchmarked by ``bench_population``).
 
 1. One glove (the paper's optimum) on 10^4 hands of the illustrative population: every metric
    of ``havmj population`` (areas, peaks and peak frequencies of palm and fingers on each

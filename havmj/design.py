@@ -10,6 +10,7 @@ the pipeline read the run, not a file.
 
 from __future__ import annotations
 
+import contextlib
 import time
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, replace
@@ -264,9 +265,17 @@ def run(
     With ``settings.robust = N`` the objectives are the ``settings.quantile``-quantiles over ``N``
     hands drawn once from ``population`` (see ``havmj.population``; default the illustrative one)
     with ``settings.seed``; the nominal front is searched with the same settings, and both knees
-    are evaluated on ``HOLDOUT_HANDS`` fresh hands of the same population (``DesignRun.robust``)."""
+    are evaluated on ``HOLDOUT_HANDS`` fresh hands of the same population (``DesignRun.robust``).
+    The robust objective runs in this process, or with ``scheduler`` (a dask.distributed address)
+    on that cluster (``havmj.engine``); the front is the same either way."""
     settings.check()
     check_integer(workers, "workers", 1)
+    if scheduler is not None:
+        from havmj.engine import Engine
+
+        Engine(scheduler)  # checks the address; starts nothing
+        if settings.robust is None:
+            raise HavmjError("scheduler: only robust design runs on a cluster here (set robust)")
     if settings.robust is not None and params is not None:
         raise HavmjError(
             "params: robust design draws its hands from the population (centred on Table 1's hand); "
@@ -281,7 +290,15 @@ def run(
     else:
         pop = load_population(population)
         design_hands, holdout = pop.split(settings.robust, HOLDOUT_HANDS, settings.seed)
-        result = optimize(settings, bounds=bounds, hands=design_hands.mapping(), progress=progress)
+        with contextlib.ExitStack() as stack:
+            engine = None
+            if scheduler is not None:
+                from havmj.engine import Engine
+
+                engine = stack.enter_context(Engine(scheduler))
+            result = optimize(
+                settings, bounds=bounds, hands=design_hands.mapping(), engine=engine, progress=progress
+            )
         if step is not None:
             step("optimise for the nominal hand with the same settings, for comparison")
         nominal = optimize(replace(settings, robust=None), bounds=bounds, hand=hand)

@@ -1,6 +1,7 @@
 """``havmj population --scheduler``: a real dask scheduler and two workers started as separate
-processes on 127.0.0.1 run a population of a few thousand hands; the result equals the serial
-run, and afterwards no process is left. The process helpers are the engine tests' own."""
+processes on 127.0.0.1 run a population of a few thousand hands, and the robust objective of a
+short robust design; both equal the serial run, and afterwards no process is left. The process
+helpers are the engine tests' own."""
 
 from __future__ import annotations
 
@@ -14,7 +15,9 @@ import numpy as np
 import psutil
 from test_engine import all_processes, dask_cli, free_port, wait_for_workers
 
+from analytics.optimize import OptimizeSettings, optimize
 from havmj import population as P
+from havmj.engine import Engine
 
 
 def test_population_through_a_scheduler_and_two_workers_equals_the_serial_run(cli, tmp_path):
@@ -39,6 +42,17 @@ def test_population_through_a_scheduler_and_two_workers_equals_the_serial_run(cl
         assert code == 0, err
         tasks = [t for t in stream.data if "apply_slices" in str(t["key"])]
         assert len(tasks) >= 2 and len({t["worker"] for t in tasks}) == 2  # split, and on both workers
+
+        # The robust objective on the same cluster: the same front as in this process.
+        settings = OptimizeSettings(pop=8, gens=3, seed=2, robust=6)
+        hands = P.load_population().sample(6, 2).mapping()
+        with (
+            Client(address, timeout=30) as client,
+            get_task_stream(client) as stream,
+            Engine(address) as engine,
+        ):
+            remote_front = optimize(settings, hands=hands, engine=engine)
+        assert len([t for t in stream.data if "apply_slices" in str(t["key"])]) >= 2
     finally:
         everything = all_processes(procs)
         for p in reversed(procs):
@@ -60,3 +74,6 @@ def test_population_through_a_scheduler_and_two_workers_equals_the_serial_run(cl
         remote = np.array([float(r[col]) if name != "passes" else r[col] == "true" for r in rows])
         np.testing.assert_array_equal(remote, serial.metrics.get(name), err_msg=name)
     assert summary["metrics"] == serial.summary()["metrics"]
+    local_front = optimize(settings, hands=hands)
+    np.testing.assert_array_equal(remote_front.X, local_front.X)
+    np.testing.assert_array_equal(remote_front.F, local_front.F)

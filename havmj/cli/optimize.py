@@ -116,6 +116,13 @@ def register(sub) -> None:
     r.add_argument(
         "--quantile", type=float, default=d.quantile, help=f"quantile minimised by --robust ({d.quantile:g})"
     )
+    r.add_argument(
+        "--scheduler",
+        metavar="ADDR",
+        default=None,
+        help="address of a running dask.distributed scheduler (tcp://host:8786) to evaluate the "
+        "--robust objective on; default: this process",
+    )
     p.add_argument("-q", "--quiet", action="store_true", help="no progress display")
 
 
@@ -154,6 +161,7 @@ def run_optimize(args: argparse.Namespace) -> int:
             validate_front_designs=args.validate_front,
             workers=args.workers,
             population=args.population,
+            scheduler=args.scheduler,
             progress=lambda p: update(
                 p.generation,
                 f"evals {p.n_evals}  "
