@@ -318,6 +318,7 @@ def run(
             robust_front=result.X,
             nominal_front=nominal.X,
             n_front_hands=FRONT_HOLDOUT_HANDS,
+            scheduler=scheduler,
         )
     check = recheck(result)
     knee = front = None

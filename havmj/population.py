@@ -741,7 +741,7 @@ def evaluate(
 ) -> HandMetrics:
     """:func:`hand_metrics` of every hand, the results in input order and equal to one serial call.
 
-    The first ``PROBE_HANDS`` hands are evaluated here and timed. The rest runs on the
+    The first ``1 + PROBE_HANDS`` hands are evaluated here, the probe timed. The rest runs on the
     dask.distributed cluster at ``scheduler`` (``havmj.engine.Engine``, which sizes the chunks from
     the measured cost per hand); without one, here in chunks of ``CHUNK_HANDS`` (``workers == 1``,
     or an estimate under ``LOCAL_CLUSTER_ABOVE_S``) or on a local cluster of ``workers`` processes
@@ -751,10 +751,12 @@ def evaluate(
     glove = np.asarray(glove, float)
     n = len(hands)
     check_cost(n, f.size)
+    parts = [_evaluate_rows(hands.values[:1], glove, f)]  # first calls load the compiled kernels
     t0 = time.perf_counter()
-    parts = [_evaluate_rows(hands.values[:PROBE_HANDS], glove, f)]
-    per_hand = (time.perf_counter() - t0) / len(parts[0])
-    done = len(parts[0])
+    if n > 1:
+        parts.append(_evaluate_rows(hands.values[1 : 1 + PROBE_HANDS], glove, f))
+    per_hand = (time.perf_counter() - t0) / max(1, min(n - 1, PROBE_HANDS))
+    done = sum(len(p) for p in parts)
     if progress is not None:
         progress(done, n)
     rest = hands.values[done:]
@@ -1064,15 +1066,17 @@ def compare_on_holdout(
     robust_front: np.ndarray | None = None,
     nominal_front: np.ndarray | None = None,
     n_front_hands: int = 1000,
+    scheduler: str | None = None,
 ) -> RobustComparison:
     """Evaluate both knees on the held-out hands (:func:`evaluate`) and compare them; with the
     fronts ``(P, 14)``, also every front design's ``quantile``-quantiles over the first
-    ``n_front_hands`` held-out hands."""
+    ``n_front_hands`` held-out hands. With ``scheduler`` the knees' evaluation runs on that
+    dask.distributed cluster."""
     from analytics.robust import RobustGloveProblem
 
     f = DEFAULTS.grid() if freq_hz is None else check_frequencies(freq_hz)
-    robust = evaluate(holdout, robust_knee, f)
-    nominal = evaluate(holdout, nominal_knee, f)
+    robust = evaluate(holdout, robust_knee, f, scheduler=scheduler)
+    nominal = evaluate(holdout, nominal_knee, f, scheduler=scheduler)
     fronts: dict[str, Any] = {}
     if robust_front is not None and nominal_front is not None:
         sub = holdout.take(slice(0, n_front_hands))
