@@ -38,7 +38,7 @@ from havmj import outputs
 from havmj.errors import HavmjError, check_integer
 from havmj.hand_arm import GLOVE_PARAMETERS, GLOVED, PAPER_OPTIMUM, column, parameters, unit
 from havmj.mechanism import Mechanism
-from havmj.population import RobustComparison, compare_on_holdout, load_population
+from havmj.population import RobustComparison, available_memory, compare_on_holdout, load_population
 from havmj.validate import DEFAULT_FREQS_HZ, TOLERANCE, Validation, validate, validate_many
 
 #: Held-out hands on which every design of both fronts is compared (robust design).
@@ -243,6 +243,24 @@ def validate_front(result: OptimizeResult, workers: int = 2, scheduler: str | No
     )
 
 
+#: Bytes per design and hand that one generation of the robust objective keeps (the areas and
+#: numpy's quantile temporaries).
+_ROBUST_BYTES_PER_PAIR = 2 * 8 * 4
+
+
+def check_robust_cost(settings: OptimizeSettings, available: int | None = None) -> None:
+    """Refuse, in one line saying what to change, a robust design whose generation (``pop`` designs
+    x ``robust`` hands) would not fit in memory."""
+    need = settings.pop * settings.robust * _ROBUST_BYTES_PER_PAIR
+    have = available_memory() if available is None else available
+    if need > have // 2:
+        fit = max(1, have // 2 // (settings.pop * _ROBUST_BYTES_PER_PAIR))
+        raise HavmjError(
+            f"robust: {settings.robust} hands x pop {settings.pop} need about {need / 1e9:.2g} GB per "
+            f"generation and {have / 1e9:.2g} GB is available; use at most about {fit} hands"
+        )
+
+
 def run(
     settings: OptimizeSettings = DEFAULTS,
     *,
@@ -288,6 +306,7 @@ def run(
         result = optimize(settings, bounds=bounds, hand=hand, progress=progress)
         nominal = comparison = None
     else:
+        check_robust_cost(settings)
         pop = load_population(population)
         design_hands, holdout = pop.split(settings.robust, HOLDOUT_HANDS, settings.seed)
         with contextlib.ExitStack() as stack:
