@@ -82,11 +82,12 @@ class RobustGloveProblem(Problem):
             areas, n_fallback = pair_areas(x, self.hands, self.freq_hz)
             self._design_seconds = (time.perf_counter() - t0) / len(x)
         else:
+            # One object per static value: dask's scatter would split a dict into its items.
             parts = self.engine.map_slices(
                 pair_areas,
                 {"gloves": x},
                 item_seconds=self._design_seconds,
-                static={"hands": self.hands, "freq_hz": self.freq_hz},
+                static={"hands": _Sample(self.hands), "freq_hz": self.freq_hz},
             )
             areas = np.concatenate([a for a, _ in parts])
             n_fallback = sum(n for _, n in parts)
@@ -113,13 +114,22 @@ class RobustGloveProblem(Problem):
         self.n_evals += len(x)
 
 
+class _Sample:
+    """A sample of hands ``{name: (H,)}`` as one object (for a cluster's scatter)."""
+
+    def __init__(self, hands: Mapping[str, np.ndarray]) -> None:
+        self.hands = dict(hands)
+
+
 def pair_areas(
-    gloves: np.ndarray, hands: Mapping[str, np.ndarray], freq_hz: np.ndarray
+    gloves: np.ndarray, hands: Mapping[str, np.ndarray] | _Sample, freq_hz: np.ndarray
 ) -> tuple[np.ndarray, int]:
     """Areas ``(N, H, 2)`` (Hz) of gloves ``(N, 14)`` on hands ``{name: (H,)}`` and the number of
     plain-solve fallbacks (``analytics.hands.glove_on_hands``); a cluster's unit of work."""
     from analytics.hands import glove_on_hands
 
+    if isinstance(hands, _Sample):
+        hands = hands.hands
     m = glove_on_hands(hands, np.atleast_2d(gloves), freq_hz)
     return np.stack([m.area_palm, m.area_finger], axis=-1), m.n_fallback
 
