@@ -285,15 +285,19 @@ def run(
     with ``settings.seed``; the nominal front is searched with the same settings, and both knees
     are evaluated on ``HOLDOUT_HANDS`` fresh hands of the same population (``DesignRun.robust``).
     The robust objective runs in this process, or with ``scheduler`` (a dask.distributed address)
-    on that cluster (``havmj.engine``); the front is the same either way."""
+    on that cluster (``havmj.engine``; the front is the same either way), as does the MuJoCo
+    validation of every front design."""
     settings.check()
     check_integer(workers, "workers", 1)
     if scheduler is not None:
         from havmj.engine import Engine
 
         Engine(scheduler)  # checks the address; starts nothing
-        if settings.robust is None:
-            raise HavmjError("scheduler: only robust design runs on a cluster here (set robust)")
+        if settings.robust is None and not validate_front_designs:
+            raise HavmjError(
+                "scheduler: a cluster runs the robust objective or the front validation; set robust or "
+                "validate_front_designs"
+            )
     if settings.robust is not None and params is not None:
         raise HavmjError(
             "params: robust design draws its hands from the population (centred on Table 1's hand); "

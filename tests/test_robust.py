@@ -157,6 +157,12 @@ def test_settings_and_library_errors():
     design.check_robust_cost(OptimizeSettings(robust=64), available=10**9)
     with pytest.raises(HavmjError, match="params: robust design draws its hands from the population"):
         design.run(OptimizeSettings(pop=4, gens=1, robust=4), params="paper-optimum")
+    with pytest.raises(
+        HavmjError, match="scheduler: a cluster runs the robust objective or the front validation"
+    ):
+        design.run(OptimizeSettings(pop=4, gens=1), scheduler="tcp://127.0.0.1:1")
+    with pytest.raises(HavmjError, match="scheduler: expected an address"):
+        design.run(OptimizeSettings(pop=4, gens=1, robust=4), scheduler="localhost")
     with pytest.raises(HavmjError, match="population: a population is used only by robust design"):
         design.run(OptimizeSettings(pop=4, gens=1), population="illustrative")
 

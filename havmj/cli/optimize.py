@@ -116,12 +116,13 @@ def register(sub) -> None:
     r.add_argument(
         "--quantile", type=float, default=d.quantile, help=f"quantile minimised by --robust ({d.quantile:g})"
     )
-    r.add_argument(
+    p.add_argument(
         "--scheduler",
         metavar="ADDR",
         default=None,
         help="address of a running dask.distributed scheduler (tcp://host:8786) to evaluate the "
-        "--robust objective on; default: this process",
+        "--robust objective and run --validate-front on; default: this process (--validate-front: "
+        "a local cluster of --workers processes)",
     )
     p.add_argument("-q", "--quiet", action="store_true", help="no progress display")
 
