@@ -169,6 +169,7 @@ def run_optimize(args: argparse.Namespace) -> int:
                 + "  ".join(f"best {_short(o, v)}" for o, v in zip(objectives, p.best, strict=True))
                 + f"  HV {p.hypervolume:.4g}",
             ),
+            step=lambda what: update(settings.gens, what),
         )
     written = design.write_outputs(run, args.out)
     r = run.result
