@@ -147,7 +147,9 @@ class OptimizeSettings:
     ``pop`` and ``gens``: population size and number of generations (``pop * gens`` evaluations at
     most); ``seed``: the same seed gives the same front; ``fmin, fmax, df``: the frequency grid of
     the areas in Hz; ``algorithm``: one of ``ALGORITHMS``; ``objectives``: two of
-    ``OBJECTIVE_KINDS`` (default the paper's areas).
+    ``OBJECTIVE_KINDS`` (default the paper's areas); ``robust``: robust design over that many
+    sampled hands (``None``: the nominal hand), minimising each area's ``quantile`` over them
+    (``analytics.robust``; the hands come from ``havmj.population``).
     """
 
     pop: int = 100
