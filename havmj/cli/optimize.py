@@ -93,7 +93,9 @@ def register(sub) -> None:
         help="simulate every front design in MuJoCo at 5-500 Hz (step 5 Hz) against the exact solution; "
         "writes front_validation.csv and its summary into summary.json",
     )
-    p.add_argument("--workers", type=int, default=2, help="processes for --validate-front (2)")
+    p.add_argument(
+        "--workers", type=int, default=2, help="threads of batched MuJoCo rollouts for --validate-front (2)"
+    )
     r = p.add_argument_group("robust design")
     r.add_argument(
         "--robust",
@@ -121,8 +123,7 @@ def register(sub) -> None:
         metavar="ADDR",
         default=None,
         help="address of a running dask.distributed scheduler (tcp://host:8786) to evaluate the "
-        "--robust objective and run --validate-front on; default: this process (--validate-front: "
-        "a local cluster of --workers processes)",
+        "--robust objective and run --validate-front on; default: this machine",
     )
     p.add_argument("-q", "--quiet", action="store_true", help="no progress display")
 
