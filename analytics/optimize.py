@@ -577,7 +577,7 @@ def optimize(
     hands : robust design only: the fixed sample of hands, ``{name: (H,)}`` with
         ``H == settings.robust`` (see ``analytics.robust``).
     engine : robust design only: a started ``havmj.engine.Engine`` to spread each generation's
-        designs over (the front is the same as without it).
+        designs over (objectives equal to the in-process ones to round-off).
     progress : called with a :class:`Progress` after every generation.
     """
     settings.check()

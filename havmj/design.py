@@ -285,8 +285,8 @@ def run(
     with ``settings.seed``; the nominal front is searched with the same settings, and both knees
     are evaluated on ``HOLDOUT_HANDS`` fresh hands of the same population (``DesignRun.robust``).
     The robust objective runs in this process, or with ``scheduler`` (a dask.distributed address)
-    on that cluster (``havmj.engine``; the front is the same either way), as does the MuJoCo
-    validation of every front design."""
+    on that cluster (``havmj.engine``; the objectives equal the in-process ones to round-off), as
+    does the MuJoCo validation of every front design."""
     settings.check()
     check_integer(workers, "workers", 1)
     if scheduler is not None:

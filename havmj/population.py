@@ -739,7 +739,7 @@ def evaluate(
     workers: int | None = None,
     progress: Callable[[int, int], None] | None = None,
 ) -> HandMetrics:
-    """:func:`hand_metrics` of every hand, the results in input order and equal to one serial call.
+    """:func:`hand_metrics` of every hand, in input order, equal to one serial call to round-off.
 
     The first ``1 + PROBE_HANDS`` hands are evaluated here, the probe timed. The rest runs on the
     dask.distributed cluster at ``scheduler`` (``havmj.engine.Engine``, which sizes the chunks from

@@ -34,25 +34,31 @@ def test_person_fixture_and_groups_are_read_off_the_models():
     assert P.GROUPS["stiffness"] == ("k0", "kw", "k1", "k2", "k3")
 
 
-def test_zero_variation_gives_the_nominal_hand_bit_for_bit():
-    """With every cv 0 each sampled parameter is ``nominal * exp(0) = nominal`` exactly, and the
-    metrics kernel treats every hand alone with the same operations (nothing is reduced across
-    hands), so every hand's metrics equal the nominal hand's bit for bit. Against the optimiser's
-    own objective (a different summation path) and the plain solver they agree to round-off."""
+def test_zero_variation_gives_the_nominal_hand():
+    """With every cv 0 each sampled parameter is ``nominal * exp(0) = nominal`` bit for bit. The
+    metrics equal the nominal hand's to round-off, not bit for bit: every hand is computed alone,
+    but the batched matrix products behind the assembly and the ISO band quadrature are BLAS calls
+    whose kernels (and summation order) depend on the batch size and the thread count, which moves
+    the last bit (measured: 1 ulp of TR_M between a batch of 7 and a batch of 1). Against the
+    optimiser's own objective (another summation path) they agree to 1e-11."""
     pop = P.population_from_dict({})
     hands = pop.sample(7, seed=11)
     np.testing.assert_array_equal(hands.values, np.tile(P.nominal_hand(), (7, 1)))
     m = P.hand_metrics(hands, PAPER_OPTIMUM)
     nominal = P.hand_metrics(P.Hands(P.nominal_hand()[None]), PAPER_OPTIMUM)
-    for name in (*P.METRICS, "passes"):
-        np.testing.assert_array_equal(m.get(name), np.repeat(nominal.get(name), 7), err_msg=name)
+    for name in P.METRICS:
+        np.testing.assert_allclose(m.get(name), np.repeat(nominal.get(name), 7), rtol=4e-15, err_msg=name)
+    np.testing.assert_array_equal(m.passes, np.repeat(nominal.passes, 7))
     areas = GloveProblem(F).areas(PAPER_OPTIMUM)[0]
     np.testing.assert_allclose([m.area_palm[0], m.area_finger[0]], areas, rtol=1e-11)
     np.testing.assert_allclose([m.area_palm[0], m.area_finger[0]], [453.746, 147.132], atol=1e-3)
     run = P.run("paper-optimum", pop, n=5, seed=2)
     s = run.summary()
     for name in P.METRICS:
-        assert s["metrics"][name]["p5"] == s["metrics"][name]["p95"] == s["nominal_hand"][name]
+        st = s["metrics"][name]
+        assert st["p5"] == pytest.approx(st["p95"], rel=4e-15) and st["p50"] == pytest.approx(
+            s["nominal_hand"][name], rel=4e-15
+        )
 
 
 def _lognormal_cv_se(cv: float, n: int) -> float:

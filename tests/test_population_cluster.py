@@ -1,6 +1,6 @@
 """``havmj population --scheduler``: a real dask scheduler and two workers started as separate
 processes on 127.0.0.1 run a population of a few thousand hands, and the robust objective of a
-short robust design; both equal the serial run, and afterwards no process is left. The process
+short robust design; both equal the serial run to round-off, and afterwards no process is left. The process
 helpers are the engine tests' own."""
 
 from __future__ import annotations
@@ -13,6 +13,7 @@ import subprocess
 
 import numpy as np
 import psutil
+import pytest
 from test_engine import all_processes, dask_cli, free_port, wait_for_workers
 
 from analytics.optimize import OptimizeSettings, optimize
@@ -70,10 +71,16 @@ def test_population_through_a_scheduler_and_two_workers_equals_the_serial_run(cl
     assert summary["scheduler"] == address and summary["n"] == 3000
     serial = P.run("paper-optimum", n=3000, seed=8, workers=1)
     rows = list(csv.DictReader(io.StringIO((out / "subjects.csv").read_text())))
+    # To round-off, not bit for bit: a worker's BLAS runs one thread, this process's several, and
+    # the batched products' summation order follows the thread count (measured: 2e-15 relative).
     for name, col in P.METRIC_COLUMNS.items():
         remote = np.array([float(r[col]) if name != "passes" else r[col] == "true" for r in rows])
-        np.testing.assert_array_equal(remote, serial.metrics.get(name), err_msg=name)
-    assert summary["metrics"] == serial.summary()["metrics"]
+        if name == "passes":
+            np.testing.assert_array_equal(remote, serial.metrics.passes)
+        else:
+            np.testing.assert_allclose(remote, serial.metrics.get(name), rtol=1e-13, atol=0, err_msg=name)
+    for name, st in summary["metrics"].items():
+        assert st == pytest.approx(serial.summary()["metrics"][name], rel=1e-13)
     local_front = optimize(settings, hands=hands)
-    np.testing.assert_array_equal(remote_front.X, local_front.X)
-    np.testing.assert_array_equal(remote_front.F, local_front.F)
+    np.testing.assert_allclose(remote_front.F, local_front.F, rtol=1e-13)
+    np.testing.assert_allclose(remote_front.X, local_front.X, rtol=1e-13)
