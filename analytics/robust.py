@@ -75,7 +75,7 @@ class RobustGloveProblem(Problem):
         """Areas ``(N, H, 2)`` (Hz) of designs ``x`` ``(N, 14)`` on every hand: in this process, or
         with ``engine`` in slices of designs on its cluster (the first call is timed here and sets
         the slice length). Each glove-hand pair is computed alone, so the result equals the in-process
-        one to round-off (the batched BLAS products' summation order follows the thread count)."""
+        one to round-off."""
         x = np.atleast_2d(x)
         if self.engine is None or self._design_seconds is None:
             t0 = time.perf_counter()

@@ -35,19 +35,22 @@ def test_person_fixture_and_groups_are_read_off_the_models():
 
 
 def test_zero_variation_gives_the_nominal_hand():
-    """With every cv 0 each sampled parameter is ``nominal * exp(0) = nominal`` bit for bit. The
-    metrics equal the nominal hand's to round-off, not bit for bit: every hand is computed alone,
-    but the batched matrix products behind the assembly and the ISO band quadrature are BLAS calls
-    whose kernels (and summation order) depend on the batch size and the thread count, which moves
-    the last bit (measured: 1 ulp of TR_M between a batch of 7 and a batch of 1). Against the
-    optimiser's own objective (another summation path) they agree to 1e-11."""
+    """With every cv 0 each sampled parameter is ``nominal * exp(0) = nominal`` bit for bit, and
+    every hand is computed alone, so the areas, peaks and peak frequencies equal the nominal hand's
+    bit for bit. TR_M and TR_H equal it to round-off only: they are numpy means of the band values,
+    and numpy sums the 10 (9) values of one row in a different order than those of several rows
+    (measured: 2-4e-16 relative between a batch of 7 and a batch of 1). Against the optimiser's own
+    objective (another summation path) the areas agree to 1e-11."""
     pop = P.population_from_dict({})
     hands = pop.sample(7, seed=11)
     np.testing.assert_array_equal(hands.values, np.tile(P.nominal_hand(), (7, 1)))
     m = P.hand_metrics(hands, PAPER_OPTIMUM)
     nominal = P.hand_metrics(P.Hands(P.nominal_hand()[None]), PAPER_OPTIMUM)
     for name in P.METRICS:
-        np.testing.assert_allclose(m.get(name), np.repeat(nominal.get(name), 7), rtol=4e-15, err_msg=name)
+        if name in ("tr_m", "tr_h"):
+            np.testing.assert_allclose(m.get(name), np.repeat(nominal.get(name), 7), rtol=4e-15, err_msg=name)
+        else:
+            np.testing.assert_array_equal(m.get(name), np.repeat(nominal.get(name), 7), err_msg=name)
     np.testing.assert_array_equal(m.passes, np.repeat(nominal.passes, 7))
     areas = GloveProblem(F).areas(PAPER_OPTIMUM)[0]
     np.testing.assert_allclose([m.area_palm[0], m.area_finger[0]], areas, rtol=1e-11)

@@ -71,8 +71,9 @@ def test_population_through_a_scheduler_and_two_workers_equals_the_serial_run(cl
     assert summary["scheduler"] == address and summary["n"] == 3000
     serial = P.run("paper-optimum", n=3000, seed=8, workers=1)
     rows = list(csv.DictReader(io.StringIO((out / "subjects.csv").read_text())))
-    # To round-off, not bit for bit: a worker's BLAS runs one thread, this process's several, and
-    # the batched products' summation order follows the thread count (measured: 2e-15 relative).
+    # To round-off, not bit for bit: run alone the two agree bit for bit, but within the whole test
+    # session 78% of the areas differed in the last bits (2e-15 relative) between the workers and
+    # this process, whose state other tests have changed.
     for name, col in P.METRIC_COLUMNS.items():
         remote = np.array([float(r[col]) if name != "passes" else r[col] == "true" for r in rows])
         if name == "passes":
