@@ -332,3 +332,12 @@ def test_population_figure_for_the_report_is_the_illustrative_population(assert_
     assert sum(h.counts.sum() for h in d.panels) == 6 * 50
     (png,) = save(plot_population(d), tmp_path, "population", ("png",))
     assert_real_png(png)
+
+
+def test_the_builtin_population_says_it_is_illustrative():
+    pop = P.load_population()
+    assert "illustrative, not measured" in pop.description
+    text = P.builtin_populations()["illustrative"].read_text()
+    assert "NOT measured" in text
+    readme = (P.populations_dir() / "README.md").read_text()
+    assert "**illustrative, not measured**" in readme
