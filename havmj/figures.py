@@ -376,8 +376,13 @@ def plot_pareto(result) -> Figure:
                 lw=1,
                 label=f"ISO 10819: {name.upper()} ≤ {CRITERIA[name]:.2f}",
             )
-    ax.set_xlabel(objective_label(names[0], result.freq_hz))
-    ax.set_ylabel(objective_label(names[1], result.freq_hz))
+    q = (
+        f"p{100 * result.settings.quantile:g} over {result.settings.robust} hands of the "
+        if result.robust
+        else ""
+    )
+    ax.set_xlabel(q + objective_label(names[0], result.freq_hz))
+    ax.set_ylabel(q + objective_label(names[1], result.freq_hz))
     ax.set_title(
         f"Pareto front: {result.algorithm}, pop {result.pop}, {result.gens} generations, seed {result.seed}"
     )
@@ -632,5 +637,217 @@ def plot_grip_study(study) -> Figure:
         "Stiffening glove (ILLUSTRATIVE law, not measured): model-based estimates; "
         "TR_H extrapolated above 500 Hz",
         fontsize=10,
+    )
+    return fig
+
+
+# --- populations of hands -----------------------------------------------------------------------
+@dataclass(frozen=True)
+class Histogram:
+    """One metric over a population: ``edges`` ``(B + 1,)`` and ``counts`` ``(B,)`` (hands per
+    bin), its 5th/50th/95th percentiles, the nominal hand's value and, for ``TR_M``/``TR_H``, the
+    ISO 10819 limit (else None). Units in ``label``."""
+
+    name: str
+    label: str
+    edges: np.ndarray
+    counts: np.ndarray
+    percentiles: tuple[float, float, float]
+    nominal: float
+    limit: float | None = None
+
+
+@dataclass(frozen=True)
+class PopulationHistograms:
+    """What the population figure shows: one ``Histogram`` per metric and a title."""
+
+    title: str
+    panels: tuple[Histogram, ...]
+
+
+#: The metrics of the population figure, with axis labels.
+POPULATION_PANELS = {
+    "area_palm": "area under relative palm transmissibility (Hz)",
+    "area_finger": "area under relative finger transmissibility (Hz)",
+    "peak_palm": "peak relative palm transmissibility (-)",
+    "peak_finger": "peak relative finger transmissibility (-)",
+    "tr_m": "ISO 10819 TR_M, 25-200 Hz (-)",
+    "tr_h": "ISO 10819 TR_H, 200-1250 Hz (-)",
+}
+
+
+def population_data(run, bins: int = 40) -> PopulationHistograms:
+    """Histograms of a ``havmj.population.PopulationRun``'s metrics (``POPULATION_PANELS``), each
+    with its percentiles, the nominal hand's value and the ISO 10819 limits."""
+    m = run.metrics
+    panels = []
+    for name, label in POPULATION_PANELS.items():
+        x = m.get(name)
+        counts, edges = np.histogram(x, bins=bins)
+        p5, p50, p95 = np.percentile(x, [5, 50, 95])
+        limit = CRITERIA.get(name)
+        panels.append(
+            Histogram(
+                name,
+                label,
+                edges,
+                counts,
+                (float(p5), float(p50), float(p95)),
+                float(run.nominal.get(name)[0]),
+                limit,
+            )
+        )
+    title = (
+        f"glove {run.glove} on {run.n} hands ({run.population.get('source', '')}, seed {run.seed}): "
+        f"{100 * m.pass_fraction:.1f}% meet ISO 10819 (model-based estimate)"
+    )
+    return PopulationHistograms(title, tuple(panels))
+
+
+def population_figure_data(glove=None, n: int = 10_000, seed: int = 1) -> PopulationHistograms:
+    """:func:`population_data` of ``glove`` (a set name, a file, a mapping or a design ``(14,)``,
+    e.g. a front's knee; default the paper's optimum) on ``n`` hands of the built-in illustrative
+    population (not measured), seeded: what the README and the report show."""
+    from havmj import population
+
+    return population_data(population.run("paper-optimum" if glove is None else glove, n=n, seed=seed))
+
+
+def plot_population(data: PopulationHistograms) -> Figure:
+    """One histogram per metric, the nominal hand (black) and the 5th/50th/95th percentiles (grey
+    dashed) marked, and the ISO 10819 limit (red) on TR_M and TR_H."""
+    fig = Figure(figsize=(11, 6.5), layout="constrained")
+    axes = fig.subplots(2, 3).ravel()
+    for ax, h in zip(axes, data.panels, strict=False):
+        ax.stairs(h.counts, h.edges, fill=True, color="tab:blue", alpha=0.6)
+        for v in h.percentiles:
+            ax.axvline(v, color="0.4", ls="--", lw=0.9)
+        ax.axvline(h.nominal, color="black", lw=1.6, label=f"nominal hand {h.nominal:.3g}")
+        if h.limit is not None:
+            ax.axvline(h.limit, color="tab:red", lw=1.6, label=f"ISO 10819 limit {h.limit:g}")
+        ax.set_xlabel(h.label, fontsize=9)
+        ax.set_ylabel("hands")
+        ax.set_title(
+            f"p5 {h.percentiles[0]:.3g}, p50 {h.percentiles[1]:.3g}, p95 {h.percentiles[2]:.3g}", fontsize=9
+        )
+        ax.legend(fontsize=7)
+        ax.grid(alpha=0.3)
+    for ax in axes[len(data.panels) :]:
+        ax.set_visible(False)
+    fig.suptitle(fill(data.title, 120), fontsize=10)
+    return fig
+
+
+# --- robust versus nominal design ---------------------------------------------------------------
+@dataclass(frozen=True)
+class RobustVsNominal:
+    """What the robust-vs-nominal figure shows, from a ``havmj.population.RobustComparison``.
+
+    ``histograms`` maps ``area_palm``/``area_finger`` to ``(edges (B+1,), robust counts (B,),
+    nominal counts (B,))`` over the held-out hands (common bins, Hz); ``holdout_q`` ``(2, 2)`` the
+    held-out ``quantile``-quantiles of the two areas (rows: robust knee, nominal knee; Hz);
+    ``design`` ``(2, 2)`` each knee's own design objectives (robust: quantiles over the design
+    sample; nominal: areas on the nominal hand; Hz); ``verdict`` the comparison in words."""
+
+    quantile: float
+    n_design: int
+    n_holdout: int
+    histograms: dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]]
+    holdout_q: np.ndarray
+    design: np.ndarray
+    verdict: str
+    robust_front: np.ndarray | None = None
+    nominal_front: np.ndarray | None = None
+    n_front_hands: int = 0
+
+
+def robust_comparison_data(comparison, bins: int = 40) -> RobustVsNominal:
+    """Histograms and quantiles of both knees' areas on the held-out hands."""
+    c = comparison
+    hist = {}
+    for name in ("area_palm", "area_finger"):
+        a, b = c.robust.get(name), c.nominal.get(name)
+        edges = np.histogram_bin_edges(np.concatenate([a, b]), bins=bins)
+        hist[name] = (edges, np.histogram(a, edges)[0], np.histogram(b, edges)[0])
+    q = np.array(
+        [
+            [np.quantile(m.get(n), c.quantile) for n in ("area_palm", "area_finger")]
+            for m in (c.robust, c.nominal)
+        ]
+    )
+    design = np.stack([c.robust_objectives, c.nominal_objectives])
+    return RobustVsNominal(
+        c.quantile,
+        c.n_design,
+        c.n_holdout,
+        hist,
+        q,
+        design,
+        c.verdict(),
+        c.robust_front,
+        c.nominal_front,
+        c.n_front_hands,
+    )
+
+
+def plot_robust_comparison(data: RobustVsNominal) -> Figure:
+    """Left and middle: each area's distribution over the held-out hands for the robust knee
+    (blue) and the nominal knee (orange), with their quantiles dashed. Right: both knees in
+    objective space, their design objectives (circles) and their held-out quantiles (stars)."""
+    fig = Figure(figsize=(13, 4.6), layout="constrained")
+    axes = fig.subplots(1, 3)
+    ql = f"p{100 * data.quantile:g}"
+    labels = {"area_palm": "palm", "area_finger": "finger"}
+    for k, (ax, (name, (edges, r, n))) in enumerate(zip(axes[:2], data.histograms.items(), strict=True)):
+        ax.stairs(r, edges, fill=True, alpha=0.5, color="tab:blue", label="robust knee")
+        ax.stairs(n, edges, fill=True, alpha=0.5, color="tab:orange", label="nominal knee")
+        ax.axvline(
+            data.holdout_q[0, k],
+            color="tab:blue",
+            ls="--",
+            lw=1.4,
+            label=f"{ql} {data.holdout_q[0, k]:.1f} Hz",
+        )
+        ax.axvline(
+            data.holdout_q[1, k],
+            color="tab:orange",
+            ls="--",
+            lw=1.4,
+            label=f"{ql} {data.holdout_q[1, k]:.1f} Hz",
+        )
+        ax.set_xlabel(f"area under relative {labels[name]} transmissibility (Hz)")
+        ax.set_ylabel("held-out hands")
+        ax.legend(fontsize=8)
+        ax.grid(alpha=0.3)
+    ax = axes[2]
+    for F, label, color in (
+        (data.robust_front, "robust", "tab:blue"),
+        (data.nominal_front, "nominal", "tab:orange"),
+    ):
+        if F is not None:
+            ax.scatter(
+                *F.T,
+                s=8,
+                color=color,
+                alpha=0.5,
+                label=f"{label} front: {ql} on {data.n_front_hands} held-out hands",
+            )
+    for row, (label, color) in enumerate((("robust knee", "tab:blue"), ("nominal knee", "tab:orange"))):
+        ax.scatter(*data.design[row], s=60, color=color, marker="o", label=f"{label}: design objectives")
+        ax.scatter(*data.holdout_q[row], s=150, color=color, marker="*", label=f"{label}: held-out {ql}")
+        ax.annotate(
+            "", data.holdout_q[row], data.design[row], arrowprops={"arrowstyle": "->", "color": color}
+        )
+    ax.set_xlabel("palm area (Hz)")
+    ax.set_ylabel("finger area (Hz)")
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3)
+    fig.suptitle(
+        fill(
+            f"Robust ({ql} over {data.n_design} hands) vs nominal design, both knees on {data.n_holdout} "
+            f"held-out hands (model-based estimate). {data.verdict}",
+            150,
+        ),
+        fontsize=9,
     )
     return fig
