@@ -133,7 +133,9 @@ class Engine:
                             n_workers=n,
                             threads_per_worker=1,
                             processes=True,
-                            dashboard_address=None,
+                            # a free port of its own: the default 8787 may be taken (then
+                            # distributed warns and moves); bokeh is absent, so no dashboard
+                            dashboard_address="127.0.0.1:0",
                             silence_logs=logging.ERROR,
                         )
                     break
