@@ -18,16 +18,23 @@ from pathlib import Path
 
 import numpy as np
 
-from havmj import design, outputs
+from analytics.optimize import ROBUST_HANDS, OptimizeSettings
+from havmj import design, outputs, population
 from havmj import figures as fig
 from havmj.hand_arm import GLOVE_PARAMETERS, PARAMETER_SETS, TABLE1, builtin_models, model
 from havmj.mechanism import Mechanism
+from havmj.population import PopulationRun
 from havmj.validate import DEFAULT_FREQS_HZ, TOLERANCE, Validation, validate
 
 #: The sparser grid (Hz) on which solve_ivp checks HBM too (one solve_ivp run per frequency).
 SPARSE_HZ = np.array([1.0, 4.5, 10.0, 50.8, 100.0, 200.0, 350.0, 500.0])
 #: What the demo records for rerun: the gloved hand beside the bare one at this frequency (Hz).
 DEMO_RECORDING_HZ = 60.0
+#: Hands (and the seed) on which the figures and the report show the knee glove.
+POPULATION_HANDS = 10_000
+POPULATION_SEED = 1
+#: The robust design the demo runs: the default, N = ``ROBUST_HANDS`` hands, quantile 0.9.
+DEMO_ROBUST = OptimizeSettings(robust=ROBUST_HANDS)
 
 Step = Callable[[str], None]
 
@@ -36,14 +43,18 @@ Step = Callable[[str], None]
 class Analysis:
     """What the figures and the report are made of: MuJoCo vs HBM on ``DEFAULT_FREQS_HZ``
     (``dense``) and MuJoCo and solve_ivp vs HBM on ``SPARSE_HZ`` (``sparse``) for every built-in
-    model, the default design run, and the ISO 10819 bands and tool exposures of Table 1's glove,
-    the paper's optimum and the knee of the front (model-based estimates)."""
+    model, the default design run, the ISO 10819 bands and tool exposures of Table 1's glove,
+    the paper's optimum and the knee of the front, the knee glove on a population of hands, and
+    (if asked for) a robust design run compared with the nominal one on held-out hands. The ISO,
+    population and robust numbers are model-based estimates; the population is illustrative."""
 
     dense: tuple[Validation, ...]
     sparse: tuple[Validation, ...]
     design: design.DesignRun
     iso: fig.IsoBands
     exposure: fig.ExposureTable
+    population: PopulationRun
+    robust: design.DesignRun | None = None
 
     @property
     def validations(self) -> tuple[Validation, ...]:
@@ -67,15 +78,30 @@ def run_validations(models: dict[str, Mechanism], step: Step) -> tuple[tuple, tu
     return tuple(dense), tuple(sparse)
 
 
-def analyse(step: Step, *, validate_front: bool = False, workers: int = 2) -> Analysis:
-    """Validate the built-in models and run the default design job (with every front design
-    checked in MuJoCo if ``validate_front``)."""
+def analyse(
+    step: Step,
+    *,
+    validate_front: bool = False,
+    workers: int = 2,
+    robust: OptimizeSettings | None = None,
+) -> Analysis:
+    """Validate the built-in models, run the default design job (with every front design checked
+    in MuJoCo if ``validate_front``), evaluate its knee on ``POPULATION_HANDS`` hands, and, with
+    ``robust`` settings (``robust`` hands set), run a robust design job too."""
     dense, sparse = run_validations(builtin_models(), step)
     step(f"optimise the glove ({design.DEFAULTS.describe()})")
     run = design.run(validate_front_designs=validate_front, workers=workers, step=step)
+    r = run.result
     step("ISO 10819 bands and tool exposures of Table 1's glove, the paper's optimum and the knee")
-    gloves = {**fig.default_iso_gloves(), "knee of havmj's front": run.result.design(run.result.knee)}
-    return Analysis(dense, sparse, run, fig.iso10819_data(gloves), fig.exposure_table_data(gloves))
+    gloves = {**fig.default_iso_gloves(), "knee of havmj's front": r.design(r.knee)}
+    iso, exposure = fig.iso10819_data(gloves), fig.exposure_table_data(gloves)
+    step(f"the knee glove on {POPULATION_HANDS} hands of the illustrative population")
+    hands = population.run(r.X[r.knee], n=POPULATION_HANDS, seed=POPULATION_SEED)
+    robust_run = None
+    if robust is not None:
+        step(f"robust glove design ({robust.describe()})")
+        robust_run = design.run(robust, step=step)
+    return Analysis(dense, sparse, run, iso, exposure, hands, robust_run)
 
 
 def render_figures(
@@ -126,6 +152,22 @@ def render_figures(
     step("figure: ISO 10819 bands, and the exposure table")
     put("iso10819_bands", fig.plot_iso10819(analysis.iso), fig.ISO10819_CAPTION)
     put("exposure_table", fig.plot_exposure_table(analysis.exposure), fig.EXPOSURE_CAPTION)
+    step("figure: the knee glove on a population of hands")
+    put(
+        "population",
+        fig.plot_population(fig.population_data(analysis.population)),
+        f"The knee of havmj's front on {analysis.population.n} hands of the illustrative population "
+        "(numbers not measured; median = Table 1's hand): areas, peak relative transmissibility and "
+        "ISO 10819 TR_M, TR_H. Model-based estimates; TR_H is extrapolated above 500 Hz.",
+    )
+    if analysis.robust is not None and analysis.robust.robust is not None:
+        step("figure: robust vs nominal design on held-out hands")
+        put(
+            "robust_comparison",
+            fig.plot_robust_comparison(fig.robust_comparison_data(analysis.robust.robust)),
+            "The robust front's knee and the nominal front's knee on the same held-out hands of the "
+            "illustrative population (model-based estimates).",
+        )
     step("figure: the Pareto front")
     put(
         "pareto_front",
@@ -154,6 +196,8 @@ def write_report(path: Path, analysis: Analysis, figures: dict[str, tuple[Path, 
         extra_models=knee,
         iso=analysis.iso,
         exposure=analysis.exposure,
+        population=analysis.population,
+        robust=analysis.robust,
     )
     return outputs.write_text(path, html)
 
@@ -194,9 +238,11 @@ def report(out: str | Path, step: Step) -> JobResult:
     return JobResult(analysis, Path(out), files, time.perf_counter() - t0)
 
 
-def demo(out: str | Path, step: Step) -> JobResult:
+def demo(out: str | Path, step: Step, *, robust: OptimizeSettings | None = DEMO_ROBUST) -> JobResult:
     """``havmj demo``, the main job: the MJCF files, the validations, the optimisation with every
-    front design checked in MuJoCo, a rerun recording, the figures and the report, into ``out``."""
+    front design checked in MuJoCo, the population study and a robust design (``robust``
+    settings, default ``DEMO_ROBUST``; ``None`` leaves it out), a rerun recording, the figures and
+    the report, into ``out``."""
     from havmj import mjcf
     from havmj.record import record_file
 
@@ -205,8 +251,11 @@ def demo(out: str | Path, step: Step) -> JobResult:
     with outputs.output_dir(out) as tmp:
         step("generate the MJCF models (MjSpec) into mjcf/")
         mjcf.write_all(tmp / "mjcf")
-        analysis = analyse(step, validate_front=True)
+        analysis = analyse(step, validate_front=True, robust=robust)
         design.write_outputs(analysis.design, tmp / "optimize")
+        population.write_outputs(analysis.population, tmp / "population")
+        if analysis.robust is not None:
+            design.write_outputs(analysis.robust, tmp / "robust")
         step(f"record the gloved and the bare hand at {DEMO_RECORDING_HZ:g} Hz for rerun")
         record_file(tmp / "hand.rrd", model("gloved"), DEMO_RECORDING_HZ, duration=1.0, compare=model("bare"))
         made = render_figures(tmp / "figures", analysis, step)
@@ -243,6 +292,13 @@ def demo_lines(result: JobResult) -> list[str]:
             "                  every front design in MuJoCo: worst relative error "
             f"{front.max_rel_error.max():.2e} (front_validation.csv): {verdict(front.all_passed)}"
         )
+    hands = a.population
+    lines.append(
+        f"  population/     the knee glove on {hands.n} illustrative hands: ISO 10819 met for "
+        f"{100 * hands.metrics.pass_fraction:.1f}% (subjects.csv, summary.json, population.png)"
+    )
+    if a.robust is not None and a.robust.robust is not None:
+        lines.append(f"  robust/         robust design: {a.robust.robust.verdict()}")
     lines += [
         f"  hand.rrd        rerun recording (open: rerun {out / 'hand.rrd'})",
         f"  figures/        {n_png} figures, PNG and SVG",

@@ -33,6 +33,8 @@ from havmj.hand_arm import (
     unit,
 )
 from havmj.mechanism import Mechanism
+from havmj.population import METRICS as POPULATION_METRICS
+from havmj.population import PopulationRun
 from havmj.validate import Validation
 
 TITLE = "havmj report: anti-vibration glove models, validation and optimisation"
@@ -274,6 +276,49 @@ def iso_section(iso: IsoBands, exposure: ExposureTable | None, design: DesignRun
     return "".join(parts)
 
 
+def population_section(run: PopulationRun) -> str:
+    """A glove on a population of hands: each metric's mean and 5th/50th/95th percentiles, the
+    nominal hand's value beside them, and the ISO 10819 pass fraction."""
+    m = run.metrics
+    nominal = run.summary()["nominal_hand"]
+    rows = []
+    for name, (unit_, meaning) in POPULATION_METRICS.items():
+        st = m.stats(name)
+        rows.append(
+            [f"{_e(meaning)} ({_e(unit_)})", *(_num(st[k], ".4g") for k in ("mean", "p5", "p50", "p95")),
+             _num(nominal[name], ".4g")]
+        )  # fmt: skip
+    return (
+        f"<p>The knee glove on {run.n} hands sampled (seed {run.seed}) from the illustrative "
+        "population: lognormal about Table 1's hand, whose numbers are <b>illustrative, not "
+        "measured</b>. Model-based estimates.</p>"
+        + table(["metric", "mean", "p5", "p50", "p95", "nominal hand"], rows)
+        + f"<p>ISO 10819 is met for <b>{100 * m.pass_fraction:.1f}%</b> of the hands.</p>"
+    )
+
+
+def robust_section(run: DesignRun) -> str:
+    """A robust design run: its settings, what it bought on held-out hands, and how it is judged."""
+    c = run.robust
+    r = run.result
+    d = c.differences()
+    q = c.q_label
+    rows = [
+        [_e(name), _num(v[q], "+.4g"), _num(v[f"{q}_std_error"], ".2g"), _num(v["mean"], "+.4g"),
+         _num(100 * v["share_of_hands_robust_lower"], ".1f")]
+        for name, v in d.items()
+    ]  # fmt: skip
+    return (
+        f"<p>Robust design ({_e(r.settings.describe())}): each area's {c.quantile:g}-quantile over "
+        f"{c.n_design} hands fixed for the run (common random numbers), against the nominal design "
+        f"with the same settings; both knees judged on {c.n_holdout} fresh hands of the same "
+        "illustrative population. Model-based estimates.</p>"
+        f"<p>{_e(c.verdict())}</p>"
+        + table(["robust - nominal, held-out hands", f"{q} difference", "std. error", "mean difference",
+                 "% hands robust lower"], rows)
+    )  # fmt: skip
+
+
 def render(
     *,
     figures: Mapping[str, tuple[Path, str]] | None = None,
@@ -282,13 +327,16 @@ def render(
     extra_models: Mapping[str, Mechanism] | None = None,
     iso: IsoBands | None = None,
     exposure: ExposureTable | None = None,
+    population: PopulationRun | None = None,
+    robust: DesignRun | None = None,
 ) -> str:
     """The report as one HTML document.
 
     ``figures`` maps a key to ``(png path, caption)``; ``validation`` holds ``havmj.validate``
     results; ``design`` is a design run (``havmj.design``); ``extra_models`` adds models (e.g. the
     knee design) to the tables; ``iso`` and ``exposure`` (``havmj.figures``) add the ISO 10819 and
-    ISO 5349 section.
+    ISO 5349 section; ``population`` (``havmj.population``) and ``robust`` (a robust design run)
+    the population section.
     """
     models = {f"{name} ({params})": model(m, params) for name, (m, params) in BUILTIN.items()}
     models.update(extra_models or {})
@@ -321,6 +369,10 @@ def render(
         sections += ["<h2>Pareto optimisation of the glove</h2>", optimisation_section(design)]
     if iso is not None:
         sections += ["<h2>ISO 10819 and ISO 5349 from the model</h2>", iso_section(iso, exposure, design)]
+    if population is not None:
+        sections += ["<h2>A population of hands</h2>", population_section(population)]
+    if robust is not None and robust.robust is not None:
+        sections += ["<h3>Robust glove design</h3>", robust_section(robust)]
     if figures:
         sections.append("<h2>Figures</h2>")
         sections += [figure_html(p, c) for p, c in figures.values()]

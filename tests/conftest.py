@@ -59,7 +59,11 @@ def cli(capsys):
 def demo(tmp_path_factory):
     """The whole pipeline, run once per test run: ``havmj demo``'s job (MJCF files, validations,
     the default optimisation with every front design in MuJoCo, the recording, the figures and
-    the report) into a temporary folder. Returns the ``havmj.pipeline.JobResult``."""
+    the report) into a temporary folder. The robust design is the demo's, but small (8 hands,
+    pop 12, 4 generations), to keep the suite quick; ``tests/test_robust.py`` checks it properly.
+    Returns the ``havmj.pipeline.JobResult``."""
+    from analytics.optimize import OptimizeSettings
     from havmj import pipeline
 
-    return pipeline.demo(tmp_path_factory.mktemp("demo"), lambda step: None)
+    small = OptimizeSettings(pop=12, gens=4, robust=8)
+    return pipeline.demo(tmp_path_factory.mktemp("demo"), lambda step: None, robust=small)

@@ -26,6 +26,8 @@ FIGURES = (
     "validation_error",
     "iso10819_bands",
     "exposure_table",
+    "population",
+    "robust_comparison",
 )
 
 
@@ -49,6 +51,10 @@ def test_demo_writes_every_output(demo):
 
     assert len(list((out / "figures").glob("*.png"))) == len(FIGURES)
     assert "Errata adopted" in (out / "report.html").read_text()
+    pop = json.loads((out / "population" / "summary.json").read_text())
+    assert pop["n"] == 10_000 and pop["glove"] and 0 <= pop["pass_fraction"] <= 1
+    robust = json.loads((out / "robust" / "summary.json").read_text())["robust"]
+    assert robust and (out / "robust" / "robust_comparison.png").exists()
     assert {p.relative_to(out).as_posix() for p in demo.files} >= {"report.html", "hand.rrd"}
     assert not list(out.parent.glob(".havmj-tmp-*"))  # no temporary folder left behind
 
@@ -135,6 +141,10 @@ def test_report_is_complete_and_self_contained(demo):
         "0.974",  # Table 1's glove TR_M (READINGS.md: 0.97, fails)
         "0.299",  # the paper's optimum TR_H (READINGS.md: 0.30, passes)
         "grinder",
+        "A population of hands",
+        "illustrative, not measured",
+        "Robust glove design",
+        "held-out hands",
     ):
         assert needle in text, needle
     assert "FAIL" not in text and text.count("pass") >= 6
@@ -151,7 +161,7 @@ def test_report_numbers_match_the_optimisation_summary(demo):
 
 
 def test_every_csv_loads_with_default_reader_settings(demo, cli, tmp_path):
-    """Tools read havmj's CSV files without help: one header row, no comment lines, numbers only."""
+    """Tools read havmj's CSV files without help: one header row, no comment lines, numbers or true/false only."""
     import pandas as pd
 
     assert cli("frf", "gloved", "--df", "50", "-o", str(tmp_path / "frf.csv"))[0] == 0
@@ -164,4 +174,4 @@ def test_every_csv_loads_with_default_reader_settings(demo, cli, tmp_path):
             rows = list(csv.DictReader(fh))
         assert len(frame) == len(rows) > 0 and list(frame.columns) == list(rows[0])
         assert all(not c.startswith("#") and "Unnamed" not in c for c in frame.columns)
-        assert frame.notna().all().all() and all(frame[c].dtype.kind in "if" for c in frame.columns)
+        assert frame.notna().all().all() and all(frame[c].dtype.kind in "ifb" for c in frame.columns)
