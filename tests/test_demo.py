@@ -161,7 +161,8 @@ def test_report_numbers_match_the_optimisation_summary(demo):
 
 
 def test_every_csv_loads_with_default_reader_settings(demo, cli, tmp_path):
-    """Tools read havmj's CSV files without help: one header row, no comment lines, numbers or true/false only."""
+    """Tools read havmj's CSV files without help: one header row, no comment lines, and only
+    numbers or true/false."""
     import pandas as pd
 
     assert cli("frf", "gloved", "--df", "50", "-o", str(tmp_path / "frf.csv"))[0] == 0
