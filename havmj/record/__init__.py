@@ -1,0 +1,176 @@
+"""rerun recordings of a hand-arm model: the hand, a spring/damper diagram, time series, the exact
+FRF, the natural modes and a frequency sweep.
+
+Three recordings, each drawing the mechanism's MJCF model (``havmj.mjcf``):
+
+- ``record`` (``drive``): the MuJoCo motion from rest under the base motion ``Z0 cos(2 pi f t)``
+  beside the exact harmonic-balance (HBM) transmissibility of every DOF; with ``compare`` (e.g. the
+  bare hand) a second model drawn below the first and the relative transmissibility of palm and
+  fingers;
+- ``record_modes`` (``modes``): every natural mode (``analytics.modes``, no simulation) as a loop
+  of one damped period on the hand;
+- ``record_sweep`` (``sweep_view``): the MuJoCo motion under a slow logarithmic sweep of the base
+  (``havmj.sweep``), its envelope per drive cycle against the exact HBM magnitude.
+
+``write_recording`` and ``spawn_recording`` (``files``) run one of them into an ``.rrd`` file
+(renamed into place only when complete) or into a new rerun viewer.
+
+Two 3D views (``view``): ``hand``, the MuJoCo model's own visual geoms (the hand gripping the
+handle that ``python -m mujoco.viewer`` shows, logged by ``havmj.rerun_mujoco``), and ``diagram``,
+one box per body and every link a spring (zigzag) and/or a damper (dashpot) between the bodies it
+joins, or down to a ``ground`` or ``base`` anchor. All DOFs move along z; both views draw each body
+at ``rest position + scale * z(t)`` (a mode at a fixed drawn amplitude instead), where ``scale``
+(dimensionless, a 1-2-5 number by default, ``nice_scale``) makes micrometre motions visible. Rest
+positions are ``Mechanism.layout``: each body's ``position = [x, y, z]`` (m) from the mechanism
+file, or a row along x.
+
+Modules, each importing only those listed before it: ``style`` (labels, colours, the display
+scale), ``checks`` (input checks), ``scene`` (rest layout; logging the hand, the diagram and the
+motion), ``views`` (3D views, cameras and panels the blueprints share), ``drive``, ``modes`` and
+``sweep_view`` (one recording and its blueprint each), ``files`` (file and viewer sinks).
+
+Entities (``P`` is ``""`` for the recorded model and ``"bare/"`` for the ``compare`` model):
+
+- ``P motion/<dof>`` and ``P motion/base``: displacement in m, ``rr.Scalars``;
+- ``P hand/<body>`` (a ``Transform3D`` per time) and ``P hand/<body>/<geom>`` (static primitives):
+  the hand view; ``bare/hand`` and ``bare/scene`` carry the compare model's static offset;
+- ``P scene/bodies/<dof>``, ``P scene/links/<link>`` (a ``Transform3D`` per time) with static
+  ``spring`` and ``damper`` strips below it, ``P scene/anchors/{ground,base}``: the diagram;
+- ``P frf/<dof>``: exact HBM transmissibility ``|Z|/Z0`` (m/m) against frequency in Hz (a static
+  ``rr.BarChart`` with abscissa, so it shows on any timeline), ``P frf/<dof>/drive``: its value at
+  the driving frequency;
+- ``relative/palm`` and ``relative/finger`` (with ``compare``): gloved / bare transmissibility,
+  with ``/drive`` as above;
+- ``modes/<k>`` (``record_modes``): mode ``k`` (from 1) with its frequency, damping ratio and label
+  as ``rr.AnyValues``; ``modes/<k>/hand/...`` its hand and ``modes/<k>/shape/<dof>`` each DOF's
+  motion (relative to the largest component);
+- ``sweep/<dof>/{mujoco,hbm}`` (m/m) and ``sweep_db/<dof>/{mujoco,hbm}`` (dB) (``record_sweep``):
+  the envelope per drive cycle and the exact magnitude there; ``sweep/drive``: the drive frequency
+  (Hz);
+- ``info``: a markdown text with the model, the excitation and the displacement scale.
+
+Timelines: ``time`` (``TIMELINE``, a duration in s of simulated time) carries everything that
+moves in ``record`` and ``record_sweep``; ``freq`` (``FREQ_TIMELINE``, a sequence: the drive
+frequency in mHz) indexes the sweep's data too; ``mode`` (``MODE_TIMELINE``, a sequence: the frame
+within one period) carries the mode animations. Geoms, strips, bar charts and texts are static.
+Time-varying data is sent in bulk with ``send_columns``.
+"""
+
+from havmj.record.checks import MAX_SAMPLES, check_inputs, check_positive, check_samples, sample_rate
+from havmj.record.drive import (
+    FRF_MAX_HZ,
+    Recorded,
+    blueprint,
+    describe,
+    log_frf,
+    log_relative,
+    record,
+    simulate,
+)
+from havmj.record.files import APPLICATION_ID, record_file, spawn_recording, write_recording
+from havmj.record.modes import (
+    MODE_FRAMES,
+    MODE_TIMELINE,
+    RecordedModes,
+    describe_modes,
+    mode_label,
+    mode_motion,
+    modes_blueprint,
+    record_modes,
+)
+from havmj.record.scene import (
+    ANCHOR_DROP,
+    COMPARE_OFFSET,
+    TIMELINE,
+    damper,
+    half_sizes,
+    hand_model,
+    joint_positions,
+    layout,
+    link_transform,
+    log_hand,
+    log_motion,
+    log_scene,
+    perpendicular,
+    spring,
+    time_columns,
+)
+from havmj.record.style import TARGET_DISPLAY, color, colour_key, label, nice_scale, series_color
+from havmj.record.sweep_view import (
+    DISPLAY_SAMPLES_PER_CYCLE,
+    FREQ_TIMELINE,
+    RecordedSweep,
+    check_sweep,
+    describe_sweep,
+    display_samples,
+    parse_sweep,
+    record_sweep,
+    sweep_blueprint,
+    sweep_duration,
+)
+from havmj.record.views import VIEWS, check_view, hand_bounds
+
+#: The name this helper had when the recording was one module (the tests use it).
+_perpendicular = perpendicular
+
+__all__ = [
+    "ANCHOR_DROP",
+    "APPLICATION_ID",
+    "COMPARE_OFFSET",
+    "DISPLAY_SAMPLES_PER_CYCLE",
+    "FREQ_TIMELINE",
+    "FRF_MAX_HZ",
+    "MAX_SAMPLES",
+    "MODE_FRAMES",
+    "MODE_TIMELINE",
+    "TARGET_DISPLAY",
+    "TIMELINE",
+    "VIEWS",
+    "Recorded",
+    "RecordedModes",
+    "RecordedSweep",
+    "blueprint",
+    "check_inputs",
+    "check_positive",
+    "check_samples",
+    "check_sweep",
+    "check_view",
+    "color",
+    "colour_key",
+    "damper",
+    "describe",
+    "describe_modes",
+    "describe_sweep",
+    "display_samples",
+    "half_sizes",
+    "hand_bounds",
+    "hand_model",
+    "joint_positions",
+    "label",
+    "layout",
+    "link_transform",
+    "log_frf",
+    "log_hand",
+    "log_motion",
+    "log_relative",
+    "log_scene",
+    "mode_label",
+    "mode_motion",
+    "modes_blueprint",
+    "nice_scale",
+    "parse_sweep",
+    "perpendicular",
+    "record",
+    "record_file",
+    "record_modes",
+    "record_sweep",
+    "sample_rate",
+    "series_color",
+    "simulate",
+    "spawn_recording",
+    "spring",
+    "sweep_blueprint",
+    "sweep_duration",
+    "time_columns",
+    "write_recording",
+]

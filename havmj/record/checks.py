@@ -1,0 +1,50 @@
+"""Input checks shared by the recordings and the ``havmj record`` CLI, run before any simulation.
+
+Bad values raise a one-line ``HavmjError`` named after the CLI option (``--freq``, ``--rate``, ...).
+"""
+
+from __future__ import annotations
+
+from havmj.errors import HavmjError, check_number
+
+#: Most samples a recording logs (duration x rate).
+MAX_SAMPLES = 5_000_000
+
+
+def check_positive(name: str, value: float, unit: str) -> float:
+    """``value`` as a float, finite and > 0, else a one-line ``HavmjError`` naming ``name``."""
+    return check_number(value, name, unit)
+
+
+def sample_rate(freq_hz: float, rate_hz: float | None = None) -> float:
+    """Logging rate in Hz: ``rate_hz``, or by default 1 kHz but at least 20 samples per period."""
+    if rate_hz is None:
+        return max(1000.0, 20.0 * freq_hz)
+    rate = check_positive("--rate", rate_hz, "Hz")
+    if rate < 2 * freq_hz:
+        raise HavmjError(f"--rate: {rate!r} Hz is below twice the driving frequency ({freq_hz!r} Hz)")
+    return rate
+
+
+def check_inputs(
+    freq_hz: float, duration: float, amplitude: float, rate_hz: float | None, scale: float | None
+) -> tuple[float, float, float, float, float | None]:
+    """Validated ``(freq_hz, duration s, amplitude m, rate_hz, scale)``; the rate defaulted by
+    ``sample_rate``. Bad values raise a one-line ``HavmjError`` named after the CLI option."""
+    freq_hz = check_positive("--freq", freq_hz, "Hz")
+    duration = check_positive("--duration", duration, "s")
+    amplitude = check_positive("--amplitude", amplitude, "m")
+    rate = sample_rate(freq_hz, rate_hz)
+    check_samples(duration, rate)
+    if scale is not None:
+        scale = check_positive("--scale", scale, "(dimensionless)")
+    return freq_hz, duration, amplitude, rate, scale
+
+
+def check_samples(duration: float, rate: float) -> None:
+    """Refuse, before any work, a recording of more than ``MAX_SAMPLES`` samples."""
+    if duration * rate > MAX_SAMPLES:
+        raise HavmjError(
+            f"--duration x --rate: {duration * rate:.0f} samples; at most {MAX_SAMPLES:,} "
+            "(shorten --duration or lower --rate)"
+        )

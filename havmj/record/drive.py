@@ -1,0 +1,268 @@
+"""The single-frequency recording: the motion from rest under ``Z0 cos(2 pi f t)``, with its FRF.
+
+``record`` simulates the mechanism (and optionally a ``compare`` model such as the bare hand, drawn
+below it) in MuJoCo, logs the hand view, the diagram and the time series, the exact HBM
+transmissibility ``|Z|/Z0`` of every DOF as bar charts with the driving frequency marked, the
+relative transmissibility of palm and fingers, an ``info`` text and the blueprint.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import rerun as rr
+import rerun.blueprint as rrb
+
+from analytics.hbm import FINGER, PALM, frequency_grid, frequency_response, relative_transmissibility
+from havmj import rerun_mujoco
+from havmj.mechanism import Mechanism
+from havmj.record.checks import check_inputs
+from havmj.record.scene import COMPARE_OFFSET, TIMELINE, log_hand, log_motion, log_scene
+from havmj.record.style import DRIVE_COLOR, nice_scale, series_color
+from havmj.record.views import left_column, panels, view_parts
+from havmj.signals import TimeResponse
+
+#: Highest frequency (Hz) of the FRF curves unless the driving frequency needs more.
+FRF_MAX_HZ = 500.0
+
+
+def simulate(
+    mech: Mechanism, freq_hz: float, duration: float, amplitude: float, rate_hz: float
+) -> TimeResponse:
+    """The MuJoCo motion from rest under the base motion ``amplitude cos(2 pi f t)`` (m), sampled at
+    ``rate_hz`` over ``[0, duration]`` s (``havmj.simulate``): the one MuJoCo call of ``record``."""
+    from havmj.simulate import simulate as mujoco_simulate
+
+    return mujoco_simulate(mech, freq_hz, duration, amplitude=amplitude, sample_rate=rate_hz)
+
+
+@dataclass(frozen=True)
+class Recorded:
+    """What ``record`` logged: the motions (m, s), the displacement scale, the FRF grid (Hz), the
+    view and the hand's logged geoms (``None`` without the hand view)."""
+
+    response: TimeResponse
+    compare: TimeResponse | None
+    scale: float
+    freq_hz: float
+    frf_hz: np.ndarray
+    view: str = "both"
+    hand: rerun_mujoco.LoggedModel | None = None
+    name: str = ""
+
+    def summary(self) -> str:
+        """One line: what was recorded."""
+        r = self.response
+        return (
+            f"{self.name} at {self.freq_hz:g} Hz, {len(r.t)} samples over {r.t[-1]:g} s, "
+            f"view {self.view}, displacement x {self.scale:g}"
+        )
+
+
+def record(
+    rec: rr.RecordingStream,
+    mech: Mechanism,
+    freq_hz: float,
+    *,
+    duration: float = 2.0,
+    amplitude: float = 1e-5,
+    rate_hz: float | None = None,
+    scale: float | None = None,
+    compare: Mechanism | None = None,
+    view: str = "both",
+) -> Recorded:
+    """Simulate ``mech`` (and ``compare``, e.g. the bare hand) and log everything to ``rec``.
+
+    Parameters
+    ----------
+    rec : the recording stream to log to (its sink, file or viewer, is set by the caller).
+    mech : the mechanism to simulate.
+    freq_hz : driving frequency in Hz, > 0.
+    duration : simulated time in s, > 0.
+    amplitude : base displacement amplitude in m, > 0.
+    rate_hz : logging (sampling) rate in Hz; default ``sample_rate(freq_hz)``.
+    scale : displacement magnification of the 3D scene; default ``nice_scale`` of the largest motion.
+    compare : a second mechanism drawn below the first and compared with it (relative
+        transmissibility of ``zp`` and ``zf`` when both have them).
+    view : ``"hand"`` (the MuJoCo model's geoms), ``"diagram"`` (springs and dampers) or ``"both"``.
+    """
+    freq_hz, duration, amplitude, rate, scale = check_inputs(freq_hz, duration, amplitude, rate_hz, scale)
+    show_hand, show_diagram = view_parts(view)
+    if compare is not None:
+        for m in (mech, compare):
+            m.dof_of(PALM), m.dof_of(FINGER)
+
+    response = simulate(mech, freq_hz, duration, amplitude, rate)
+    other = simulate(compare, freq_hz, duration, amplitude, rate) if compare is not None else None
+    if scale is None:
+        peak = max(float(np.abs(r.z).max()) for r in (response, other) if r is not None)
+        scale = nice_scale(max(peak, amplitude))
+
+    f = frequency_grid(1.0, max(FRF_MAX_HZ, math.ceil(1.5 * freq_hz)), 1.0)
+    rec.log("/", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
+    models = [("", mech, response)] + ([("bare/", compare, other)] if compare is not None else [])
+    hand = None
+    for prefix, m, r in models:
+        log_motion(rec, m, r, prefix=prefix)
+        if show_hand:
+            logged = log_hand(rec, m, r, scale, prefix=prefix)
+            hand = hand or logged
+        if show_diagram:
+            log_scene(rec, m, r, scale, prefix=prefix)
+        log_frf(rec, m, f, freq_hz, prefix=prefix)
+    if compare is not None:
+        for part in ("hand", "scene"):
+            rec.log(f"bare/{part}", rr.Transform3D(translation=COMPARE_OFFSET), static=True)
+        log_relative(rec, mech, compare, f, freq_hz)
+    rec.log(
+        "info",
+        rr.TextDocument(
+            describe(mech, compare, freq_hz, duration, amplitude, rate, scale, view),
+            media_type=rr.MediaType.MARKDOWN,
+        ),
+        static=True,
+    )
+    rec.send_blueprint(blueprint(mech, compare, freq_hz, scale, view))
+    name = mech.name + (f" vs {compare.name}" if compare is not None else "")
+    return Recorded(response, other, scale, freq_hz, f, view, hand, name)
+
+
+def _bars(
+    rec: rr.RecordingStream, path: str, f: np.ndarray, y: np.ndarray, rgb, drive_hz: float, y_drive: float
+) -> None:
+    df = float(f[1] - f[0]) if len(f) > 1 else 1.0
+    rec.log(path, rr.BarChart(np.asarray(y, float), abscissa=f, color=rgb, widths=[df]), static=True)
+    width = max(df, (f[-1] - f[0]) / 150)
+    rec.log(
+        f"{path}/drive",
+        rr.BarChart([float(y_drive)], abscissa=[drive_hz], color=DRIVE_COLOR, widths=[width]),
+        static=True,
+    )
+
+
+def log_frf(
+    rec: rr.RecordingStream, mech: Mechanism, f: np.ndarray, drive_hz: float, *, prefix: str = ""
+) -> None:
+    """Exact transmissibility ``|Z|/Z0`` (m/m) of every DOF over ``f`` (Hz), driving frequency marked."""
+    H = np.abs(frequency_response(mech, f).response)
+    H0 = np.abs(frequency_response(mech, [drive_hz]).response[0])
+    for i, body in enumerate(mech.bodies):
+        _bars(rec, f"{prefix}frf/{body.name}", f, H[:, i], series_color(body, i), drive_hz, H0[i])
+
+
+def log_relative(
+    rec: rr.RecordingStream, gloved: Mechanism, bare: Mechanism, f: np.ndarray, drive_hz: float
+) -> None:
+    """Relative transmissibility gloved / bare of palm and fingers over ``f`` (Hz)."""
+    t = relative_transmissibility(gloved, bare, f)
+    t0 = relative_transmissibility(gloved, bare, [drive_hz])
+    _bars(rec, "relative/palm", f, t.relative_palm, (44, 160, 44), drive_hz, t0.relative_palm[0])
+    _bars(rec, "relative/finger", f, t.relative_finger, (148, 103, 189), drive_hz, t0.relative_finger[0])
+
+
+def describe(
+    mech: Mechanism,
+    compare: Mechanism | None,
+    freq_hz: float,
+    duration: float,
+    amplitude: float,
+    rate: float,
+    scale: float,
+    view: str = "both",
+) -> str:
+    """The markdown text logged as ``info``."""
+    show_hand, show_diagram = view_parts(view)
+    lines = [
+        f"## havmj: {mech.name}" + (f" vs {compare.name}" if compare is not None else ""),
+        "",
+        f"- base motion: {amplitude:g} m x cos(2 pi {freq_hz:g} Hz t), from rest",
+        f"- simulated: {duration:g} s, logged at {rate:g} Hz on the timeline `{TIMELINE}` (s)",
+        f"- **3D: displacements drawn x {scale:g}** (1 um of motion = {scale * 1e-3:g} mm on screen); "
+        "all bodies move along z",
+    ]
+    if show_hand:
+        lines.append(
+            "- hand: the MuJoCo model's visual geoms (as in `python -m mujoco.viewer`); skin, tissue red"
+            + (", glove padding teal and shell blue" if _has_glove(mech) else "")
+            + ", handle metal"
+        )
+    if show_diagram:
+        lines.append(
+            "- diagram: bodies spread along x; springs blue, dampers orange; anchors: ground dark grey, "
+            "base red (moves with the base)"
+        )
+    lines.append(
+        f"- FRF: exact harmonic balance |Z|/Z0 (m/m) over Hz; red bar = driving frequency {freq_hz:g} Hz"
+    )
+    if compare is not None:
+        lines.append(
+            f"- lower hand: {compare.name} (offset {COMPARE_OFFSET[2]:g} m in z); relative "
+            f"transmissibility = {mech.name} / {compare.name} of palm ({mech.dof_of(PALM)}) and "
+            f"fingers ({mech.dof_of(FINGER)})"
+        )
+    lines.append(f"- model: {mech.source or mech.name}")
+    return "\n".join(lines) + "\n"
+
+
+def _has_glove(mech: Mechanism) -> bool:
+    from havmj.mjcf import has_glove
+
+    return has_glove(mech)
+
+
+def blueprint(
+    mech: Mechanism, compare: Mechanism | None, freq_hz: float, scale: float, view: str = "both"
+) -> rrb.Blueprint:
+    """Layout: the 3D views (hand above diagram) and info on the left; time series and FRF tabs on
+    the right."""
+    period = 1.0 / freq_hz
+    window = rr.TimeRange(
+        start=rrb.TimeRangeBoundary.cursor_relative(seconds=-8 * period),
+        end=rrb.TimeRangeBoundary.cursor_relative(seconds=2 * period),
+    )
+    series = [
+        rrb.TimeSeriesView(
+            origin="/motion", name=f"{mech.name}: displacement (m)", axis_x=rrb.TimeAxis(view_range=window)
+        )
+    ]
+    if compare is not None:
+        series.append(
+            rrb.TimeSeriesView(
+                origin="/bare/motion",
+                name=f"{compare.name}: displacement (m)",
+                axis_x=rrb.TimeAxis(view_range=window),
+            )
+        )
+
+    def frf_grid(prefix: str, m: Mechanism) -> rrb.Grid:
+        return rrb.Grid(
+            *(rrb.BarChartView(origin=f"/{prefix}frf/{d}", name=f"{d}: |Z|/Z0 vs Hz") for d in m.dofs),
+            name=f"FRF {m.name}",
+        )
+
+    tabs = [frf_grid("", mech)]
+    if compare is not None:
+        tabs.append(frf_grid("bare/", compare))
+        tabs.insert(
+            0,
+            rrb.Grid(
+                rrb.BarChartView(
+                    origin="/relative/palm", name=f"palm {mech.dof_of(PALM)}: {mech.name}/{compare.name}"
+                ),
+                rrb.BarChartView(
+                    origin="/relative/finger",
+                    name=f"fingers {mech.dof_of(FINGER)}: {mech.name}/{compare.name}",
+                ),
+                name="relative transmissibility",
+            ),
+        )
+    return rrb.Blueprint(
+        rrb.Horizontal(
+            left_column(mech, compare, scale, view),
+            rrb.Vertical(*series, rrb.Tabs(*tabs), row_shares=[1] * len(series) + [len(series)]),
+            column_shares=[1, 1],
+        ),
+        *panels(),
+    )

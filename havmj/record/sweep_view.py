@@ -1,0 +1,265 @@
+"""The frequency-sweep recording: a slow logarithmic sweep of the base and its envelope.
+
+``record_sweep`` runs the sweep of ``havmj.sweep`` (the envelope analysis) and logs the motion on
+``time`` and on the drive-frequency timeline ``FREQ_TIMELINE``, and per drive cycle the MuJoCo
+envelope ``|Z|/Z0`` beside the exact HBM magnitude, with the sweep-rate condition in the ``info``.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+import rerun as rr
+import rerun.blueprint as rrb
+
+from analytics.hbm import FINGER, PALM
+from havmj.errors import HavmjError, check_number
+from havmj.mechanism import Mechanism
+from havmj.record.checks import check_positive, check_samples, sample_rate
+from havmj.record.scene import TIMELINE, log_hand, log_motion, log_scene, time_columns
+from havmj.record.style import DRIVE_COLOR, EXACT_COLOR, label, nice_scale, series_color
+from havmj.record.views import left_column, panels, view_parts
+from havmj.signals import TimeResponse
+from havmj.sweep import (
+    ENVELOPE_TOLERANCE,
+    MIN_COMPARED_CYCLES,
+    QUASI_STATIC_RATE,
+    Sweep,
+    minimum_duration,
+    quasi_static_duration,
+    run,
+    start_time,
+)
+
+#: Sequence timeline of the sweep's instantaneous drive frequency, in mHz (rerun timelines are
+#: integer sequences or times).
+FREQ_TIMELINE = "freq"
+#: The motion of a sweep is logged at this many samples per drive cycle (``display_samples``).
+DISPLAY_SAMPLES_PER_CYCLE = 20
+
+
+@dataclass(frozen=True)
+class RecordedSweep:
+    """What ``record_sweep`` logged: the sweep (``havmj.sweep.Sweep``, simulated and fitted at
+    ``rate_hz``), the motion as logged (``logged``, ``DISPLAY_SAMPLES_PER_CYCLE`` samples per drive
+    cycle), the displacement scale and the view."""
+
+    sweep: Sweep
+    logged: TimeResponse
+    scale: float
+    rate_hz: float
+    view: str
+    name: str = ""
+
+    def summary(self) -> str:
+        sw = self.sweep
+        ch, rate = sw.chirp, sw.rate
+        verdict = (
+            f"quasi-static (alpha {rate.worst:.2f} <= {QUASI_STATIC_RATE:g})"
+            if rate.quasi_static
+            else f"too fast for a quasi-static sweep (alpha {rate.worst:.2f} > {QUASI_STATIC_RATE:g}); "
+            f"use --duration >= {ch.duration * rate.worst / QUASI_STATIC_RATE:.3g} s"
+        )
+        return (
+            f"{self.name}: sweep {ch.fmin:g}-{ch.fmax:g} Hz over {ch.duration:g} s, "
+            f"{len(self.logged.t)} samples logged; envelope vs exact |H|: largest error "
+            f"{sw.max_error():.1%} after {sw.start:.2f} s; {verdict}"
+        )
+
+
+def display_samples(phase: np.ndarray, per_cycle: int = DISPLAY_SAMPLES_PER_CYCLE) -> np.ndarray:
+    """Indices of the samples to log from a swept motion: the first sample in each 1/``per_cycle``
+    of a drive cycle (``phase`` in rad, non-decreasing), and the last one. A log sweep spends most
+    of its samples at its low frequencies, where a few per cycle suffice to draw it."""
+    bins = np.floor(np.asarray(phase, float) * per_cycle / (2 * np.pi))
+    keep = np.flatnonzero(np.r_[True, np.diff(bins) != 0])
+    return np.union1d(keep, [len(bins) - 1])
+
+
+def parse_sweep(text: str) -> tuple[float, float]:
+    """``"FMIN:FMAX"`` (Hz) as two numbers, checked: finite, > 0 and FMIN < FMAX."""
+    parts = str(text).split(":")
+    try:
+        fmin, fmax = (float(p) for p in parts)
+    except ValueError:
+        raise HavmjError(f"--sweep: expected FMIN:FMAX in Hz, e.g. 2:500, got {text!r}") from None
+    return check_sweep(fmin, fmax)
+
+
+def check_sweep(fmin: float, fmax: float) -> tuple[float, float]:
+    """``(fmin, fmax)`` in Hz if both are finite, > 0 and ``fmin < fmax``; else a one-line error."""
+    fmin = check_number(fmin, "--sweep FMIN", "Hz")
+    fmax = check_number(fmax, "--sweep FMAX", "Hz")
+    if not fmax > fmin:
+        raise HavmjError(f"--sweep {fmin:g}:{fmax:g}: FMAX must be above FMIN (a rising sweep)")
+    return fmin, fmax
+
+
+def sweep_duration(mech: Mechanism, fmin: float, fmax: float) -> float:
+    """The default sweep duration (s): the shortest quasi-static one (``havmj.sweep``), and at least
+    ``minimum_duration``, rounded up to 0.1 s."""
+    need = max(quasi_static_duration(mech, fmin, fmax), minimum_duration(mech, fmin, fmax))
+    return math.ceil(need * 10 - 1e-9) / 10
+
+
+def record_sweep(
+    rec: rr.RecordingStream,
+    mech: Mechanism,
+    fmin: float,
+    fmax: float,
+    duration: float | None = None,
+    *,
+    amplitude: float = 1e-5,
+    rate_hz: float | None = None,
+    scale: float | None = None,
+    view: str = "both",
+) -> RecordedSweep:
+    """Simulate a logarithmic sweep of the base from ``fmin`` to ``fmax`` Hz and log it.
+
+    Parameters
+    ----------
+    rec : the recording stream.
+    mech : the mechanism.
+    fmin, fmax : first and last drive frequency in Hz, ``0 < fmin < fmax``.
+    duration : sweep time in s; default ``sweep_duration`` (the shortest quasi-static sweep).
+    amplitude : base amplitude in m.
+    rate_hz : logging rate in Hz; default 1 kHz or 20 samples per period of ``fmax``.
+    scale : displacement magnification of the 3D views; default ``nice_scale`` of the largest motion.
+    view : ``"hand"``, ``"diagram"`` or ``"both"``.
+
+    Logs the motion (hand, diagram, time series) on ``time`` and on the drive-frequency timeline
+    ``freq`` (mHz), and per drive cycle the MuJoCo envelope ``|Z|/Z0`` beside the exact HBM
+    magnitude (``sweep/<dof>/mujoco``, ``sweep/<dof>/hbm``).
+    """
+    fmin, fmax = check_sweep(fmin, fmax)
+    if duration is None:
+        duration = sweep_duration(mech, fmin, fmax)
+    duration = check_positive("--duration", duration, "s")
+    shortest = minimum_duration(mech, fmin, fmax)
+    if duration < shortest:
+        raise HavmjError(
+            f"--duration {duration:g}: a {fmin:g}-{fmax:g} Hz sweep of {mech.name} needs at least "
+            f"{shortest:.2g} s ({MIN_COMPARED_CYCLES} drive cycles after the {start_time(mech):.2f} s "
+            "transient from rest)"
+        )
+    amplitude = check_positive("--amplitude", amplitude, "m")
+    rate = sample_rate(fmax, rate_hz)
+    check_samples(duration, rate)
+    if scale is not None:
+        scale = check_positive("--scale", scale, "(dimensionless)")
+    show_hand, show_diagram = view_parts(view)
+
+    sw = run(mech, fmin, fmax, duration, amplitude=amplitude, sample_rate=rate)
+    if scale is None:
+        scale = nice_scale(max(float(np.abs(sw.response.z).max()), amplitude))
+    keep = display_samples(sw.chirp.phase(sw.response.t))
+    r = TimeResponse(sw.response.t[keep], sw.response.z[keep], sw.response.zb[keep], sw.response.dofs)
+    rec.log("/", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
+    freq = [_freq_column(sw.chirp.frequency(r.t))]
+    log_motion(rec, mech, r, indexes=freq)
+    if show_hand:
+        log_hand(rec, mech, r, scale, indexes=freq)
+    if show_diagram:
+        log_scene(rec, mech, r, scale, indexes=freq)
+    cycles = time_columns(sw.cycle_t, [_freq_column(sw.cycle_freq_hz)])
+    for i, body in enumerate(mech.bodies):
+        for part, values, rgb, width, name in (
+            ("hbm", sw.exact[:, i], EXACT_COLOR, 4.0, "exact HBM |H|"),
+            ("mujoco", sw.envelope[:, i], series_color(body, i), 1.5, "MuJoCo envelope |Z|/Z0"),
+        ):
+            for root, unit, y in (("sweep", "m/m", values), ("sweep_db", "dB", 20 * np.log10(values))):
+                path = f"{root}/{body.name}/{part}"
+                rec.log(
+                    path, rr.SeriesLines(names=f"{name} ({unit})", colors=[rgb], widths=width), static=True
+                )
+                rec.send_columns(path, indexes=cycles, columns=rr.Scalars.columns(scalars=y))
+    rec.log("sweep/drive", rr.SeriesLines(names="drive frequency (Hz)", colors=[DRIVE_COLOR]), static=True)
+    drive = rr.Scalars.columns(scalars=sw.chirp.frequency(r.t))
+    rec.send_columns("sweep/drive", indexes=time_columns(r.t, freq), columns=drive)
+    text = describe_sweep(mech, sw, amplitude, rate, scale, QUASI_STATIC_RATE)
+    rec.log("info", rr.TextDocument(text, media_type=rr.MediaType.MARKDOWN), static=True)
+    rec.send_blueprint(sweep_blueprint(mech, scale, view, sw.chirp.duration))
+    return RecordedSweep(sw, r, scale, rate, view, mech.name)
+
+
+def _freq_column(freq_hz: np.ndarray) -> rr.TimeColumn:
+    """The ``freq`` timeline: frequencies in Hz as a sequence of mHz."""
+    return rr.TimeColumn(FREQ_TIMELINE, sequence=np.round(np.asarray(freq_hz, float) * 1000).astype(np.int64))
+
+
+def describe_sweep(
+    mech: Mechanism, sw: Sweep, amplitude: float, rate: float, scale: float, limit: float
+) -> str:
+    """The markdown ``info`` of a sweep recording: the sweep, the rate condition per crossed mode,
+    and how closely the envelope follows the exact magnitude."""
+    ch = sw.chirp
+    err = sw.max_error()
+    lines = [
+        f"## havmj: {mech.name}, sweep {ch.fmin:g}-{ch.fmax:g} Hz",
+        "",
+        f"- base motion: {amplitude:g} m x cos(phi(t)), a logarithmic sweep f(t) = {ch.fmin:g} Hz x "
+        f"({ch.fmax:g}/{ch.fmin:g})^(t/{ch.duration:g} s), from rest; simulated in MuJoCo, logged at "
+        f"{rate:g} Hz",
+        f"- timelines: `{TIMELINE}` (s; for a log sweep a logarithmic frequency axis) and "
+        f"`{FREQ_TIMELINE}`, the drive frequency in **mHz** (a linear one)",
+        "- envelope: |Z|/Z0 fitted over each drive cycle, in dB re 1 m/m (m/m in a tab); grey: the "
+        "exact HBM |H| at the cycle's frequency",
+        f"- 3D: displacements drawn x {scale:g}",
+        "",
+        f"Sweep-rate condition: alpha = (df/dt) / (zeta f_n)^2 <= {limit:g} at every crossed mode "
+        f"(the envelope then lags |H| by about alpha / 2 pi, within {ENVELOPE_TOLERANCE:.0%}):",
+        "",
+        "| f_n (Hz) | zeta | crossed at t (s) | df/dt (Hz/s) | alpha |",
+        "|---|---|---|---|---|",
+        *(
+            f"| {f:.2f} | {z:.3f} | {ch.time_at(f):.2f} | {r:.3g} | {a:.3f} |"
+            for f, z, r, a in zip(
+                sw.rate.freq_hz, sw.rate.damping_ratio, sw.rate.rate_hz_per_s, sw.rate.alpha, strict=True
+            )
+        ),
+        "",
+        f"- **{'quasi-static' if sw.rate.quasi_static else 'too fast for a quasi-static sweep'}** "
+        f"(largest alpha {sw.rate.worst:.3f}); envelope vs exact after the first {sw.start:.2f} s: "
+        f"largest error {err:.1%} ({', '.join(sw.compare_dofs)})",
+        f"- model: {mech.source or mech.name}",
+    ]
+    return "\n".join(lines) + "\n"
+
+
+def sweep_blueprint(mech: Mechanism, scale: float, view: str, duration: float) -> rrb.Blueprint:
+    """Layout: the 3D views and info on the left; on the right the drive frequency, the envelope
+    of palm and fingers over the exact magnitude in dB, and tabs with the other DOFs, the envelopes
+    in m/m and the displacements. The ``time`` timeline is selected: for a log sweep its axis is
+    a logarithmic frequency axis (``freq`` gives a linear one)."""
+    whole = rrb.TimeAxis(
+        view_range=rr.TimeRange(
+            start=rrb.TimeRangeBoundary.absolute(seconds=0.0),
+            end=rrb.TimeRangeBoundary.absolute(seconds=duration),
+        )
+    )
+    first = [d for d in (mech.roles.get(PALM), mech.roles.get(FINGER)) if d is not None] or list(
+        mech.dofs[:1]
+    )
+    rest = [d for d in mech.dofs if d not in first]
+
+    def envelope(d: str, root: str, unit: str) -> rrb.TimeSeriesView:
+        name = f"{label(mech.body(d))}: envelope over exact |H| ({unit})"
+        return rrb.TimeSeriesView(origin=f"/{root}/{d}", name=name, axis_x=whole)
+
+    tabs = []
+    if rest:
+        tabs.append(rrb.Grid(*(envelope(d, "sweep_db", "dB") for d in rest), name="other DOFs (dB)"))
+    tabs.append(rrb.Grid(*(envelope(d, "sweep", "m/m") for d in mech.dofs), name="envelopes (m/m)"))
+    tabs.append(rrb.TimeSeriesView(origin="/motion", name=f"{mech.name}: displacement (m)", axis_x=whole))
+    drive = rrb.TimeSeriesView(origin="/sweep/drive", name="drive frequency (Hz)", axis_x=whole)
+    right = [drive, *(envelope(d, "sweep_db", "dB") for d in first), rrb.Tabs(*tabs)]
+    return rrb.Blueprint(
+        rrb.Horizontal(
+            left_column(mech, None, scale, view, info=4.0),
+            rrb.Vertical(*right, row_shares=[0.6] + [1.2] * len(first) + [1.2]),
+            column_shares=[1, 1],
+        ),
+        *panels(timeline=TIMELINE, play_state="following"),
+    )
