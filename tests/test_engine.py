@@ -84,7 +84,8 @@ def test_scheduler_and_two_workers_on_localhost_equal_the_serial_run():
         remote = validate_many(mechs, f, scheduler=address, progress=lambda d, t: seen.append(d))
         assert [v.model for v in remote] == [m.name for m in mechs] and seen[-1] == len(mechs)
         for v, m in zip(remote, mechs, strict=True):
-            np.testing.assert_array_equal(v.mujoco, validate(m, f, method="transient").mujoco)
+            # to round-off: BLAS kernels may block their sums by thread count and batch size
+            np.testing.assert_allclose(v.mujoco, validate(m, f, method="transient").mujoco, rtol=1e-12)
 
         rng = np.random.default_rng(5)
         n = 3000
@@ -104,7 +105,7 @@ def test_scheduler_and_two_workers_on_localhost_equal_the_serial_run():
                 assert engine.map(abs, [-3, 4, -5], chunk=1) == [3, 4, 5]
             assert client.status == "running"
         joined = np.concatenate([rows(m) for m in parts], axis=1)
-        np.testing.assert_array_equal(joined, rows(glove_on_hands(hands, gloves)))
+        np.testing.assert_allclose(joined, rows(glove_on_hands(hands, gloves)), rtol=1e-12)
     finally:
         everything = all_processes(procs)
         for p in everything:  # scheduler, nannies and their worker processes at once (fastest)
