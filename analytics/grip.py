@@ -38,6 +38,7 @@ from analytics.iso import (
     TR_M_BANDS,
     Iso10819,
     band_quadrature,
+    converged_band_rms,
     iso10819,
 )
 from analytics.mhb import HarmonicResponse, Target, multi_harmonic_balance
@@ -59,23 +60,10 @@ MAX_NODES_PER_BAND = 64
 
 def _band_rms(curves, nodes_per_band: int) -> tuple[np.ndarray, int, float]:
     """``analytics.iso.converged_band_rms`` with ``BAND_RTOL``: ``curves(freq_hz) -> (C, F)``."""
-    n = max(check_integer(nodes_per_band, "nodes_per_band", 1), 2)
-    q = band_quadrature(ISO10819_BANDS, n // 2)
-    prev = q.rms(curves(q.freq_hz))
-    while True:
-        q = band_quadrature(ISO10819_BANDS, n)
-        cur = q.rms(curves(q.freq_hz))
-        if not np.all(np.isfinite(cur)):
-            raise HavmjError("band transmissibility: a value is not finite")
-        change = float(np.max(np.abs(cur - prev) / np.maximum(np.abs(cur), np.finfo(float).tiny)))
-        if change <= BAND_RTOL:
-            return cur, n, change
-        if 2 * n > MAX_NODES_PER_BAND:
-            raise HavmjError(
-                f"band transmissibility: not converged with {n} nodes per band (change {change:.1e} > "
-                f"{BAND_RTOL:g})"
-            )
-        prev, n = cur, 2 * n
+    check_integer(nodes_per_band, "nodes_per_band", 1)
+    return converged_band_rms(
+        curves, ISO10819_BANDS, nodes_per_band, rtol=BAND_RTOL, max_nodes=MAX_NODES_PER_BAND
+    )
 
 
 # --- one operating point ------------------------------------------------------------------------

@@ -185,11 +185,16 @@ def band_quadrature(b: Bands = ISO10819_BANDS, nodes_per_band: int = NODES_PER_B
 
 
 def converged_band_rms(
-    curves: Callable[[np.ndarray], np.ndarray], b: Bands, nodes_per_band: int = NODES_PER_BAND
+    curves: Callable[[np.ndarray], np.ndarray],
+    b: Bands,
+    nodes_per_band: int = NODES_PER_BAND,
+    *,
+    rtol: float = BAND_RTOL,
+    max_nodes: int = MAX_NODES_PER_BAND,
 ) -> tuple[np.ndarray, int, float]:
     """Band rms of ``curves(freq_hz)`` (a ratio of shape ``(..., F)`` at ``freq_hz`` ``(F,)``),
     converged: nodes are doubled from ``nodes_per_band`` until halving them changes no band value
-    by more than ``BAND_RTOL``.
+    by more than ``rtol`` (at most ``max_nodes`` per band).
 
     Returns the band values ``(..., B)``, the nodes per band used and the largest relative change
     at the last halving (an estimate of the error of the half-node rule, so a bound for the result).
@@ -203,12 +208,12 @@ def converged_band_rms(
         if not np.all(np.isfinite(cur)):
             raise HavmjError("band transmissibility: a value is not finite (a singular or undamped model?)")
         change = float(np.max(np.abs(cur - prev) / np.maximum(np.abs(cur), np.finfo(float).tiny)))
-        if change <= BAND_RTOL:
+        if change <= rtol:
             return cur, n, change
-        if 2 * n > MAX_NODES_PER_BAND:
+        if 2 * n > max_nodes:
             raise HavmjError(
                 f"band transmissibility: not converged with {n} nodes per band (change {change:.1e} > "
-                f"{BAND_RTOL:g}); the model has a resonance too sharp to integrate"
+                f"{rtol:g}); the model has a resonance too sharp to integrate"
             )
         prev, n = cur, 2 * n
 
