@@ -25,7 +25,7 @@ demo: install
 
 # The small PNGs the README shows (committed under docs/figures).
 docs: install
-	$(HAVMJ) figures --out docs/figures --dpi 72 --no-svg
+	$(HAVMJ) figures --out docs/figures --dpi 72 --no-svg --extra
 
 models: install
 	$(HAVMJ) mjcf --all models/mjcf

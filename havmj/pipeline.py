@@ -12,12 +12,14 @@ prints numbered lines).
 from __future__ import annotations
 
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
+from analytics.grip import GripStudy
 from analytics.optimize import ROBUST_HANDS, OptimizeSettings
 from havmj import design, outputs, population
 from havmj import figures as fig
@@ -35,6 +37,10 @@ POPULATION_HANDS = 10_000
 POPULATION_SEED = 1
 #: The robust design the demo runs: the default, N = ``ROBUST_HANDS`` hands, quantile 0.9.
 DEMO_ROBUST = OptimizeSettings(robust=ROBUST_HANDS)
+#: The grip study the demo runs: ``analytics.grip.grip_study``'s defaults.
+DEMO_GRIP: dict[str, Any] = {}
+#: What ``extra`` adds to ``havmj figures`` and ``havmj report``: the demo's robust design and grip study.
+_EXTRA: dict[str, Any] = {"robust": DEMO_ROBUST, "grip": DEMO_GRIP}
 
 Step = Callable[[str], None]
 
@@ -45,8 +51,9 @@ class Analysis:
     (``dense``) and MuJoCo and solve_ivp vs HBM on ``SPARSE_HZ`` (``sparse``) for every built-in
     model, the default design run, the ISO 10819 bands and tool exposures of Table 1's glove,
     the paper's optimum and the knee of the front, the knee glove on a population of hands, and
-    (if asked for) a robust design run compared with the nominal one on held-out hands. The ISO,
-    population and robust numbers are model-based estimates; the population is illustrative."""
+    (if asked for) a robust design run compared with the nominal one on held-out hands and the
+    grip study (``analytics.grip``). The ISO, population, robust and grip numbers are model-based
+    estimates; the population and the glove's stiffening law are illustrative."""
 
     dense: tuple[Validation, ...]
     sparse: tuple[Validation, ...]
@@ -55,6 +62,7 @@ class Analysis:
     exposure: fig.ExposureTable
     population: PopulationRun
     robust: design.DesignRun | None = None
+    grip: GripStudy | None = None
 
     @property
     def validations(self) -> tuple[Validation, ...]:
@@ -84,10 +92,12 @@ def analyse(
     validate_front: bool = False,
     workers: int = 2,
     robust: OptimizeSettings | None = None,
+    grip: Mapping[str, Any] | None = None,
 ) -> Analysis:
     """Validate the built-in models, run the default design job (with every front design checked
     in MuJoCo if ``validate_front``), evaluate its knee on ``POPULATION_HANDS`` hands, and, with
-    ``robust`` settings (``robust`` hands set), run a robust design job too."""
+    ``robust`` settings (``robust`` hands set), run a robust design job too; with ``grip``
+    (keyword arguments of ``analytics.grip.grip_study``, ``{}`` for its defaults) the grip study."""
     dense, sparse = run_validations(builtin_models(), step)
     step(f"optimise the glove ({design.DEFAULTS.describe()})")
     run = design.run(validate_front_designs=validate_front, workers=workers, step=step)
@@ -96,12 +106,16 @@ def analyse(
     gloves = {**fig.default_iso_gloves(), "knee of havmj's front": r.design(r.knee)}
     iso, exposure = fig.iso10819_data(gloves), fig.exposure_table_data(gloves)
     step(f"the knee glove on {POPULATION_HANDS} hands of the illustrative population")
-    hands = population.run(r.X[r.knee], n=POPULATION_HANDS, seed=POPULATION_SEED)
+    hands = population.run(r.X[r.knee], n=POPULATION_HANDS, seed=POPULATION_SEED, label="havmj knee")
     robust_run = None
     if robust is not None:
         step(f"robust glove design ({robust.describe()})")
         robust_run = design.run(robust, step=step)
-    return Analysis(dense, sparse, run, iso, exposure, hands, robust_run)
+    study = None
+    if grip is not None:
+        step("grip force and vibration level with the illustrative stiffening glove law")
+        study = fig.grip_study_data(**grip)
+    return Analysis(dense, sparse, run, iso, exposure, hands, robust_run, study)
 
 
 def render_figures(
@@ -168,6 +182,15 @@ def render_figures(
             "The robust front's knee and the nominal front's knee on the same held-out hands of the "
             "illustrative population (model-based estimates).",
         )
+    if analysis.grip is not None:
+        step("figure: grip force and vibration level")
+        put(
+            "grip_study",
+            fig.plot_grip_study(analysis.grip),
+            "ISO 10819 TR_M and TR_H and the relative transmissibility against grip force (push 50 N) "
+            "and handle vibration level, and the level at which the hand first leaves the handle, with "
+            "an ILLUSTRATIVE stiffening glove law (not measured). Model-based estimates.",
+        )
     step("figure: the Pareto front")
     put(
         "pareto_front",
@@ -198,6 +221,7 @@ def write_report(path: Path, analysis: Analysis, figures: dict[str, tuple[Path, 
         exposure=analysis.exposure,
         population=analysis.population,
         robust=analysis.robust,
+        grip=analysis.grip,
     )
     return outputs.write_text(path, html)
 
@@ -216,20 +240,24 @@ def _moved(tmp: Path, out: Path) -> tuple[Path, ...]:
     return tuple(out / p.relative_to(tmp) for p in sorted(tmp.rglob("*")) if p.is_file())
 
 
-def figures(out: str | Path, step: Step, *, dpi: float = 110, svg: bool = True) -> JobResult:
-    """``havmj figures``: every figure into ``out``."""
+def figures(
+    out: str | Path, step: Step, *, dpi: float = 110, svg: bool = True, extra: bool = False
+) -> JobResult:
+    """``havmj figures``: every figure into ``out``; with ``extra`` also those of the demo's robust
+    design and grip study (which take about a minute more)."""
     t0 = time.perf_counter()
-    analysis = analyse(step)
+    analysis = analyse(step, **(_EXTRA if extra else {}))
     with outputs.output_dir(out) as tmp:
         render_figures(tmp, analysis, step, dpi=dpi, svg=svg)
         files = _moved(tmp, Path(out))
     return JobResult(analysis, Path(out), files, time.perf_counter() - t0)
 
 
-def report(out: str | Path, step: Step) -> JobResult:
-    """``havmj report``: ``report.html``, ``figures/`` and ``optimize/`` into ``out``."""
+def report(out: str | Path, step: Step, *, extra: bool = False) -> JobResult:
+    """``havmj report``: ``report.html``, ``figures/`` and ``optimize/`` into ``out``; with
+    ``extra`` also the demo's robust design and grip study."""
     t0 = time.perf_counter()
-    analysis = analyse(step)
+    analysis = analyse(step, **(_EXTRA if extra else {}))
     with outputs.output_dir(out) as tmp:
         design.write_outputs(analysis.design, tmp / "optimize")
         made = render_figures(tmp / "figures", analysis, step)
@@ -238,11 +266,18 @@ def report(out: str | Path, step: Step) -> JobResult:
     return JobResult(analysis, Path(out), files, time.perf_counter() - t0)
 
 
-def demo(out: str | Path, step: Step, *, robust: OptimizeSettings | None = DEMO_ROBUST) -> JobResult:
+def demo(
+    out: str | Path,
+    step: Step,
+    *,
+    robust: OptimizeSettings | None = DEMO_ROBUST,
+    grip: Mapping[str, Any] | None = DEMO_GRIP,
+) -> JobResult:
     """``havmj demo``, the main job: the MJCF files, the validations, the optimisation with every
-    front design checked in MuJoCo, the population study and a robust design (``robust``
-    settings, default ``DEMO_ROBUST``; ``None`` leaves it out), a rerun recording, the figures and
-    the report, into ``out``."""
+    front design checked in MuJoCo, the population study, a robust design (``robust`` settings,
+    default ``DEMO_ROBUST``; ``None`` leaves it out), the grip study (``grip``, keyword arguments of
+    ``analytics.grip.grip_study``; ``None`` leaves it out), a rerun recording, the figures and the
+    report, into ``out``."""
     from havmj import mjcf
     from havmj.record import record_file
 
@@ -251,7 +286,7 @@ def demo(out: str | Path, step: Step, *, robust: OptimizeSettings | None = DEMO_
     with outputs.output_dir(out) as tmp:
         step("generate the MJCF models (MjSpec) into mjcf/")
         mjcf.write_all(tmp / "mjcf")
-        analysis = analyse(step, validate_front=True, robust=robust)
+        analysis = analyse(step, validate_front=True, robust=robust, grip=grip)
         design.write_outputs(analysis.design, tmp / "optimize")
         population.write_outputs(analysis.population, tmp / "population")
         if analysis.robust is not None:

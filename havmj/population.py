@@ -452,17 +452,20 @@ def load_population(spec: str | Path | None = None) -> Population:
 
 
 # --- the glove ------------------------------------------------------------------------------------
-def glove_design(spec: str | Path | Mapping[str, float] | np.ndarray | None = None) -> tuple[str, np.ndarray]:
+def glove_design(
+    spec: str | Path | Mapping[str, float] | np.ndarray | None = None, label: str | None = None
+) -> tuple[str, np.ndarray]:
     """The glove to evaluate, ``(label, x)`` with ``x`` ``(14,)`` in ``GLOVE_PARAMETERS`` order (SI
     units): a parameter set name (``table1``, ``paper-optimum``), a TOML file of glove parameters
     over Table 1's glove, a mapping of glove parameters, or a design vector. The hands come from the
-    population, so a file or mapping that sets a person's or the fixture's parameter is an error."""
+    population, so a file or mapping that sets a person's or the fixture's parameter is an error.
+    ``label`` names a mapping or a vector (default ``custom``)."""
     if isinstance(spec, np.ndarray):
         x = np.asarray(spec, float)
         if x.shape != (len(GLOVE_PARAMETERS),):
             raise HavmjError(f"glove: expected 14 glove parameters, got shape {x.shape}")
         p = parameters(dict(zip(GLOVE_PARAMETERS, x.tolist(), strict=True)))
-        return "custom", np.array([p[k] for k in GLOVE_PARAMETERS])
+        return label or "custom", np.array([p[k] for k in GLOVE_PARAMETERS])
     if spec is None or (isinstance(spec, (str, Path)) and str(spec) in PARAMETER_SETS):
         name = "table1" if spec is None else str(spec)
         return name, np.array([PARAMETER_SETS[name][k] for k in GLOVE_PARAMETERS])
@@ -480,8 +483,8 @@ def glove_design(spec: str | Path | Mapping[str, float] | np.ndarray | None = No
                 f"(glove parameters: {', '.join(GLOVE_PARAMETERS)})"
             )
     p = parameters(data) if isinstance(spec, Mapping) else parameters(spec)
-    label = "custom" if isinstance(spec, Mapping) else str(spec)
-    return label, np.array([p[k] for k in GLOVE_PARAMETERS])
+    name = (label or "custom") if isinstance(spec, Mapping) else str(spec)
+    return name, np.array([p[k] for k in GLOVE_PARAMETERS])
 
 
 # --- metrics --------------------------------------------------------------------------------------
@@ -751,6 +754,16 @@ def evaluate(
     glove = np.asarray(glove, float)
     n = len(hands)
     check_cost(n, f.size)
+    if scheduler is not None:  # a named cluster is connected to first: a wrong address fails at once
+        from havmj.engine import Engine
+
+        with Engine(scheduler, workers) as engine:
+            return _evaluate_with(engine, hands, glove, f, progress)
+    return _evaluate_with(None, hands, glove, f, progress, workers)
+
+
+def _evaluate_with(engine, hands, glove, f, progress, workers=None) -> HandMetrics:
+    n = len(hands)
     parts = [_evaluate_rows(hands.values[:1], glove, f)]  # first calls load the compiled kernels
     t0 = time.perf_counter()
     if n > 1:
@@ -760,28 +773,37 @@ def evaluate(
     if progress is not None:
         progress(done, n)
     rest = hands.values[done:]
-    local = scheduler is None and (workers == 1 or per_hand * len(rest) < LOCAL_CLUSTER_ABOVE_S)
-    if len(rest) and local:
-        for i in range(0, len(rest), CHUNK_HANDS):
-            parts.append(_evaluate_rows(rest[i : i + CHUNK_HANDS], glove, f))
-            done += len(parts[-1])
-            if progress is not None:
-                progress(done, n)
-    elif len(rest):
-        from havmj.engine import Engine
+    if not len(rest):
+        return HandMetrics.concat(parts)
 
-        def report(k: int, total: int) -> None:
-            if progress is not None:
-                progress(done + k, n)
+    def report(k: int, total: int) -> None:
+        if progress is not None:
+            progress(done + k, n)
 
-        with Engine(scheduler, workers) as engine:
-            parts += engine.map_slices(
+    def distribute(eng) -> None:
+        parts.extend(
+            eng.map_slices(
                 _evaluate_rows,
                 {"values": rest},
                 item_seconds=per_hand,
                 static={"glove": glove, "freq_hz": f},
                 progress=report,
             )
+        )
+
+    if engine is not None:
+        distribute(engine)
+    elif workers == 1 or per_hand * len(rest) < LOCAL_CLUSTER_ABOVE_S:
+        for i in range(0, len(rest), CHUNK_HANDS):
+            parts.append(_evaluate_rows(rest[i : i + CHUNK_HANDS], glove, f))
+            done += len(parts[-1])
+            if progress is not None:
+                progress(done, n)
+    else:
+        from havmj.engine import Engine
+
+        with Engine(None, workers) as eng:
+            distribute(eng)
     return HandMetrics.concat(parts)
 
 
@@ -814,13 +836,15 @@ def plan(
     scheduler: str | None = None,
     workers: int | None = None,
     freq_hz: np.ndarray | None = None,
+    label: str | None = None,
 ) -> PopulationJob:
     """Check every input and the cost, and sample the hands: ``n`` hands (seeded) from
     ``population`` (a built-in name, a TOML or CSV file, or a population; default
     ``DEFAULT_POPULATION``; ``n`` None: ``DEFAULT_N`` hands of a lognormal population, every
     subject of a CSV file) for ``glove`` (see :func:`glove_design`). ``scheduler`` (a
-    dask.distributed address) and ``workers`` say where to run (:func:`evaluate`)."""
-    label, x = glove_design(glove)
+    dask.distributed address) and ``workers`` say where to run (:func:`evaluate`); ``label``
+    names a glove given as a mapping or a vector."""
+    label, x = glove_design(glove, label)
     if n is not None:
         n = check_integer(n, "n", 1)
     seed = check_integer(seed, "seed", 0)
@@ -870,9 +894,10 @@ def run(
     workers: int | None = None,
     freq_hz: np.ndarray | None = None,
     progress: Callable[[int, int], None] | None = None,
+    label: str | None = None,
 ) -> PopulationRun:
     """The population job, :func:`plan` then :func:`execute`."""
-    job = plan(glove, population, n, seed, scheduler=scheduler, workers=workers, freq_hz=freq_hz)
+    job = plan(glove, population, n, seed, scheduler=scheduler, workers=workers, freq_hz=freq_hz, label=label)
     return execute(job, progress)
 
 

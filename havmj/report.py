@@ -16,6 +16,7 @@ from typing import Any
 
 import numpy as np
 
+from analytics.grip import GripStudy
 from analytics.modes import modes
 from havmj import __version__
 from havmj.design import DesignRun
@@ -329,6 +330,7 @@ def render(
     exposure: ExposureTable | None = None,
     population: PopulationRun | None = None,
     robust: DesignRun | None = None,
+    grip: GripStudy | None = None,
 ) -> str:
     """The report as one HTML document.
 
@@ -336,7 +338,7 @@ def render(
     results; ``design`` is a design run (``havmj.design``); ``extra_models`` adds models (e.g. the
     knee design) to the tables; ``iso`` and ``exposure`` (``havmj.figures``) add the ISO 10819 and
     ISO 5349 section; ``population`` (``havmj.population``) and ``robust`` (a robust design run)
-    the population section.
+    the population section; ``grip`` (``analytics.grip.GripStudy``) the grip-force section.
     """
     models = {f"{name} ({params})": model(m, params) for name, (m, params) in BUILTIN.items()}
     models.update(extra_models or {})
@@ -373,6 +375,14 @@ def render(
         sections += ["<h2>A population of hands</h2>", population_section(population)]
     if robust is not None and robust.robust is not None:
         sections += ["<h3>Robust glove design</h3>", robust_section(robust)]
+    if grip is not None:
+        sections += [
+            "<h2>Stiffening glove: grip force and vibration level</h2>",
+            "<p>The glove links k6, k7 stiffen with an <b>illustrative</b> piecewise-linear law (not "
+            "measured); grip and push set their operating point (ISO 10819: 30 N and 50 N). TR_M, TR_H "
+            "by multi-harmonic balance at each handle level; model-based estimates.</p>",
+            f"<pre>{_e(grip.table())}</pre>",
+        ]
     if figures:
         sections.append("<h2>Figures</h2>")
         sections += [figure_html(p, c) for p, c in figures.values()]

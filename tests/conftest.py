@@ -59,14 +59,16 @@ def cli(capsys):
 def demo(tmp_path_factory):
     """The whole pipeline, run once per test run: ``havmj demo``'s job (MJCF files, validations,
     the default optimisation with every front design in MuJoCo, the recording, the figures and
-    the report) into a temporary folder. The robust design is the demo's, but small (8 hands,
-    pop 12, 4 generations), to keep the suite quick; ``tests/test_robust.py`` checks it properly.
+    the report) into a temporary folder. The robust design and the grip study are the demo's, but
+    small (8 hands, pop 12, 4 generations; one glove, one grip, two levels), to keep the suite
+    quick; ``tests/test_robust.py`` and ``tests/test_grip.py`` check them properly.
     Returns the ``havmj.pipeline.JobResult``."""
     from analytics.optimize import OptimizeSettings
     from havmj import pipeline
 
     small = OptimizeSettings(pop=12, gens=4, robust=8)
-    return pipeline.demo(tmp_path_factory.mktemp("demo"), lambda step: None, robust=small)
+    grip = {"gloves": ("paper-optimum",), "grips": (30.0,), "levels": (10.0, 60.0), "harmonics": 3}
+    return pipeline.demo(tmp_path_factory.mktemp("demo"), lambda step: None, robust=small, grip=grip)
 
 
 def pytest_collection_modifyitems(config, items):

@@ -28,6 +28,7 @@ FIGURES = (
     "exposure_table",
     "population",
     "robust_comparison",
+    "grip_study",
 )
 
 
@@ -75,11 +76,19 @@ def test_figures_are_real_pictures(demo, name, assert_real_png):
 
 
 def test_figures_command_writes_every_figure(demo, monkeypatch, tmp_path, assert_real_png):
-    """``havmj figures`` renders from the same analysis (shared with the demo here)."""
-    monkeypatch.setattr(pipeline, "analyse", lambda step, **kw: demo.analysis)
-    assert main(["figures", "--out", str(tmp_path / "f"), "--dpi", "40", "--no-svg"]) == 0
+    """``havmj figures`` renders from the same analysis (shared with the demo here); ``--extra`` asks
+    for the demo's robust design and grip study."""
+    asked = []
+
+    def analyse(step, **kw):
+        asked.append(kw)
+        return demo.analysis
+
+    monkeypatch.setattr(pipeline, "analyse", analyse)
+    assert main(["figures", "--out", str(tmp_path / "f"), "--dpi", "40", "--no-svg", "--extra"]) == 0
     assert sorted(p.stem for p in (tmp_path / "f").iterdir()) == sorted(FIGURES)
     assert_real_png(tmp_path / "f" / "fig4_parametric_study.png")
+    assert asked == [{"robust": pipeline.DEMO_ROBUST, "grip": pipeline.DEMO_GRIP}]
 
 
 def test_report_command_writes_report_figures_and_front(demo, monkeypatch, tmp_path):
@@ -145,6 +154,7 @@ def test_report_is_complete_and_self_contained(demo):
         "illustrative, not measured",
         "Robust glove design",
         "held-out hands",
+        "Stiffening glove: grip force and vibration level",
     ):
         assert needle in text, needle
     assert "FAIL" not in text and text.count("pass") >= 6

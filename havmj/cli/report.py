@@ -15,12 +15,19 @@ def register(sub) -> None:
     p = common.add_command(
         sub,
         "figures",
-        "render the paper's Figs. 2-5, the Pareto front and the MuJoCo-vs-HBM error (PNG and SVG)",
+        "render the paper's Figs. 2-5, the Pareto front, the MuJoCo-vs-HBM error, the ISO 10819 band "
+        "chart, the tool exposure table and the population figure (PNG and SVG)",
         run_figures,
     )
     p.add_argument("--out", metavar="DIR", default="out/figures", help="output folder")
     p.add_argument("--dpi", type=float, default=110, help="resolution of the PNG files, dots per inch")
     p.add_argument("--no-svg", action="store_true", help="write PNG files only")
+    p.add_argument(
+        "--extra",
+        action="store_true",
+        help="also the demo's robust design (64 hands) and grip study (illustrative glove law) and their "
+        "figures; about a minute more",
+    )
     p = common.add_command(
         sub,
         "report",
@@ -30,6 +37,9 @@ def register(sub) -> None:
     )
     p.add_argument(
         "--out", metavar="DIR", default="out", help="output folder (report.html, figures/, optimize/)"
+    )
+    p.add_argument(
+        "--extra", action="store_true", help="also the demo's robust design and grip study (a minute more)"
     )
     p = common.add_command(
         sub,
@@ -47,7 +57,7 @@ def run_figures(args: argparse.Namespace) -> int:
     if not 0 < args.dpi <= 1000:
         raise HavmjError(f"--dpi: must be in (0, 1000] dots per inch, got {args.dpi!r}")
     outputs.check_folder(args.out)
-    done = pipeline.figures(args.out, Steps(), dpi=args.dpi, svg=not args.no_svg)
+    done = pipeline.figures(args.out, Steps(), dpi=args.dpi, svg=not args.no_svg, extra=args.extra)
     print(f"wrote {len(done.files)} files into {done.out}", file=sys.stderr)
     return 0
 
@@ -56,7 +66,7 @@ def run_report(args: argparse.Namespace) -> int:
     from havmj import pipeline
 
     outputs.check_folder(args.out)
-    done = pipeline.report(args.out, Steps())
+    done = pipeline.report(args.out, Steps(), extra=args.extra)
     print(f"wrote {done.out / 'report.html'}", file=sys.stderr)
     return 0
 
