@@ -70,10 +70,3 @@ def demo(tmp_path_factory):
     grip = {"gloves": ("paper-optimum",), "grips": (30.0,), "levels": (10.0, 60.0), "harmonics": 3}
     return pipeline.demo(tmp_path_factory.mktemp("demo"), lambda step: None, robust=small, grip=grip)
 
-
-def pytest_collection_modifyitems(config, items):
-    """With pytest-xdist (``make test`` runs two workers), every test that uses the session's demo
-    run goes to one worker (``--dist loadgroup``), so the demo runs once per test run."""
-    for item in items:
-        if "demo" in getattr(item, "fixturenames", ()):
-            item.add_marker(pytest.mark.xdist_group("demo"))
