@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from havmj.errors import HavmjError
+from havmj.limits import FREQ_MAX_HZ, MAX_FREQUENCIES
 from havmj.mechanism import Mechanism, SystemMatrices, as_system, role_dof
 
 #: The two roles whose transmissibility the paper studies (``zp`` and ``zf`` in its models).
@@ -35,11 +36,13 @@ def frequency_grid(fmin: float = 0.0, fmax: float = 500.0, df: float = 1.0) -> n
         raise HavmjError(f"fmin: must be >= 0 Hz, got {fmin!r}")
     if fmax <= fmin:
         raise HavmjError(f"fmax: must be > fmin ({fmin!r} Hz), got {fmax!r}")
+    if fmax > FREQ_MAX_HZ:
+        raise HavmjError(f"fmax: {fmax!r} Hz is above havmj's limit of {FREQ_MAX_HZ:g} Hz")
     if df <= 0 or df > fmax - fmin:
         raise HavmjError(f"df: must be in (0, fmax - fmin] = (0, {fmax - fmin!r}] Hz, got {df!r}")
     n = int(np.floor((fmax - fmin) / df + 1e-9)) + 1
-    if n > 10_000_000:
-        raise HavmjError(f"df: {df!r} Hz gives {n} frequencies; at most 10,000,000")
+    if n > MAX_FREQUENCIES:
+        raise HavmjError(f"df: {df!r} Hz gives {n} frequencies; at most {MAX_FREQUENCIES:,}")
     return fmin + df * np.arange(n)
 
 
@@ -58,6 +61,10 @@ def check_frequencies(
     if bad.any():
         bound = "> 0" if positive else ">= 0"
         raise HavmjError(f"{where}: each must be a finite number {bound} Hz, got {float(f[bad][0])!r}")
+    if f.size > MAX_FREQUENCIES:
+        raise HavmjError(f"{where}: {f.size} frequencies; at most {MAX_FREQUENCIES:,}")
+    if f.max() > FREQ_MAX_HZ:
+        raise HavmjError(f"{where}: {float(f.max())!r} Hz is above havmj's limit of {FREQ_MAX_HZ:g} Hz")
     return f
 
 

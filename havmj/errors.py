@@ -13,10 +13,14 @@ import numpy as np
 
 
 class HavmjError(ValueError):
-    """Bad input: a malformed file, an unknown name, an impossible value or range."""
+    """Bad input: a malformed file, an unknown name, an impossible value or range.
 
-    def __init__(self, message: str) -> None:
+    ``params`` lists the library parameter names the message mentions after its head (``"...;
+    shorten duration or lower rate"``), so that the CLI can name its own flags for them."""
+
+    def __init__(self, message: str, params: tuple[str, ...] = ()) -> None:
         super().__init__(" ".join(str(message).split()))
+        self.params = tuple(params)
 
 
 def check_number(

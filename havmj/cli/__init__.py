@@ -9,11 +9,13 @@ from __future__ import annotations
 import argparse
 import importlib
 import os
+import re
 import sys
 import traceback
 from pathlib import Path
 
 from havmj.errors import HavmjError
+from havmj.limits import allow_long
 
 #: Command modules, in the order ``havmj --help`` lists them.
 COMMAND_MODULES = (
@@ -33,14 +35,33 @@ damping in N s/m, displacements in m, time in s; frequencies are given and print
 """
 
 
+class Parser(argparse.ArgumentParser):
+    """An argument parser whose usage errors are one line (``havmj frf: error: ...``), exit 2."""
+
+    def error(self, message: str):
+        self.exit(2, f"{self.prog}: error: {' '.join(message.split())} (see '{self.prog} --help')\n")
+
+
+#: Commands whose work has no size to bound (everything else takes ``--allow-long``).
+FIXED_COMMANDS = ("models",)
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(
+    parser = Parser(
         prog="havmj", description=DESCRIPTION, formatter_class=argparse.RawDescriptionHelpFormatter
     )
     parser.add_argument("--version", action="version", version=f"havmj {_version()}")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
     for name in COMMAND_MODULES:
         importlib.import_module(name).register(sub)
+    for name, p in sub.choices.items():
+        if name not in FIXED_COMMANDS:
+            p.add_argument(
+                "--allow-long",
+                action="store_true",
+                help="run even when the estimated time is above havmj's limits (havmj.limits; the "
+                "memory limit stays)",
+            )
     return parser
 
 
@@ -62,13 +83,17 @@ def flag_names(parser: argparse.ArgumentParser, command: str) -> dict[str, str]:
     return out
 
 
-def as_flags(message: str, flags: dict[str, str]) -> str:
+def as_flags(message: str, flags: dict[str, str], names: tuple[str, ...] = ()) -> str:
     """A library message that starts with a parameter name (``pop: ...``) restated with the flag the
-    user typed (``--pop: ...``); other messages unchanged."""
+    user typed (``--pop: ...``), and each of ``names`` (parameters the message mentions elsewhere, see
+    ``HavmjError.params``) replaced by its flag wherever it stands as a word; other text unchanged."""
     head, sep, rest = message.partition(":")
     name = head.split(" ")[0]
     if sep and name in flags:
-        return flags[name] + head[len(name) :] + sep + rest
+        message = flags[name] + message[len(name) :]
+    for n in names:
+        if n in flags:
+            message = re.sub(rf"(?<![\w-]){re.escape(n)}(?![\w-])", flags[n], message)
     return message
 
 
@@ -77,9 +102,11 @@ def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
-        code = args.run(args)
+        with allow_long(bool(getattr(args, "allow_long", False))):
+            code = args.run(args)
     except HavmjError as exc:
-        message = as_flags(str(exc), flag_names(parser, args.command))
+        flags = flag_names(parser, args.command) | getattr(args, "flag_aliases", {})
+        message = as_flags(str(exc), flags, getattr(exc, "params", ()))
         print(f"havmj {args.command}: error: {message}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:

@@ -101,6 +101,10 @@ def register(sub) -> None:
         "--out", metavar="FILE.rrd", default=None, help="write a recording; open it with 'rerun FILE.rrd'"
     )
     sink.add_argument("--spawn", action="store_true", help="open the rerun viewer and stream to it")
+    # havmj.record's parameter names, as the user typed them
+    p.set_defaults(
+        flag_aliases={"freq_hz": "--freq", "rate_hz": "--rate", "fmin": "--sweep FMIN", "fmax": "--sweep FMAX"}
+    )
 
 
 def viewer_executable() -> str | None:

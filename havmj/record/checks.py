@@ -1,14 +1,16 @@
 """Input checks shared by the recordings and the ``havmj record`` CLI, run before any simulation.
 
-Bad values raise a one-line ``HavmjError`` named after the CLI option (``--freq``, ``--rate``, ...).
+Bad values raise a one-line ``HavmjError`` named after the parameter of ``havmj.record.record``
+(``freq_hz``, ``rate_hz``, ...); the CLI names its own flags for them.
 """
 
 from __future__ import annotations
 
 from havmj.errors import HavmjError, check_number
+from havmj.limits import FREQ_MAX_HZ, MAX_SAMPLES, MAX_SCALE
 
-#: Most samples a recording logs (duration x rate).
-MAX_SAMPLES = 5_000_000
+#: Highest driving frequency, Hz: the FRF curves beside the motion reach 1.5 times it.
+RECORD_FREQ_MAX_HZ = FREQ_MAX_HZ / 1.5
 
 
 def check_positive(name: str, value: float, unit: str) -> float:
@@ -20,9 +22,9 @@ def sample_rate(freq_hz: float, rate_hz: float | None = None) -> float:
     """Logging rate in Hz: ``rate_hz``, or by default 1 kHz but at least 20 samples per period."""
     if rate_hz is None:
         return max(1000.0, 20.0 * freq_hz)
-    rate = check_positive("--rate", rate_hz, "Hz")
+    rate = check_positive("rate_hz", rate_hz, "Hz")
     if rate < 2 * freq_hz:
-        raise HavmjError(f"--rate: {rate!r} Hz is below twice the driving frequency ({freq_hz!r} Hz)")
+        raise HavmjError(f"rate_hz: {rate!r} Hz is below twice the driving frequency ({freq_hz!r} Hz)")
     return rate
 
 
@@ -30,21 +32,25 @@ def check_inputs(
     freq_hz: float, duration: float, amplitude: float, rate_hz: float | None, scale: float | None
 ) -> tuple[float, float, float, float, float | None]:
     """Validated ``(freq_hz, duration s, amplitude m, rate_hz, scale)``; the rate defaulted by
-    ``sample_rate``. Bad values raise a one-line ``HavmjError`` named after the CLI option."""
-    freq_hz = check_positive("--freq", freq_hz, "Hz")
-    duration = check_positive("--duration", duration, "s")
-    amplitude = check_positive("--amplitude", amplitude, "m")
+    ``sample_rate``. Bad values raise a one-line ``HavmjError`` named after the parameter."""
+    freq_hz = check_number(freq_hz, "freq_hz", "Hz", high=RECORD_FREQ_MAX_HZ)
+    duration = check_positive("duration", duration, "s")
+    amplitude = check_positive("amplitude", amplitude, "m")
     rate = sample_rate(freq_hz, rate_hz)
     check_samples(duration, rate)
-    if scale is not None:
-        scale = check_positive("--scale", scale, "(dimensionless)")
-    return freq_hz, duration, amplitude, rate, scale
+    return freq_hz, duration, amplitude, rate, check_scale(scale)
+
+
+def check_scale(scale: float | None) -> float | None:
+    """``scale`` (the 3D views' displacement magnification) checked, or ``None``."""
+    return None if scale is None else check_number(scale, "scale", "(dimensionless)", high=MAX_SCALE)
 
 
 def check_samples(duration: float, rate: float) -> None:
     """Refuse, before any work, a recording of more than ``MAX_SAMPLES`` samples."""
     if duration * rate > MAX_SAMPLES:
         raise HavmjError(
-            f"--duration x --rate: {duration * rate:.0f} samples; at most {MAX_SAMPLES:,} "
-            "(shorten --duration or lower --rate)"
+            f"duration x rate_hz: {duration * rate:.3g} samples; at most {MAX_SAMPLES:,} "
+            "(shorten duration or lower rate_hz)",
+            params=("duration", "rate_hz"),
         )

@@ -26,6 +26,8 @@ from havmj.signals import TimeResponse
 
 #: Highest frequency (Hz) of the FRF curves unless the driving frequency needs more.
 FRF_MAX_HZ = 500.0
+#: Most points of an FRF curve (a 1 Hz grid up to 5 kHz, coarser above).
+FRF_MAX_POINTS = 5000
 
 
 def simulate(
@@ -100,7 +102,8 @@ def record(
         peak = max(float(np.abs(r.z).max()) for r in (response, other) if r is not None)
         scale = nice_scale(max(peak, amplitude))
 
-    f = frequency_grid(1.0, max(FRF_MAX_HZ, math.ceil(1.5 * freq_hz)), 1.0)
+    top = max(FRF_MAX_HZ, math.ceil(1.5 * freq_hz))
+    f = frequency_grid(1.0, top, max(1.0, math.ceil(top / FRF_MAX_POINTS)))
     rec.log("/", rr.ViewCoordinates.RIGHT_HAND_Z_UP, static=True)
     models = [("", mech, response)] + ([("bare/", compare, other)] if compare is not None else [])
     hand = None

@@ -17,7 +17,7 @@ import rerun.blueprint as rrb
 from analytics.hbm import FINGER, PALM
 from havmj.errors import HavmjError, check_number
 from havmj.mechanism import Mechanism
-from havmj.record.checks import check_positive, check_samples, sample_rate
+from havmj.record.checks import RECORD_FREQ_MAX_HZ, check_positive, check_samples, check_scale, sample_rate
 from havmj.record.scene import TIMELINE, log_hand, log_motion, log_scene, time_columns
 from havmj.record.style import DRIVE_COLOR, EXACT_COLOR, label, nice_scale, series_color
 from havmj.record.views import left_column, panels, view_parts
@@ -60,7 +60,7 @@ class RecordedSweep:
             f"quasi-static (alpha {rate.worst:.2f} <= {QUASI_STATIC_RATE:g})"
             if rate.quasi_static
             else f"too fast for a quasi-static sweep (alpha {rate.worst:.2f} > {QUASI_STATIC_RATE:g}); "
-            f"use --duration >= {ch.duration * rate.worst / QUASI_STATIC_RATE:.3g} s"
+            f"use a duration >= {ch.duration * rate.worst / QUASI_STATIC_RATE:.3g} s"
         )
         return (
             f"{self.name}: sweep {ch.fmin:g}-{ch.fmax:g} Hz over {ch.duration:g} s, "
@@ -84,16 +84,16 @@ def parse_sweep(text: str) -> tuple[float, float]:
     try:
         fmin, fmax = (float(p) for p in parts)
     except ValueError:
-        raise HavmjError(f"--sweep: expected FMIN:FMAX in Hz, e.g. 2:500, got {text!r}") from None
+        raise HavmjError(f"sweep: expected FMIN:FMAX in Hz, e.g. 2:500, got {text!r}") from None
     return check_sweep(fmin, fmax)
 
 
 def check_sweep(fmin: float, fmax: float) -> tuple[float, float]:
     """``(fmin, fmax)`` in Hz if both are finite, > 0 and ``fmin < fmax``; else a one-line error."""
-    fmin = check_number(fmin, "--sweep FMIN", "Hz")
-    fmax = check_number(fmax, "--sweep FMAX", "Hz")
+    fmin = check_number(fmin, "fmin", "Hz")
+    fmax = check_number(fmax, "fmax", "Hz", high=RECORD_FREQ_MAX_HZ)
     if not fmax > fmin:
-        raise HavmjError(f"--sweep {fmin:g}:{fmax:g}: FMAX must be above FMIN (a rising sweep)")
+        raise HavmjError(f"sweep {fmin:g}:{fmax:g}: FMAX must be above FMIN (a rising sweep)")
     return fmin, fmax
 
 
@@ -136,19 +136,18 @@ def record_sweep(
     fmin, fmax = check_sweep(fmin, fmax)
     if duration is None:
         duration = sweep_duration(mech, fmin, fmax)
-    duration = check_positive("--duration", duration, "s")
+    duration = check_positive("duration", duration, "s")
     shortest = minimum_duration(mech, fmin, fmax)
     if duration < shortest:
         raise HavmjError(
-            f"--duration {duration:g}: a {fmin:g}-{fmax:g} Hz sweep of {mech.name} needs at least "
+            f"duration: {duration:g} s is too short; a {fmin:g}-{fmax:g} Hz sweep of {mech.name} needs at least "
             f"{shortest:.2g} s ({MIN_COMPARED_CYCLES} drive cycles after the {start_time(mech):.2f} s "
             "transient from rest)"
         )
-    amplitude = check_positive("--amplitude", amplitude, "m")
+    amplitude = check_positive("amplitude", amplitude, "m")
     rate = sample_rate(fmax, rate_hz)
     check_samples(duration, rate)
-    if scale is not None:
-        scale = check_positive("--scale", scale, "(dimensionless)")
+    scale = check_scale(scale)
     show_hand, show_diagram = view_parts(view)
 
     sw = run(mech, fmin, fmax, duration, amplitude=amplitude, sample_rate=rate)

@@ -24,7 +24,7 @@ VIEWS = ("hand", "diagram", "both")
 def check_view(view: str) -> str:
     """``view`` if it is one of ``VIEWS``, else a one-line ``HavmjError``."""
     if view not in VIEWS:
-        raise HavmjError(f"--view: expected one of {', '.join(VIEWS)}, got {view!r}")
+        raise HavmjError(f"view: expected one of {', '.join(VIEWS)}, got {view!r}")
     return view
 
 

@@ -1,0 +1,188 @@
+"""Every limit havmj puts on the size of a job, in one place: what it is, its value and unit, why,
+and how to go beyond it.
+
+A job estimates its cost before it starts (MuJoCo steps, multi-harmonic balance work, optimiser
+evaluations, memory) and refuses, in one line that says why and what to change, anything above a
+limit here. Limits on time are there so that nothing starts that cannot finish in a reasonable time;
+a user who wants the long run anyway lifts them all at once with ``allow_long()`` (the CLI's
+``--allow-long``). The memory limit (half the memory available when the job starts) is never
+lifted: a job that does not fit cannot finish.
+
+Estimated times come from costs per step and per unit of work measured on the 2-core development
+machine (``STEP_SECONDS``...); they are there to tell a 10-second job from a 10-hour one, not to
+predict wall time closely.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import contextvars
+import math
+import os
+from collections.abc import Iterator
+from dataclasses import dataclass
+
+from havmj.errors import HavmjError
+
+# --- values --------------------------------------------------------------------------------------
+
+#: Highest frequency any command accepts, Hz. A lumped hand-arm model says nothing above a few kHz;
+#: far above it the products ``w^2 m`` overflow in double precision.
+FREQ_MAX_HZ = 1e6
+#: Most frequencies of one grid or list (each is a row of every result).
+MAX_FREQUENCIES = 10_000_000
+#: Estimated MuJoCo time of one job, s (all its runs, steps x ``step_seconds``).
+MAX_MUJOCO_SECONDS = 300.0
+#: Estimated time of the solve_ivp reference of one job, s.
+MAX_SOLVE_IVP_SECONDS = 300.0
+#: Estimated time of one multi-harmonic balance or shooting job, s.
+MAX_HARMONIC_SECONDS = 120.0
+#: Most harmonics of a multi-harmonic balance (the AFT grid grows as 16 H).
+MAX_HARMONICS = 200
+#: Estimated time of one optimisation (pop x gens x frequencies evaluations), s.
+MAX_OPTIMIZE_SECONDS = 600.0
+#: Largest population of the optimiser (its non-dominated sort and crowding are O(pop^2) memory).
+MAX_POP = 5000
+#: Most members of a variant family, and estimated time to build and write them, s.
+MAX_MEMBERS = 10_000
+MAX_FAMILY_SECONDS = 300.0
+#: Most samples one recording logs (duration x rate).
+MAX_SAMPLES = 5_000_000
+#: Largest displacement magnification of a recording's 3D views (rerun stores float32).
+MAX_SCALE = 1e12
+#: Largest acceleration of a tool spectrum band, m/s^2 (a hand-held tool: tens; a hammer: hundreds).
+MAX_TOOL_ACCEL_M_S2 = 1e5
+#: Fraction of the available memory one job may plan to use.
+MEMORY_FRACTION = 0.5
+
+#: Measured cost of one RK4 step of a MuJoCo model of ``n`` DOFs: ``STEP_SECONDS +
+#: STEP_SECONDS_PER_DOF n`` s (9 us for the 6-DOF glove model, 53 us for a 100-body chain).
+STEP_SECONDS = 5e-6
+STEP_SECONDS_PER_DOF = 4.8e-7
+#: Measured cost of the multi-harmonic balance per frequency, harmonic and DOF^2 (AFT, Newton), s.
+HARMONIC_SECONDS = 2e-5
+#: Measured cost of one design x frequency of the optimiser's objective, s (pole-residue, pymoo
+#: bookkeeping included).
+EVALUATION_SECONDS = 1.2e-7
+#: Measured cost of one family member (MJCF built and written, its modes), s.
+MEMBER_SECONDS = 0.02
+
+
+@dataclass(frozen=True)
+class Limit:
+    """One documented limit: ``name`` (the constant above), ``value`` in ``unit``, ``why``, and
+    ``override`` (how to go beyond it, or ``""``)."""
+
+    name: str
+    value: float
+    unit: str
+    why: str
+    override: str
+
+
+_LONG = "allow_long() / --allow-long"
+#: Every limit, for the README and ``havmj models``-style listings.
+LIMITS: tuple[Limit, ...] = (
+    Limit("FREQ_MAX_HZ", FREQ_MAX_HZ, "Hz", "a lumped model means nothing far above a few kHz; "
+          "w^2 m overflows beyond", ""),
+    Limit("MAX_FREQUENCIES", MAX_FREQUENCIES, "frequencies", "each is a row of every result", ""),
+    Limit("MAX_MUJOCO_SECONDS", MAX_MUJOCO_SECONDS, "s (estimated)",
+          "MuJoCo steps (settling time, time step, runs, designs) x the cost of a step", _LONG),
+    Limit("MAX_SOLVE_IVP_SECONDS", MAX_SOLVE_IVP_SECONDS, "s (estimated)",
+          "the solve_ivp reference integrates 2n+1 states per frequency", _LONG),
+    Limit("MAX_HARMONIC_SECONDS", MAX_HARMONIC_SECONDS, "s (estimated)",
+          "multi-harmonic balance: frequencies x harmonics x DOF^2", _LONG),
+    Limit("MAX_HARMONICS", MAX_HARMONICS, "harmonics", "the AFT grid and Jacobian grow as H and H^2", ""),
+    Limit("MAX_OPTIMIZE_SECONDS", MAX_OPTIMIZE_SECONDS, "s (estimated)",
+          "pop x gens x frequencies evaluations (x hands with robust)", _LONG),
+    Limit("MAX_POP", MAX_POP, "designs", "pymoo's sorting keeps pop^2 distances", ""),
+    Limit("MAX_MEMBERS", MAX_MEMBERS, "members", "one MJCF file each", ""),
+    Limit("MAX_FAMILY_SECONDS", MAX_FAMILY_SECONDS, "s (estimated)", "members x the cost of one", _LONG),
+    Limit("MAX_SAMPLES", MAX_SAMPLES, "samples", "a recording's duration x rate, logged in memory", ""),
+    Limit("MAX_SCALE", MAX_SCALE, "(dimensionless)", "rerun stores positions as float32", ""),
+    Limit("MAX_TOOL_ACCEL_M_S2", MAX_TOOL_ACCEL_M_S2, "m/s^2", "far beyond any hand-held tool", ""),
+    Limit("MEMORY_FRACTION", MEMORY_FRACTION, "of the available memory", "a job that does not fit "
+          "cannot finish", ""),
+)  # fmt: skip
+
+# --- lifting the time limits ---------------------------------------------------------------------
+
+_ALLOW_LONG: contextvars.ContextVar[bool] = contextvars.ContextVar("havmj_allow_long", default=False)
+
+
+@contextlib.contextmanager
+def allow_long(on: bool = True) -> Iterator[None]:
+    """Within the block, the time limits (``MAX_*_SECONDS``) are lifted (``on``), or kept."""
+    token = _ALLOW_LONG.set(bool(on))
+    try:
+        yield
+    finally:
+        _ALLOW_LONG.reset(token)
+
+
+def long_allowed() -> bool:
+    """Whether the time limits are lifted (``allow_long``)."""
+    return _ALLOW_LONG.get()
+
+
+def duration(seconds: float) -> str:
+    """``seconds`` in words: ``"40 s"``, ``"12 min"``, ``"3.1 h"``, ``"2.4e+05 days"``."""
+    if seconds < 120:
+        return f"{seconds:.2g} s"
+    if seconds < 7200:
+        return f"{seconds / 60:.0f} min"
+    if seconds < 172800:
+        return f"{seconds / 3600:.2g} h"
+    return f"{seconds / 86400:.2g} days"
+
+
+def check_time(what: str, seconds: float, limit: float, detail: str, change: str) -> float:
+    """Refuse ``what`` (one line: ``detail``, the estimate, the limit, ``change``) when its estimated
+    ``seconds`` exceed ``limit`` and the time limits are not lifted; returns ``seconds``."""
+    if not math.isfinite(seconds) or (seconds > limit and not long_allowed()):
+        raise HavmjError(
+            f"{what}: {detail} would take about {duration(seconds)}, above havmj's limit of "
+            f"{duration(limit)}; {change}, or lift the limit with allow_long",
+            params=("allow_long",),
+        )
+    return seconds
+
+
+def step_seconds(n_dof: int) -> float:
+    """Estimated cost of one RK4 step of an ``n_dof``-DOF MuJoCo model, s."""
+    return STEP_SECONDS + STEP_SECONDS_PER_DOF * n_dof
+
+
+def check_mujoco(what: str, steps: float, n_dof: int, change: str, detail: str = "") -> float:
+    """Refuse a MuJoCo job of ``steps`` RK4 steps (all runs) of an ``n_dof``-DOF model above
+    ``MAX_MUJOCO_SECONDS``; returns the estimate in s. ``detail`` says where the steps come from."""
+    seconds = float(steps) * step_seconds(n_dof)
+    head = f"{float(steps):.3g} MuJoCo steps" + (f" ({detail})" if detail else "")
+    return check_time(what, seconds, MAX_MUJOCO_SECONDS, head, change)
+
+
+def available_memory() -> int:
+    """Bytes of memory available to a new job (``MemAvailable`` of ``/proc/meminfo``, else the
+    free physical pages)."""
+    try:
+        with open("/proc/meminfo") as fh:
+            for line in fh:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024
+    except OSError:
+        pass
+    return os.sysconf("SC_AVPHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
+
+
+def gigabytes(b: float) -> str:
+    return f"{b / 1e9:.2g} GB" if b >= 1e8 else f"{b / 1e6:.2g} MB"
+
+
+def check_memory(what: str, need: float, change: str, available: int | None = None) -> float:
+    """Refuse ``what`` when ``need`` bytes exceed ``MEMORY_FRACTION`` of the available memory."""
+    have = available_memory() if available is None else available
+    if not math.isfinite(need) or need > MEMORY_FRACTION * have:
+        raise HavmjError(
+            f"{what}: needs about {gigabytes(need)} of memory and {gigabytes(have)} is available; {change}"
+        )
+    return need
