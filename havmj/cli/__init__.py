@@ -87,7 +87,7 @@ def as_flags(message: str, flags: dict[str, str], names: tuple[str, ...] = ()) -
     """A library message that starts with a parameter name (``pop: ...``) restated with the flag the
     user typed (``--pop: ...``), and each of ``names`` (parameters the message mentions elsewhere, see
     ``HavmjError.params``) replaced by its flag wherever it stands as a word; other text unchanged."""
-    head, sep, rest = message.partition(":")
+    head, sep, _ = message.partition(":")
     name = head.split(" ")[0]
     if sep and name in flags:
         message = flags[name] + message[len(name) :]

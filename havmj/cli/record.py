@@ -103,7 +103,12 @@ def register(sub) -> None:
     sink.add_argument("--spawn", action="store_true", help="open the rerun viewer and stream to it")
     # havmj.record's parameter names, as the user typed them
     p.set_defaults(
-        flag_aliases={"freq_hz": "--freq", "rate_hz": "--rate", "fmin": "--sweep FMIN", "fmax": "--sweep FMAX"}
+        flag_aliases={
+            "freq_hz": "--freq",
+            "rate_hz": "--rate",
+            "fmin": "--sweep FMIN",
+            "fmax": "--sweep FMAX",
+        }
     )
 
 

@@ -140,7 +140,8 @@ def record_sweep(
     shortest = minimum_duration(mech, fmin, fmax)
     if duration < shortest:
         raise HavmjError(
-            f"duration: {duration:g} s is too short; a {fmin:g}-{fmax:g} Hz sweep of {mech.name} needs at least "
+            f"duration: {duration:g} s is too short; a {fmin:g}-{fmax:g} Hz sweep of {mech.name} needs "
+            f"at least "
             f"{shortest:.2g} s ({MIN_COMPARED_CYCLES} drive cycles after the {start_time(mech):.2f} s "
             "transient from rest)"
         )
