@@ -44,6 +44,7 @@ from analytics.mhb import HarmonicResponse, Target, multi_harmonic_balance
 from analytics.static import ISO_GRIP, ISO_PUSH, contact_links, operating_point, preload
 from havmj.errors import HavmjError, check_integer, check_number
 from havmj.hand_arm import glove_stiffening, load_glove_law, model
+from havmj.limits import MAX_HARMONICS, check_harmonic_balance
 from havmj.mechanism import Mechanism
 
 #: Gauss-Legendre nodes per band the band integration starts from (doubled until converged), and
@@ -218,6 +219,12 @@ def iso_at_level(
     else:
         amplitude = check_number(amplitude, "amplitude", "m")
     handle = mech.dof_of("handle")
+    # at worst every doubling of the band nodes up to MAX_NODES_PER_BAND
+    check_integer(harmonics, "harmonics", 1, high=MAX_HARMONICS)
+    worst = len(ISO10819_BANDS) * (2 * MAX_NODES_PER_BAND - max(nodes_per_band, 2) // 2)
+    check_harmonic_balance(
+        f"ISO 10819 bands of {mech.name!r} (adaptive, up to)", worst, harmonics, mech.n_dof
+    )
     cache = {} if start is None else start
     last: list[HarmonicResponse] = []
 

@@ -38,6 +38,7 @@ from analytics.hbm import check_frequencies, frequency_response
 from analytics.static import TOLERANCE as STATIC_TOLERANCE
 from analytics.static import equilibrium
 from havmj.errors import HavmjError, check_integer, check_number
+from havmj.limits import MAX_HARMONICS, check_harmonic_balance
 from havmj.mechanism import Mechanism, role_dof
 
 #: Default number of harmonics above the mean.
@@ -430,7 +431,8 @@ def multi_harmonic_balance(
     converge even with halved continuation steps is a one-line ``HavmjError``.
     """
     f = check_frequencies(freq_hz, positive=True)
-    H = check_integer(harmonics, "harmonics", 1)
+    H = check_integer(harmonics, "harmonics", 1, high=MAX_HARMONICS)
+    check_harmonic_balance(f"multi-harmonic balance of {mech.name!r}", f.size, H, mech.n_dof)
     N = (
         default_samples(H)
         if samples is None

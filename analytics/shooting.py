@@ -28,8 +28,10 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from analytics.hbm import check_frequencies, frequency_response
+from analytics.modes import state_matrix
 from analytics.static import equilibrium
 from havmj.errors import HavmjError, check_integer, check_number
+from havmj.limits import MAX_HARMONIC_SECONDS, MAX_HARMONICS, SHOOTING_PERIODS, check_time, solve_ivp_seconds
 from havmj.mechanism import Mechanism
 
 
@@ -174,7 +176,8 @@ class _Flow:
                 count += 1
                 if t_new - t < 1e-13 * self.T and count > 10_000:
                     raise HavmjError(
-                        f"solve_ivp: breakpoint events do not advance at {self.w / (2 * np.pi):g} Hz"
+                        "shooting (solve_ivp): breakpoint events do not advance at "
+                        f"{self.w / (2 * np.pi):g} Hz"
                     )
             t = t_new
         Phi = y[2 * n :].reshape(2 * n, 2 * n) if variational else None
@@ -208,9 +211,15 @@ def periodic_orbit(
     z0 = np.broadcast_to(np.asarray(amplitude, dtype=float), f.shape).copy()
     for a in z0:
         check_number(float(a), "amplitude", "m")
-    check_integer(harmonics, "harmonics", 0)
+    check_integer(harmonics, "harmonics", 0, high=MAX_HARMONICS)
     check_integer(samples, "samples (> 2 harmonics)", 2 * harmonics + 1)
     eq = equilibrium(mech)
+    fastest = float(np.max(np.abs(np.linalg.eigvals(state_matrix(eq.tangent)))))
+    check_time(
+        f"shooting (solve_ivp) of {mech.name!r}",
+        solve_ivp_seconds(fastest, f, mech.n_dof, SHOOTING_PERIODS), MAX_HARMONIC_SECONDS,
+        f"{f.size} frequencies of a {mech.n_dof}-DOF model", "use fewer frequencies",
+    )  # fmt: skip
     n = mech.n_dof
     lin = frequency_response(eq.tangent, f).response * z0[:, None]
     C = np.empty((f.size, harmonics + 1, n), complex)

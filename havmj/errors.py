@@ -49,8 +49,11 @@ def check_number(
     return x
 
 
-def check_integer(value: object, where: str, low: int = 0) -> int:
-    """``value`` as an int >= ``low`` (not a bool, not a float), else a one-line ``HavmjError``."""
+def check_integer(value: object, where: str, low: int = 0, high: int | None = None) -> int:
+    """``value`` as an int >= ``low`` (and <= ``high`` when given; not a bool, not a float), else a
+    one-line ``HavmjError``."""
     if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < low:
         raise HavmjError(f"{where}: must be an integer >= {low}, got {value!r}")
+    if high is not None and value > high:
+        raise HavmjError(f"{where}: {value!r} is above havmj's limit of {high}")
     return int(value)

@@ -32,7 +32,7 @@ FREQ_MAX_HZ = 1e6
 #: Most frequencies of one grid or list (each is a row of every result).
 MAX_FREQUENCIES = 10_000_000
 #: Estimated MuJoCo time of one job, s (all its runs, steps x ``step_seconds``).
-MAX_MUJOCO_SECONDS = 300.0
+MAX_MUJOCO_SECONDS = 120.0
 #: Estimated time of the solve_ivp reference of one job, s.
 MAX_SOLVE_IVP_SECONDS = 300.0
 #: Estimated time of one multi-harmonic balance or shooting job, s.
@@ -59,8 +59,15 @@ MEMORY_FRACTION = 0.5
 #: STEP_SECONDS_PER_DOF n`` s (9 us for the 6-DOF glove model, 53 us for a 100-body chain).
 STEP_SECONDS = 5e-6
 STEP_SECONDS_PER_DOF = 4.8e-7
-#: Measured cost of the multi-harmonic balance per frequency, harmonic and DOF^2 (AFT, Newton), s.
-HARMONIC_SECONDS = 2e-5
+#: Measured cost of the multi-harmonic balance per frequency: ``HARMONIC_SECONDS +
+#: HARMONIC_SECONDS_PER_UNKNOWN2 ((2 H + 1) n)^2`` s (a few Newton steps on the glove model).
+HARMONIC_SECONDS = 1e-3
+HARMONIC_SECONDS_PER_UNKNOWN2 = 3e-7
+#: Measured cost of solve_ivp (DOP853, rtol 1e-11) per frequency: ``SOLVE_IVP_SECONDS (|lambda|max /
+#: f + 50) (n / 6)^1.5`` s (one period and the fit periods of 2n + 1 states; shooting a stiffening
+#: model takes a few such periods per Newton step).
+SOLVE_IVP_SECONDS = 4e-4
+SHOOTING_PERIODS = 8
 #: Measured cost of one design x frequency of the optimiser's objective, s (pole-residue, pymoo
 #: bookkeeping included).
 EVALUATION_SECONDS = 1.2e-7
@@ -91,7 +98,7 @@ LIMITS: tuple[Limit, ...] = (
     Limit("MAX_SOLVE_IVP_SECONDS", MAX_SOLVE_IVP_SECONDS, "s (estimated)",
           "the solve_ivp reference integrates 2n+1 states per frequency", _LONG),
     Limit("MAX_HARMONIC_SECONDS", MAX_HARMONIC_SECONDS, "s (estimated)",
-          "multi-harmonic balance: frequencies x harmonics x DOF^2", _LONG),
+          "multi-harmonic balance (frequencies x ((2H+1) n)^2) and its shooting reference", _LONG),
     Limit("MAX_HARMONICS", MAX_HARMONICS, "harmonics", "the AFT grid and Jacobian grow as H and H^2", ""),
     Limit("MAX_OPTIMIZE_SECONDS", MAX_OPTIMIZE_SECONDS, "s (estimated)",
           "pop x gens x frequencies evaluations (x hands with robust)", _LONG),
@@ -130,20 +137,22 @@ def duration(seconds: float) -> str:
     if seconds < 120:
         return f"{seconds:.2g} s"
     if seconds < 7200:
-        return f"{seconds / 60:.0f} min"
+        return f"{seconds / 60:.2g} min"
     if seconds < 172800:
         return f"{seconds / 3600:.2g} h"
     return f"{seconds / 86400:.2g} days"
 
 
-def check_time(what: str, seconds: float, limit: float, detail: str, change: str) -> float:
+def check_time(
+    what: str, seconds: float, limit: float, detail: str, change: str, params: tuple[str, ...] = ()
+) -> float:
     """Refuse ``what`` (one line: ``detail``, the estimate, the limit, ``change``) when its estimated
     ``seconds`` exceed ``limit`` and the time limits are not lifted; returns ``seconds``."""
     if not math.isfinite(seconds) or (seconds > limit and not long_allowed()):
         raise HavmjError(
             f"{what}: {detail} would take about {duration(seconds)}, above havmj's limit of "
             f"{duration(limit)}; {change}, or lift the limit with allow_long",
-            params=("allow_long",),
+            params=("allow_long", *params),
         )
     return seconds
 
@@ -153,12 +162,35 @@ def step_seconds(n_dof: int) -> float:
     return STEP_SECONDS + STEP_SECONDS_PER_DOF * n_dof
 
 
-def check_mujoco(what: str, steps: float, n_dof: int, change: str, detail: str = "") -> float:
+def check_mujoco(
+    what: str, steps: float, n_dof: int, change: str, detail: str = "", params: tuple[str, ...] = ()
+) -> float:
     """Refuse a MuJoCo job of ``steps`` RK4 steps (all runs) of an ``n_dof``-DOF model above
-    ``MAX_MUJOCO_SECONDS``; returns the estimate in s. ``detail`` says where the steps come from."""
+    ``MAX_MUJOCO_SECONDS``; returns the estimate in s. ``detail`` says where the steps come from,
+    ``params`` the parameters ``change`` names."""
     seconds = float(steps) * step_seconds(n_dof)
     head = f"{float(steps):.3g} MuJoCo steps" + (f" ({detail})" if detail else "")
-    return check_time(what, seconds, MAX_MUJOCO_SECONDS, head, change)
+    return check_time(what, seconds, MAX_MUJOCO_SECONDS, head, change, params)
+
+
+def check_harmonic_balance(what: str, n_freq: int, harmonics: int, n_dof: int) -> float:
+    """Refuse a multi-harmonic balance of ``n_freq`` frequencies, ``harmonics`` harmonics and
+    ``n_dof`` DOFs above ``MAX_HARMONIC_SECONDS``; returns the estimate in s."""
+    unknowns = (2 * harmonics + 1) * n_dof
+    seconds = n_freq * (HARMONIC_SECONDS + HARMONIC_SECONDS_PER_UNKNOWN2 * unknowns**2)
+    detail = f"{n_freq} frequencies x {unknowns} unknowns (H = {harmonics}, {n_dof} DOFs)"
+    return check_time(
+        what, seconds, MAX_HARMONIC_SECONDS, detail, "use fewer frequencies or harmonics", ("harmonics",)
+    )
+
+
+def solve_ivp_seconds(fastest: float, freq_hz, n_dof: int, periods: float = 1.0) -> float:
+    """Estimated time of solve_ivp over ``freq_hz`` (Hz, an array) for a model whose fastest mode is
+    ``fastest`` rad/s, ``periods`` times the linear steady state's cost per frequency, s."""
+    import numpy as np
+
+    f = np.asarray(freq_hz, float)
+    return float(periods * SOLVE_IVP_SECONDS * np.sum(fastest / f + 50.0) * (n_dof / 6) ** 1.5)
 
 
 def available_memory() -> int:

@@ -45,6 +45,7 @@ from threadpoolctl import threadpool_limits
 from analytics.hbm import check_frequencies
 from analytics.modes import modes
 from havmj.errors import HavmjError, check_integer, check_number
+from havmj.limits import check_mujoco
 from havmj.mechanism import Mechanism
 from havmj.mjcf import MjcfModel, build, default_timestep
 from havmj.signals import TimeResponse, fit_harmonics, settling_time
@@ -290,12 +291,12 @@ class Simulator:
     ) -> tuple[np.ndarray, np.ndarray]:
         """Simulate ``n_steps`` steps from rest; returns times ``(T,)`` in s and DOF positions
         ``(T, n)`` in m at ``t = 0`` and after every step (``T = n_steps + 1``), or only at the step
-        indices ``record(np.arange(T))`` selects. ``period_steps``: the excitation repeats every so
-        many steps (a multisine on a grid), so its samples are computed for one period only."""
+        indices ``record(range(T))`` selects (a slice of the range, so that no array of every step
+        is made). ``period_steps``: the excitation repeats every so many steps (a multisine on a grid), so its samples are computed for one period only."""
         m = self.model(timestep)
         dt = m.opt.timestep
         d, x, ctrl = self.start(m, excitation)
-        keep = np.arange(n_steps + 1) if record is None else np.asarray(record(np.arange(n_steps + 1)))
+        keep = np.arange(n_steps + 1) if record is None else np.asarray(record(range(n_steps + 1)))
         t_out = [np.zeros(0)]
         q_out = [np.zeros((0, m.nq))]
         if keep.size and keep[0] == 0:
@@ -318,10 +319,7 @@ class Simulator:
             done += n
         self.steps += n_steps
         if d.warning[mujoco.mjtWarning.mjWARN_BADQACC].number or not np.all(np.isfinite(x)):
-            raise HavmjError(
-                f"MuJoCo simulation of {self.mechanism.name!r} became unstable (bad qacc) at "
-                f"timestep {dt!r} s; use a smaller timestep"
-            )
+            raise unstable(self.mechanism, dt)
         return np.concatenate(t_out), np.concatenate(q_out)
 
 
@@ -372,6 +370,11 @@ def respond(
         stride = max(1, math.ceil(ts / dt - 1e-9))
         dt = ts / stride
     n_steps = max(1, math.floor(T / dt + 1e-9))
+    check_mujoco(
+        f"MuJoCo simulation of {mech.name!r}", n_steps, mech.n_dof,
+        "shorten the duration (the step is set by the fastest mode and the highest frequency)",
+        f"{T:g} s at a step of {dt:.3g} s", params=("duration",),
+    )  # fmt: skip
     sim = Simulator(mech, dt)
     t, q = sim.run(excitation, n_steps, record=lambda k: k[::stride])
     return TimeResponse(t, q, excitation.terms(t)[0], mech.dofs)
@@ -406,7 +409,7 @@ def grid_step(freq_hz: np.ndarray, max_denominator: int = 1000) -> float | None:
     fracs = []
     for f in np.asarray(freq_hz, float):
         q = Fraction(float(f)).limit_denominator(max_denominator)
-        if abs(float(q) - f) > 1e-9 * max(1.0, f):
+        if q == 0 or abs(float(q) - f) > 1e-9 * max(1.0, f):
             return None
         fracs.append(q)
     den = math.lcm(*(q.denominator for q in fracs))
@@ -460,16 +463,26 @@ def step_modes(m: mujoco.MjModel) -> np.ndarray:
     """Eigenvalues ``mu`` ``(2 nv,)`` of MuJoCo's one-step map ``x_{k+1} = Phi x_k``, ``x = [qpos, qvel]``,
     with zero controls: ``Phi`` column by column from ``mj_step`` on unit states (``mjd_transitionFD``
     does not support RK4). For a linear model the free response after ``k`` steps is
-    ``sum_m c_m mu_m^k`` exactly."""
+    ``sum_m c_m mu_m^k`` exactly. The unit states are ``UNIT_STATE`` (a power of 2, so the columns
+    are exact) so that a stiff model's accelerations stay within MuJoCo's limit."""
     d = mujoco.MjData(m)
     nv = m.nv
     Phi = np.zeros((2 * nv, 2 * nv))
     for col in range(2 * nv):
         mujoco.mj_resetData(m, d)
-        (d.qpos if col < nv else d.qvel)[col % nv] = 1.0
+        (d.qpos if col < nv else d.qvel)[col % nv] = UNIT_STATE
         mujoco.mj_step(m, d)
-        Phi[:, col] = np.concatenate([d.qpos, d.qvel])
+        if d.warning[mujoco.mjtWarning.mjWARN_BADQACC].number:
+            raise HavmjError(
+                "MuJoCo's one-step map: the accelerations of a unit state exceed MuJoCo's limit; the "
+                "model is too stiff for its masses"
+            )
+        Phi[:, col] = np.concatenate([d.qpos, d.qvel]) / UNIT_STATE
     return np.linalg.eigvals(Phi)
+
+
+#: Size of the unit states of ``step_modes`` (m, m/s).
+UNIT_STATE = 2.0**-20
 
 
 def _free_basis(mu: np.ndarray, k: np.ndarray, shift: int | None = None) -> np.ndarray:
@@ -506,8 +519,28 @@ def remove_free_response(y: np.ndarray, mu: np.ndarray, n_win: int, n_extra: int
     return y[window] - _free_basis(mu, window) @ coef, misfit
 
 
-def _excitation(fr: np.ndarray) -> Multisine:
-    return Multisine.schroeder(fr) if fr.size > 1 else Multisine.sine(float(fr[0]))
+#: Largest acceleration (m/s^2) a steady-state run is meant to reach, far below MuJoCo's limit of
+#: 1e10 (beyond it MuJoCo resets the simulation with a bad-qacc warning).
+ACCELERATION_TARGET = 1e8
+
+
+def run_amplitude(mech: Mechanism) -> float:
+    """Base amplitude (m) of the steady-state runs of a linear mechanism: 1 m, or less where the
+    fastest mode ``|lambda|`` (rad/s) would drive accelerations ``~ |lambda|^2 Z0`` towards MuJoCo's
+    limit (``ACCELERATION_TARGET``), rounded down to a power of 2. The model is linear, so any
+    amplitude gives the same amplitudes per unit base motion (results are divided by it), and a power
+    of 2 scales every floating-point operation exactly."""
+    from analytics.modes import state_matrix
+
+    fastest = float(np.max(np.abs(np.linalg.eigvals(state_matrix(mech)))))
+    wanted = min(1.0, ACCELERATION_TARGET / max(fastest, 1e-150) ** 2)
+    return 2.0 ** math.floor(math.log2(wanted))
+
+
+def _excitation(fr: np.ndarray, amplitude: float = 1.0) -> Multisine:
+    if fr.size > 1:
+        return Multisine.schroeder(fr, amplitude)
+    return Multisine.sine(float(fr[0]), amplitude)
 
 
 def _run_step(mech: Mechanism, fr: np.ndarray, window: float, timestep: float | None) -> float:
@@ -521,12 +554,52 @@ def _periodic(fr: np.ndarray, window: float) -> bool:
     return bool(np.all(np.abs(cycles - np.round(cycles)) < 1e-9 * np.maximum(1, cycles)))
 
 
+def _settled_steps(window: float, dt: float, t_settle: float) -> int:
+    """Steps of one settled run: whole windows of settling, then the fit window."""
+    n_win = math.ceil(window / dt - 1e-9)
+    return (math.ceil(t_settle / window - 1e-9) + 1) * n_win
+
+
+def check_settled(mech: Mechanism, steps: int, t_settle: float, runs: int, method: str, dt: float) -> None:
+    """Refuse a settled steady state of ``steps`` MuJoCo steps above ``havmj.limits``, naming what
+    sets them: the step, the runs and the settling time (from the slowest decay rate)."""
+    sigma = modes(mech).slowest_decay_rate
+    change = "use a larger timestep, fewer runs (frequencies on a common grid) or more damping" + (
+        "" if method == "transient" else ", or method 'transient' (MuJoCo's free response, no settling)"
+    )
+    check_mujoco(
+        f"MuJoCo steady state of {mech.name!r}", steps, mech.n_dof, change,
+        f"{runs} run(s) at a step of {dt:.3g} s, each settling {t_settle:.3g} s: the slowest mode "
+        f"decays at {sigma:.3g} 1/s", params=("method", "timestep"),
+    )  # fmt: skip
+
+
+def unstable(mech: Mechanism, dt: float) -> HavmjError:
+    """The error for a MuJoCo run that blew up at step ``dt`` s (MuJoCo resets it with a bad-qacc
+    warning): the step when the step is too long for the fastest mode, else the size of the motion."""
+    from analytics.modes import state_matrix
+
+    fastest = float(np.max(np.abs(np.linalg.eigvals(state_matrix(mech)))))
+    if fastest * dt > 2.5:
+        return HavmjError(
+            f"MuJoCo simulation of {mech.name!r} became unstable (bad qacc) at timestep {dt!r} s: the "
+            f"fastest mode ({fastest:.3g} rad/s) needs a timestep below {2.5 / fastest:.2g} s; use a "
+            "smaller timestep",
+            params=("timestep",),
+        )
+    return HavmjError(
+        f"MuJoCo simulation of {mech.name!r} became unstable (bad qacc) at timestep {dt!r} s although the "
+        f"step resolves its fastest mode ({fastest:.3g} rad/s): the accelerations exceed MuJoCo's limit "
+        "(a smaller base amplitude, or smaller masses beside large stiffnesses)"
+    )
+
+
 def _settled_run(sim: Simulator, fr: np.ndarray, window: float, dt: float, t_settle: float) -> np.ndarray:
     """Complex amplitudes ``(len(fr), n)`` per unit base amplitude from one run that settles for
     ``t_settle`` s and is then fitted over ``window`` s."""
     n_win = round(window / dt)
     n_start = math.ceil(t_settle / window - 1e-9) * n_win
-    excitation = _excitation(fr)
+    excitation = _excitation(fr, run_amplitude(sim.mechanism))
     periodic = _periodic(fr, window)
     stride = 1 if periodic else max(1, int(1.0 / (FIT_SAMPLES_PER_PERIOD * fr.max() * dt)))
 
@@ -587,6 +660,12 @@ def steady_state(
     sim = simulator or Simulator(mech)
     t_settle = settling_time(modes(mech).slowest_decay_rate, tolerance)
     runs = [(np.array([i]), 1.0 / f[i]) for i in range(f.size)] if method == "sine" else plan(f, max_window)
+    steps, dts_planned = [], []
+    for idx, window in runs:
+        dt = float(timestep) if exact_timestep else _run_step(mech, f[idx], window, timestep)
+        steps.append(_settled_steps(window, dt, t_settle))
+        dts_planned.append(dt)
+    check_settled(mech, sum(steps), t_settle, len(runs), method, min(dts_planned))
     Z = np.empty((f.size, mech.n_dof), complex)
     start_steps = sim.steps
     t0 = time.perf_counter()
@@ -707,6 +786,19 @@ def _steady_states_on(pool, mechs, f_in, threads, timestep, tolerance, max_windo
     sims = simulators or [Simulator(m) for m in mechs]
     start_steps = [s.steps for s in sims]
     runs = plan(f, max_window)
+    amplitude = min(run_amplitude(m) for m in mechs)  # one excitation for every packed model
+    steps = 0
+    for idx, window in runs:
+        for mech in mechs:
+            n_win = round(window / _run_step(mech, f[idx], window, timestep))
+            steps += n_win + math.ceil(TRANSIENT_EXTRA * n_win)
+    check_mujoco(
+        "MuJoCo steady states" if len(mechs) > 1 else f"MuJoCo steady state of {mechs[0].name!r}",
+        steps, max(m.n_dof for m in mechs),
+        "use fewer or higher frequencies (a grid step of at least 1 / max_window Hz), a larger timestep"
+        + (" or fewer designs" if len(mechs) > 1 else ""),
+        f"{len(mechs)} mechanism(s) x {len(runs)} run(s)", params=("timestep",),
+    )  # fmt: skip
     Z = [np.empty((f.size, m.n_dof), complex) for m in mechs]
     dts: list[list[float]] = [[] for _ in mechs]
     settled: set[int] = set()
@@ -715,6 +807,7 @@ def _steady_states_on(pool, mechs, f_in, threads, timestep, tolerance, max_windo
 
     def settle(i: int, idx: np.ndarray, window: float, dt: float) -> None:
         t_settle = settling_time(modes(mechs[i]).slowest_decay_rate, tolerance)
+        check_settled(mechs[i], _settled_steps(window, dt, t_settle), t_settle, 1, "transient", dt)
         Z[i][idx] = _settled_run(sims[i], f[idx], window, dt, t_settle)
         settled.add(i)
 
@@ -723,10 +816,7 @@ def _steady_states_on(pool, mechs, f_in, threads, timestep, tolerance, max_windo
         dt = single.opt.timestep
         sims[i].steps += n_win + n_extra
         if not np.all(np.isfinite(q)):
-            raise HavmjError(
-                f"MuJoCo simulation of {mechs[i].name!r} became unstable at timestep {dt!r} s; "
-                "use a smaller timestep"
-            )
+            raise unstable(mechs[i], dt)
         steady, misfit = remove_free_response(q, step_modes(single), n_win, n_extra)
         if misfit > TRANSIENT_RESIDUAL:
             settle(i, idx, window, dt)
@@ -736,7 +826,7 @@ def _steady_states_on(pool, mechs, f_in, threads, timestep, tolerance, max_windo
 
     for idx, window in runs:
         fr = f[idx]
-        excitation = _excitation(fr)
+        excitation = _excitation(fr, amplitude)
         groups: dict[tuple, list[tuple[int, mujoco.MjModel, int, int, bool]]] = {}
         for i, mech in enumerate(mechs):
             dt = _run_step(mech, fr, window, timestep)
@@ -802,8 +892,6 @@ def _steady_states_on(pool, mechs, f_in, threads, timestep, tolerance, max_windo
 
 # --- nonlinear mechanisms: harmonics of the periodic steady state ----------------------------------
 
-#: Largest number of MuJoCo steps (frequencies x steps) one ``harmonic_steady_state`` call runs.
-MAX_STEPS = 200_000_000
 #: Remaining fraction of the slowest transient when ``harmonic_steady_state`` starts its fit.
 HARMONIC_TOLERANCE = 1e-8
 #: Steps per ``rollout`` call in ``harmonic_steady_state`` (bounds memory).
@@ -920,11 +1008,11 @@ def harmonic_steady_state(
     n_win = periods * n_per
     n_settle = np.ceil(t_settle * f / periods - 1e-9).astype(int) * n_win
     n_steps = int(np.max(n_settle + 2 * n_win))
-    if n_steps * f.size > MAX_STEPS:
-        raise HavmjError(
-            f"harmonic steady state: {f.size} frequencies x {n_steps} steps exceeds {MAX_STEPS} MuJoCo "
-            "steps; use fewer frequencies, a larger timestep or a larger tolerance"
-        )
+    check_mujoco(
+        f"MuJoCo harmonic steady state of {mech.name!r}", n_steps * f.size, mech.n_dof,
+        "use fewer frequencies, a larger timestep or a larger tolerance",
+        f"{f.size} frequencies x {n_steps} steps, settling {t_settle:.3g} s", params=("timestep",),
+    )  # fmt: skip
     # the fit windows end with the run: frequencies that settle sooner settle longer
     start = (n_steps - 2 * n_win) // n_win * n_win
     gains = sim.gains
@@ -970,9 +1058,7 @@ def harmonic_steady_state(
         x = out[:, -1].copy()
         done += n
     if not np.all(np.isfinite(x)) or any(d.warning[mujoco.mjtWarning.mjWARN_BADQACC].number for d in datas):
-        raise HavmjError(
-            f"MuJoCo simulation of {mech.name!r} became unstable (bad qacc); use a smaller timestep"
-        )
+        raise unstable(stiff, float(np.min(dts)))
     C = np.empty((f.size, harmonics + 1, n_dof), complex)
     change = np.empty(f.size)
     for j in range(f.size):

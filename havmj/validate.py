@@ -20,6 +20,7 @@ import numpy as np
 from analytics.hbm import check_frequencies, frequency_grid, frequency_response
 from analytics.time_domain import steady_state as ivp_steady_state
 from havmj.errors import HavmjError, check_integer, check_number
+from havmj.limits import MAX_HARMONICS
 from havmj.mechanism import Mechanism
 from havmj.simulate import steady_state, steady_states
 
@@ -149,6 +150,8 @@ def validate(
     def tick(stage):
         return None if progress is None else (lambda done, total: progress(stage, done, total))
 
+    if solve_ivp:
+        check_solve_ivp(mech, check_frequencies(freq_hz, positive=True))
     ss = steady_state(mech, freq_hz, method=method, timestep=timestep, progress=tick("mujoco"))
     hbm = frequency_response(mech, ss.freq_hz).response
     ivp = ivp_err = None
@@ -181,6 +184,19 @@ def validate(
         ivp_seconds,
         method=ss.method,
     )
+
+
+def check_solve_ivp(mech: Mechanism, freq_hz: np.ndarray) -> float:
+    """Refuse a solve_ivp reference above ``havmj.limits.MAX_SOLVE_IVP_SECONDS``."""
+    from analytics.modes import state_matrix
+    from havmj.limits import MAX_SOLVE_IVP_SECONDS, check_time, solve_ivp_seconds
+
+    fastest = float(np.max(np.abs(np.linalg.eigvals(state_matrix(mech)))))
+    return check_time(
+        f"solve_ivp reference of {mech.name!r}", solve_ivp_seconds(fastest, freq_hz, mech.n_dof),
+        MAX_SOLVE_IVP_SECONDS, f"{len(freq_hz)} frequencies of a {mech.n_dof}-DOF model",
+        "use fewer frequencies or leave out solve_ivp", ("solve_ivp",),
+    )  # fmt: skip
 
 
 def validate_one(item: Mechanism | str | Path, freq_hz: np.ndarray | list[float], **kwargs: Any) -> Any:
@@ -479,10 +495,11 @@ def validate_nonlinear(
     from havmj.simulate import HARMONIC_TOLERANCE, harmonic_steady_state
 
     check_number(tolerance, "tolerance", "(relative)")
-    check_integer(harmonics, "harmonics", 1)
+    check_integer(harmonics, "harmonics", 1, high=MAX_HARMONICS)
     seconds = {}
     t0 = time.perf_counter()
-    ivp = periodic_orbit(mech, freq_hz, amplitude, max(HARMONIC_LADDER))
+    top = max(*HARMONIC_LADDER, harmonics)
+    ivp = periodic_orbit(mech, freq_hz, amplitude, top, samples=max(512, 4 * top + 2))
     seconds["solve_ivp"] = time.perf_counter() - t0
     f = ivp.freq_hz
     ref = ivp.coefficients[:, : harmonics + 1]
