@@ -292,7 +292,8 @@ class Simulator:
         """Simulate ``n_steps`` steps from rest; returns times ``(T,)`` in s and DOF positions
         ``(T, n)`` in m at ``t = 0`` and after every step (``T = n_steps + 1``), or only at the step
         indices ``record(range(T))`` selects (a slice of the range, so that no array of every step
-        is made). ``period_steps``: the excitation repeats every so many steps (a multisine on a grid), so its samples are computed for one period only."""
+        is made). ``period_steps``: the excitation repeats every so many steps (a multisine on a
+        grid), so its samples are computed for one period only."""
         m = self.model(timestep)
         dt = m.opt.timestep
         d, x, ctrl = self.start(m, excitation)
