@@ -51,6 +51,7 @@ from analytics.hbm import frequency_response
 from havmj import outputs
 from havmj.errors import HavmjError, check_number
 from havmj.hand_arm import BARE, GLOVED, parameters
+from havmj.limits import MAX_TOOL_ACCEL_M_S2
 from havmj.mechanism import MAX_INPUT_BYTES, Mechanism, SystemMatrices, as_system, role_dof
 
 MODEL_CAVEAT = (
@@ -560,8 +561,9 @@ def read_tool_spectrum(path: str | Path, name: str | None = None, illustrative: 
         if n in found:
             raise HavmjError(f"{at}: band_hz {row[0]!r} appears twice")
         found[n] = check_number(
-            _float(row[1], f"{at}: accel_m_s2", "m/s^2"), f"{at}: accel_m_s2", "m/s^2", positive=False
-        )
+            _float(row[1], f"{at}: accel_m_s2", "m/s^2"), f"{at}: accel_m_s2", "m/s^2", positive=False,
+            high=MAX_TOOL_ACCEL_M_S2,
+        )  # fmt: skip
     numbers = tuple(sorted(found))
     accel = np.array([found[n] for n in numbers])
     if not np.any(accel > 0):

@@ -52,6 +52,9 @@ MAX_SAMPLES = 5_000_000
 MAX_SCALE = 1e12
 #: Largest acceleration of a tool spectrum band, m/s^2 (a hand-held tool: tens; a hammer: hundreds).
 MAX_TOOL_ACCEL_M_S2 = 1e5
+#: Largest coefficient of variation of a population parameter (a lognormal with cv 3 already spans
+#: four decades between its 1st and 99th percentiles).
+MAX_CV = 3.0
 #: Fraction of the available memory one job may plan to use.
 MEMORY_FRACTION = 0.5
 
@@ -108,6 +111,7 @@ LIMITS: tuple[Limit, ...] = (
     Limit("MAX_SAMPLES", MAX_SAMPLES, "samples", "a recording's duration x rate, logged in memory", ""),
     Limit("MAX_SCALE", MAX_SCALE, "(dimensionless)", "rerun stores positions as float32", ""),
     Limit("MAX_TOOL_ACCEL_M_S2", MAX_TOOL_ACCEL_M_S2, "m/s^2", "far beyond any hand-held tool", ""),
+    Limit("MAX_CV", MAX_CV, "(std/mean)", "a population's lognormal spread", ""),
     Limit("MEMORY_FRACTION", MEMORY_FRACTION, "of the available memory", "a job that does not fit "
           "cannot finish", ""),
 )  # fmt: skip

@@ -96,6 +96,21 @@ MAX_NAME_LENGTH = 64
 RESERVED_MODEL_NAMES = ("main", "visual")
 
 
+#: Body, link and force names: ASCII identifiers of at most ``MAX_NAME_LENGTH`` characters (they
+#: name MJCF elements, CSV columns and JSON keys).
+ELEMENT_NAME_PATTERN = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
+ELEMENT_NAME_RULE = (
+    f"must be at most {MAX_NAME_LENGTH} ASCII letters, digits or '_', not starting with a digit"
+)
+
+
+def is_element_name(name: object) -> bool:
+    """Whether ``name`` is a valid body, link or force name (``ELEMENT_NAME_PATTERN``)."""
+    return (
+        isinstance(name, str) and len(name) <= MAX_NAME_LENGTH and bool(ELEMENT_NAME_PATTERN.fullmatch(name))
+    )
+
+
 def check_model_name(name: object, where: str = "mechanism") -> str:
     """A valid mechanism name (see ``NAME_PATTERN``), else a one-line ``HavmjError``."""
     if not isinstance(name, str) or not name:
@@ -379,8 +394,8 @@ class Mechanism:
         names: set[str] = set()
         roles: dict[str, str] = {}
         for body in self.bodies:
-            if not isinstance(body.name, str) or not body.name.isidentifier():
-                raise HavmjError(f"{where}: body name must be an identifier, got {body.name!r}")
+            if not is_element_name(body.name):
+                raise HavmjError(f"{where}: body name {ELEMENT_NAME_RULE}, got {body.name!r}")
             if body.name in RESERVED:
                 raise HavmjError(f"{where}: body name {body.name!r} is reserved")
             if body.name in names:
@@ -411,8 +426,8 @@ class Mechanism:
         link_names: set[str] = set()
         for link in self.links:
             lw = f"{where}: link {link.name!r}"
-            if not isinstance(link.name, str) or not link.name.isidentifier():
-                raise HavmjError(f"{where}: link name must be an identifier, got {link.name!r}")
+            if not is_element_name(link.name):
+                raise HavmjError(f"{where}: link name {ELEMENT_NAME_RULE}, got {link.name!r}")
             if link.name in link_names or link.name in names:
                 raise HavmjError(f"{where}: duplicate element name {link.name!r}")
             link_names.add(link.name)
@@ -438,13 +453,13 @@ class Mechanism:
             fw = f"{where}: force[{i}]"
             if not isinstance(force, StaticForce):
                 raise HavmjError(f"{fw}: expected a StaticForce, got {force!r}")
-            if not isinstance(force.name, str) or not force.name.isidentifier():
-                raise HavmjError(f"{fw}: name must be an identifier, got {force.name!r}")
+            if not is_element_name(force.name):
+                raise HavmjError(f"{fw}: name {ELEMENT_NAME_RULE}, got {force.name!r}")
             fw = f"{where}: force {force.name!r}"
             if force.name in link_names or force.name in names:
                 raise HavmjError(f"{where}: duplicate element name {force.name!r}")
             link_names.add(force.name)
-            if force.body not in names:
+            if not isinstance(force.body, str) or force.body not in names:
                 raise HavmjError(
                     f"{fw}: 'body' names unknown body {force.body!r} (bodies: {', '.join(self.dofs)})"
                 )
@@ -456,7 +471,23 @@ class Mechanism:
                 raise HavmjError(
                     f"{fw}: force: {force.force!r} N is beyond havmj's limit of +-{FORCE_MAX_N:g} N"
                 )
+        self._check_derived_names()
         self._check_anchored()
+
+    def _check_derived_names(self) -> None:
+        """Names havmj derives for the MJCF elements of a link (``<link>_spring``, ``<link>_damper``,
+        ``<link>_stiffening<i>``) must not be the name of another element."""
+        derived = {}
+        for link in self.links:
+            if BASE in (link.a, link.b):
+                derived |= {f"{link.name}_{kind}": link.name for kind in ("spring", "damper")}
+            derived |= {f"{link.name}_stiffening{i}": link.name for i in range(len(link.stiffening))}
+        for element in (*self.bodies, *self.links, *self.forces):
+            if element.name in derived:
+                raise HavmjError(
+                    f"mechanism {self.name!r}: element name {element.name!r} is the name havmj gives an "
+                    f"MJCF element of link {derived[element.name]!r}; rename it"
+                )
 
     def _check_anchored(self) -> None:
         adjacent: dict[str, set[str]] = {b.name: set() for b in self.bodies}

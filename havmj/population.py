@@ -59,6 +59,7 @@ from havmj.hand_arm import (
     parameters,
     unit,
 )
+from havmj.limits import MAX_CV
 from havmj.mechanism import BASE, read_toml
 
 
@@ -310,10 +311,12 @@ def _cv(value: Any, where: str) -> float:
     if not isinstance(value, dict) or set(value) != {"cv"}:
         got = sorted(value) if isinstance(value, dict) else value
         raise HavmjError(f"{where}: expected a table with one key 'cv' (e.g. cv = 0.15), got {got!r}")
-    return check_number(value["cv"], f"{where}: cv", "(a ratio, std/mean)", positive=False)
+    return check_number(value["cv"], f"{where}: cv", "(a ratio, std/mean)", positive=False, high=MAX_CV)
 
 
-def _not_variable(name: str, where: str) -> str:
+def _not_variable(name: str, where: str, groups: bool = True) -> str:
+    """Why ``name`` cannot vary (a fixture or glove parameter), or that it is unknown; ``groups``: a
+    variation file (groups and its other keys are allowed), else a subjects file's column."""
     if name in FIXTURE_PARAMETERS:
         return (
             f"{where}: {name}: the handle and base column ({', '.join(FIXTURE_PARAMETERS)}) are not "
@@ -321,6 +324,8 @@ def _not_variable(name: str, where: str) -> str:
         )
     if name in GLOVE_PARAMETERS:
         return f"{where}: {name}: a glove parameter; the glove is never varied (choose it with glove)"
+    if not groups:
+        return f"{where}: unknown parameter {name!r} (parameters: {', '.join(PERSON_PARAMETERS)})"
     return (
         f"{where}: unknown parameter or group {name!r} (groups: {', '.join(GROUPS)}; parameters: "
         f"{', '.join(PERSON_PARAMETERS)}; also description, correlation)"
@@ -402,9 +407,8 @@ def read_subjects(path: str | Path) -> SubjectPopulation:
             continue
         if name not in names:
             bare = name.split("_")[0]
-            raise HavmjError(
-                f"{where}: line {line}: column {name!r}: {_not_variable(bare, where).split(': ', 2)[-1]}"
-            )
+            reason = _not_variable(bare, "", groups=False)[2:].removeprefix(f"{bare}: ")
+            raise HavmjError(f"{where}: line {line}: column {name!r}: {reason}")
         if names[name] in cols.values():
             raise HavmjError(f"{where}: line {line}: parameter {names[name]!r} appears twice")
         cols[i] = names[name]
