@@ -52,6 +52,7 @@ from havmj.hand_arm import (
     glove_parameters,
     unit,
 )
+from havmj.limits import EVALUATION_SECONDS, MAX_OPTIMIZE_SECONDS, MAX_POP, SORT_SECONDS, check_time
 from havmj.mechanism import DAMPING_MAX_N_S_PER_M, MASS_LIMITS_KG, STIFFNESS_MAX_N_PER_M, read_toml
 
 #: The default objectives (the paper's pair), in the order of the columns of ``F``.
@@ -166,7 +167,7 @@ class OptimizeSettings:
     def check(self) -> OptimizeSettings:
         """One-line ``HavmjError`` for impossible settings, before any work starts; returns self."""
         for name, low in (("pop", 4), ("gens", 1), ("seed", 0)):
-            check_integer(getattr(self, name), name, low)
+            check_integer(getattr(self, name), name, low, high=MAX_POP if name == "pop" else None)
         if self.algorithm not in ALGORITHMS:
             raise HavmjError(
                 f"algorithm: unknown algorithm {self.algorithm!r} (choose from {', '.join(ALGORITHMS)})"
@@ -181,9 +182,20 @@ class OptimizeSettings:
         q = check_number(self.quantile, "quantile", "(a probability)", positive=True)
         if q > 1:
             raise HavmjError(f"quantile: must be in (0, 1], got {self.quantile!r}")
-        self.grid()
+        n_freq = self.grid().size
         parse_objectives(self.objectives)
         self.tools()
+        hands = 1 if self.robust is None else self.robust + 1  # and the nominal front beside it
+        check_time(
+            "optimisation",
+            self.gens * (self.pop * n_freq * hands * EVALUATION_SECONDS + self.pop**2 * SORT_SECONDS),
+            MAX_OPTIMIZE_SECONDS,
+            f"pop {self.pop} x gens {self.gens} x {n_freq} frequencies"
+            + ("" if self.robust is None else f" x {self.robust} hands"),
+            "use a smaller pop, fewer gens, a coarser df"
+            + ("" if self.robust is None else " or fewer robust hands"),
+            ("pop", "gens", "df", "robust"),
+        )
         return self
 
     def tools(self) -> dict[str, iso.ToolSpectrum]:

@@ -45,7 +45,7 @@ MAX_OPTIMIZE_SECONDS = 600.0
 MAX_POP = 5000
 #: Most members of a variant family, and estimated time to build and write them, s.
 MAX_MEMBERS = 10_000
-MAX_FAMILY_SECONDS = 300.0
+MAX_FAMILY_SECONDS = 60.0
 #: Most samples one recording logs (duration x rate).
 MAX_SAMPLES = 5_000_000
 #: Largest displacement magnification of a recording's 3D views (rerun stores float32).
@@ -73,9 +73,11 @@ SOLVE_IVP_SECONDS = 4e-4
 SHOOTING_PERIODS = 8
 #: Measured cost of one design x frequency of the optimiser's objective, s (pole-residue, pymoo
 #: bookkeeping included).
-EVALUATION_SECONDS = 1.2e-7
+EVALUATION_SECONDS = 2.5e-7
+#: ... and of pymoo's sorting per generation, per pop^2, s.
+SORT_SECONDS = 2.4e-8
 #: Measured cost of one family member (MJCF built and written, its modes), s.
-MEMBER_SECONDS = 0.02
+MEMBER_SECONDS = 0.012
 
 
 @dataclass(frozen=True)

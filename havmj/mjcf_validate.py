@@ -44,6 +44,7 @@ from analytics.hbm import check_frequencies, frequency_response
 from analytics.modes import modes, state_matrix
 from havmj import outputs
 from havmj.errors import HavmjError, check_number
+from havmj.limits import MAX_MUJOCO_SECONDS, check_time, step_seconds
 from havmj.mechanism import Mechanism
 from havmj.mjcf import nice_step
 from havmj.mjcf_read import HAVMJ_HISTORY, INTERP, MjcfFile, inspect, set_havmj_history
@@ -677,10 +678,18 @@ def validate_family(
         workers = 1 if len(rows) < DASK_MIN_MEMBERS else max(1, min(os.cpu_count() or 1, len(rows)))
     t0 = time.perf_counter()
     match = []
+    seconds = 0.0
     for row in rows:
-        f = np.asarray(natural_frequencies(inspect(row.file).mechanism))
+        member = inspect(row.file)
+        f = np.asarray(natural_frequencies(member.mechanism))
         ref = np.asarray(row.frequencies_hz)
         match.append(bool(f.shape == ref.shape and np.allclose(f, ref, rtol=1e-9, atol=0)))
+        steps = run_steps(member.mechanism, freq, member.timestep)
+        seconds += steps * step_seconds(member.mechanism.n_dof)
+    check_time(
+        f"family folder {str(directory)!r}", seconds, MAX_MUJOCO_SECONDS,
+        f"MuJoCo runs of {len(rows)} members at their own steps", "use fewer or higher frequencies",
+    )  # fmt: skip
     checks = validate_many([str(r.file) for r in rows], freq, workers=workers, tolerance=tol)
     results = []
     for row, ok, check in zip(rows, match, checks, strict=True):

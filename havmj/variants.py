@@ -40,10 +40,8 @@ from typing import Any
 from havmj import outputs
 from havmj.errors import HavmjError, check_number
 from havmj.hand_arm import GLOVE_PARAMETERS, MODELS, TABLE1, model, parameters, unit
+from havmj.limits import MAX_FAMILY_SECONDS, MAX_MEMBERS, MEMBER_SECONDS, check_time
 from havmj.mechanism import Body, Link, Mechanism, read_toml
-
-#: Most members a family may have (each is an MJCF file and a modal analysis).
-MAX_MEMBERS = 10_000
 
 BODY_FIELDS = {"mass": "kg"}
 LINK_FIELDS = {"stiffness": "N/m", "damping": "N s/m"}
@@ -280,6 +278,16 @@ class Family:
         return iter(self.members)
 
 
+def _check_size(name: str, members: int, what: str = "") -> None:
+    """At most ``MAX_MEMBERS`` members, and within ``MAX_FAMILY_SECONDS`` to build and write."""
+    if members > MAX_MEMBERS:
+        raise HavmjError(f"family {name!r}: {what}{members} members, more than {MAX_MEMBERS}")
+    check_time(
+        f"family {name!r}", members * MEMBER_SECONDS, MAX_FAMILY_SECONDS,
+        f"building and writing {members} members", "use fewer members (fewer grid values)",
+    )  # fmt: skip
+
+
 def _check_name(name: str) -> str:
     if not isinstance(name, str) or not name or not all(c.isalnum() or c in "-_." for c in name):
         raise HavmjError(f"family name: letters, digits, '-', '_' or '.' only, got {name!r}")
@@ -290,8 +298,7 @@ def members(base: Base, overrides: Sequence[Mapping[str, Any]], name: str = "fam
     """A family from a list of override tables, each with an optional ``name`` (else
     ``<name>-<index>``); every member is built and validated here."""
     _check_name(name)
-    if len(overrides) > MAX_MEMBERS:
-        raise HavmjError(f"family {name!r}: {len(overrides)} members, more than {MAX_MEMBERS}")
+    _check_size(name, len(overrides))
     out = []
     seen: set[str] = set()
     for i, table in enumerate(overrides):
@@ -309,8 +316,7 @@ def _grid_tables(axes: Mapping[str, Sequence[float]], name: str) -> list[dict[st
     if not axes or any(n == 0 for n in sizes):
         raise HavmjError(f"family {name!r}: the grid needs at least one key with at least one value")
     total = math.prod(sizes)
-    if total > MAX_MEMBERS:
-        raise HavmjError(f"family {name!r}: the grid has {total} members, more than {MAX_MEMBERS}")
+    _check_size(name, total, "the grid has ")
     return [dict(zip(axes, values, strict=True)) for values in itertools.product(*axes.values())]
 
 
