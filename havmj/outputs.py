@@ -32,27 +32,38 @@ from havmj.errors import HavmjError
 _TMP_PREFIX = ".havmj-tmp-"
 
 
-def clean(obj: Any) -> Any:
+def clean(obj: Any, where: str = "result") -> Any:
     """JSON-ready copy: arrays to lists, numpy scalars to Python numbers, tuples to lists.
 
-    A non-finite float is an error, not a number: it raises ``HavmjError``.
+    A non-finite float is an error, not a number: it raises ``HavmjError`` naming the quantity
+    (its path in ``obj``, e.g. ``result['per_dof']['zp'][3]``).
     """
     if isinstance(obj, dict):
-        return {str(k): clean(v) for k, v in obj.items()}
+        return {str(k): clean(v, f"{where}[{str(k)!r}]") for k, v in obj.items()}
     if isinstance(obj, (list, tuple)):
-        return [clean(v) for v in obj]
+        return [clean(v, f"{where}[{i}]") for i, v in enumerate(obj)]
     if isinstance(obj, np.ndarray):
-        return clean(obj.tolist())
+        if obj.dtype.kind in "fc" and not np.all(np.isfinite(obj)):
+            bad = np.unravel_index(int(np.argmin(np.isfinite(obj))), obj.shape)
+            raise _not_finite(f"{where}{''.join(f'[{int(i)}]' for i in bad)}", obj[bad].item())
+        return clean(obj.tolist(), where)
     if isinstance(obj, (np.bool_, bool)):
         return bool(obj)
     if isinstance(obj, (np.floating, float)):
         x = float(obj)
         if not math.isfinite(x):
-            raise HavmjError(f"result: a value is not finite ({x!r}); refusing to write it as a number")
+            raise _not_finite(where, x)
         return x
     if isinstance(obj, np.integer):
         return int(obj)
     return obj
+
+
+def _not_finite(where: str, value: Any) -> HavmjError:
+    return HavmjError(
+        f"{where}: the value is not finite ({value!r}); refusing to write it as a number (the computation "
+        "broke down: check the element values, e.g. an undamped resonance on the grid)"
+    )
 
 
 def to_json(obj: Any) -> str:
@@ -66,12 +77,12 @@ def to_csv(header: Sequence[str], columns: Sequence[Any]) -> str:
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
     w.writerow(header)
-    for row in zip(*columns, strict=True):
-        w.writerow([_cell(v) for v in row])
+    for i, row in enumerate(zip(*columns, strict=True)):
+        w.writerow([_cell(v, f"column {h!r}, row {i + 1}") for h, v in zip(header, row, strict=True)])
     return buf.getvalue()
 
 
-def _cell(v: Any) -> str:
+def _cell(v: Any, where: str = "result") -> str:
     if isinstance(v, (str, np.str_)):
         return str(v)
     if isinstance(v, (bool, np.bool_)):
@@ -80,7 +91,7 @@ def _cell(v: Any) -> str:
         return str(int(v))
     x = float(v)
     if not math.isfinite(x):
-        raise HavmjError(f"result: a value is not finite ({x!r}); refusing to write it as a number")
+        raise _not_finite(where, x)
     return repr(x)
 
 

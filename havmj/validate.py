@@ -34,8 +34,13 @@ DEFAULT_FREQS_HZ = frequency_grid(*DEFAULT_GRID_HZ)
 
 
 def relative_error(z: np.ndarray, reference: np.ndarray) -> np.ndarray:
-    """``|z - reference| / |reference|`` elementwise (complex amplitudes of the same shape)."""
-    return np.abs(z - reference) / np.abs(reference)
+    """``|z - reference| / |reference|`` elementwise (complex amplitudes per unit base amplitude, of
+    the same shape). Where the exact amplitude is 0 (a body the excitation does not reach) there is
+    nothing to be relative to: the error there is the absolute one, ``|z|`` per unit base amplitude
+    (m/m), so a solver that also gives 0 has error 0."""
+    diff = np.abs(z - reference)
+    ref = np.abs(reference)
+    return np.divide(diff, ref, out=diff.copy(), where=ref > 0)
 
 
 @dataclass(frozen=True)
@@ -467,8 +472,12 @@ class NonlinearValidation:
         return "\n".join(lines) + "\n"
 
 
-def _errors(c: np.ndarray, ref: np.ndarray) -> np.ndarray:
-    return np.abs(c - ref) / np.abs(ref[:, 1:2])
+def _errors(c: np.ndarray, ref: np.ndarray, amplitude: float) -> np.ndarray:
+    """``|c - ref| / |ref_1|`` per DOF; where a DOF's first harmonic is 0 (not excited), the error
+    relative to the base amplitude ``amplitude`` (m) instead (see ``relative_error``)."""
+    diff = np.abs(c - ref)
+    first = np.broadcast_to(np.abs(ref[:, 1:2]), diff.shape)
+    return np.divide(diff, first, out=diff / amplitude, where=first > 0)
 
 
 def validate_nonlinear(
@@ -510,26 +519,26 @@ def validate_nonlinear(
     above = [h for h in HARMONIC_LADDER if h > harmonics][:1]
     for h in sorted({*(h for h in HARMONIC_LADDER if h < harmonics), harmonics, *above}):
         r = mhb if h == harmonics else multi_harmonic_balance(mech, f, amplitude, h)
-        ladder[h] = float(np.max(_errors(r.coefficients[:, :2], ivp.coefficients[:, :2])[:, 1]))
+        ladder[h] = float(np.max(_errors(r.coefficients[:, :2], ivp.coefficients[:, :2], amplitude)[:, 1]))
         if above and h == above[0]:
-            above_err = _errors(r.coefficients[:, : harmonics + 1], ref)
+            above_err = _errors(r.coefficients[:, : harmonics + 1], ref, amplitude)
     mj = mj_err = halved = settled = None
     if mujoco:
         t0 = time.perf_counter()
         mj = harmonic_steady_state(mech, f, amplitude, harmonics, timestep=timestep)
         seconds["mujoco"] = time.perf_counter() - t0
-        mj_err = _errors(mj.coefficients, ref)
+        mj_err = _errors(mj.coefficients, ref, amplitude)
         bad = np.flatnonzero(mj_err.max(axis=(1, 2)) > tolerance)
         if diagnose and bad.size:
             halved, settled = np.full(f.size, np.nan), np.full(f.size, np.nan)
             for j in bad:
                 dt = mj.timestep[j]
                 again = harmonic_steady_state(mech, [f[j]], amplitude, harmonics, timestep=dt / 2)
-                halved[j] = float(_errors(again.coefficients, ref[j : j + 1]).max())
+                halved[j] = float(_errors(again.coefficients, ref[j : j + 1], amplitude).max())
                 again = harmonic_steady_state(
                     mech, [f[j]], amplitude, harmonics, timestep=dt, tolerance=HARMONIC_TOLERANCE / 100
                 )
-                settled[j] = float(_errors(again.coefficients, ref[j : j + 1]).max())
+                settled[j] = float(_errors(again.coefficients, ref[j : j + 1], amplitude).max())
     return NonlinearValidation(
         mech.name,
         f,
@@ -540,7 +549,7 @@ def validate_nonlinear(
         mhb.coefficients,
         ref,
         None if mj is None else mj.coefficients,
-        _errors(mhb.coefficients, ref),
+        _errors(mhb.coefficients, ref, amplitude),
         mj_err,
         ladder,
         float(tolerance),
