@@ -181,7 +181,10 @@ def relative_transmissibility(
     gloved: Mechanism | SystemMatrices, bare: Mechanism | SystemMatrices, freq_hz
 ) -> Transmissibility:
     """Transmissibility of palm and fingers with and without the glove (Eqs. 17-21); each model
-    says which of its bodies are the palm and the fingers (their roles)."""
+    says which of its bodies are the palm and the fingers (their roles). A model with an undamped
+    mode is refused: the area under its resonance diverges, so a grid's trapezoid is no answer."""
+    for label, system in (("gloved", gloved), ("bare", bare)):
+        _check_damped(as_system(system), label)
     g = frequency_response(gloved, freq_hz)
     b = frequency_response(bare, freq_hz)
     for role in (PALM, FINGER):
@@ -198,6 +201,22 @@ def relative_transmissibility(
         np.abs(g.role(PALM)),
         np.abs(g.role(FINGER)),
     )
+
+
+def _check_damped(s: SystemMatrices, label: str) -> None:
+    """One line when a (single, unbatched) model has an undamped mode."""
+    if s.M.ndim != 2:
+        return
+    from analytics.modes import state_matrix
+
+    lam = np.linalg.eigvals(state_matrix(s))
+    undamped = -lam.real <= 1e-9 * np.maximum(np.abs(lam), 1e-300)
+    if np.any(undamped & (np.abs(lam) > 0)):
+        f = float(np.abs(lam[undamped]).min() / (2 * np.pi))
+        raise HavmjError(
+            f"relative transmissibility: the {label} model has an undamped mode at {f:.4g} Hz, where its "
+            "transmissibility is infinite and the area diverges; give it some damping"
+        )
 
 
 def area(freq_hz: np.ndarray, curve: np.ndarray) -> np.ndarray:
