@@ -43,6 +43,8 @@ MAX_HARMONICS = 200
 MAX_OPTIMIZE_SECONDS = 600.0
 #: Largest population of the optimiser (its non-dominated sort and crowding are O(pop^2) memory).
 MAX_POP = 5000
+#: Estimated work of one population job (hands x the measured cost of one), s of one core.
+MAX_POPULATION_SECONDS = 600.0
 #: Most members of a variant family, and estimated time to build and write them, s.
 MAX_MEMBERS = 10_000
 MAX_FAMILY_SECONDS = 60.0
@@ -108,6 +110,8 @@ LIMITS: tuple[Limit, ...] = (
     Limit("MAX_OPTIMIZE_SECONDS", MAX_OPTIMIZE_SECONDS, "s (estimated)",
           "pop x gens x frequencies evaluations (x hands with robust)", _LONG),
     Limit("MAX_POP", MAX_POP, "designs", "pymoo's sorting keeps pop^2 distances", ""),
+    Limit("MAX_POPULATION_SECONDS", MAX_POPULATION_SECONDS, "s of one core (measured per hand)",
+          "hands x the cost of one (timed on the first 256)", _LONG),
     Limit("MAX_MEMBERS", MAX_MEMBERS, "members", "one MJCF file each", ""),
     Limit("MAX_FAMILY_SECONDS", MAX_FAMILY_SECONDS, "s (estimated)", "members x the cost of one", _LONG),
     Limit("MAX_SAMPLES", MAX_SAMPLES, "samples", "a recording's duration x rate, logged in memory", ""),

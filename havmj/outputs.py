@@ -20,7 +20,9 @@ import json
 import math
 import os
 import shutil
+import signal
 import tempfile
+import threading
 from collections.abc import Iterator, Sequence
 from pathlib import Path
 from typing import Any
@@ -173,6 +175,23 @@ def write_bytes(path: str | Path, data: bytes, what: str = "output") -> Path:
 
 
 @contextlib.contextmanager
+def _interrupt_after() -> Iterator[None]:
+    """Hold back Ctrl-C (SIGINT) until the block has run, then raise ``KeyboardInterrupt``: the
+    renames that put a set of files into place all happen, or none. Only the main thread can."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    caught = []
+    previous = signal.signal(signal.SIGINT, lambda *_: caught.append(True))
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
+    if caught:
+        raise KeyboardInterrupt
+
+
+@contextlib.contextmanager
 def output_dir(path: str | Path, what: str = "--out") -> Iterator[Path]:
     """Yield a temporary folder beside ``path``; when the block ends normally, move every file in it
     into ``path`` (creating it and sub-folders), each with an atomic rename. On any exception the
@@ -190,11 +209,12 @@ def output_dir(path: str | Path, what: str = "--out") -> Iterator[Path]:
             dest = target / f.relative_to(tmp)
             if dest.is_dir():
                 raise HavmjError(f"{what} {str(dest)!r}: is a folder, cannot replace it with a file")
-        for f in files:
-            dest = target / f.relative_to(tmp)
-            dest.parent.mkdir(parents=True, exist_ok=True)
-            _keep_mode(dest, f)
-            os.replace(f, dest)
+        with _interrupt_after():  # a Ctrl-C here would leave a mix of old and new files
+            for f in files:
+                dest = target / f.relative_to(tmp)
+                dest.parent.mkdir(parents=True, exist_ok=True)
+                _keep_mode(dest, f)
+                os.replace(f, dest)
     except OSError as exc:
         raise HavmjError(f"{what} {str(target)!r}: cannot write: {exc.strerror or exc}") from None
     finally:

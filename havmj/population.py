@@ -59,7 +59,7 @@ from havmj.hand_arm import (
     parameters,
     unit,
 )
-from havmj.limits import MAX_CV
+from havmj.limits import MAX_CV, MAX_POPULATION_SECONDS, check_time
 from havmj.mechanism import BASE, read_toml
 
 
@@ -764,6 +764,10 @@ def evaluate(
     if progress is not None:
         progress(done, n)
     rest = hands.values[done:]
+    check_time(
+        "population", per_hand * len(rest), MAX_POPULATION_SECONDS,
+        f"{n} hands (measured {per_hand * 1e3:.2g} ms of work per hand)", "use fewer hands (n)", ("n",),
+    )  # fmt: skip
     local = scheduler is None and (workers == 1 or per_hand * len(rest) < LOCAL_CLUSTER_ABOVE_S)
     if len(rest) and local:
         for i in range(0, len(rest), CHUNK_HANDS):
