@@ -6,56 +6,20 @@ from __future__ import annotations
 
 import os
 import signal
-import socket
 import subprocess
 import sys
 import time
-from pathlib import Path
 
 import numpy as np
 import psutil
 import pytest
+from processes import ROOT, all_processes, dask_cli, free_port, stop_all, wait_for_workers
 
 from analytics.hands import HAND_PARAMETERS, glove_on_hands
 from havmj.engine import Engine, chunk_size, run
 from havmj.errors import HavmjError
 from havmj.hand_arm import PAPER_OPTIMUM, TABLE1, model
 from havmj.validate import validate, validate_many
-
-ROOT = Path(__file__).resolve().parents[1]
-
-
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
-def dask_cli(*args: str) -> subprocess.Popen:
-    return subprocess.Popen(
-        [sys.executable, "-m", "dask", *args],
-        stdout=subprocess.DEVNULL,
-        stderr=subprocess.DEVNULL,
-        cwd=ROOT,
-    )
-
-
-def wait_for_workers(address: str, n: int, timeout: float = 60.0) -> None:
-    from distributed import Client
-
-    with Client(address, timeout=timeout) as client:
-        client.wait_for_workers(n, timeout=timeout)
-
-
-def all_processes(procs: list[subprocess.Popen]) -> list[psutil.Process]:
-    out = []
-    for p in procs:
-        try:
-            root = psutil.Process(p.pid)
-            out += [root, *root.children(recursive=True)]
-        except psutil.NoSuchProcess:
-            continue
-    return out
 
 
 def rows(m) -> np.ndarray:
@@ -107,18 +71,7 @@ def test_scheduler_and_two_workers_on_localhost_equal_the_serial_run():
         joined = np.concatenate([rows(m) for m in parts], axis=1)
         np.testing.assert_allclose(joined, rows(glove_on_hands(hands, gloves)), rtol=1e-12)
     finally:
-        everything = all_processes(procs)
-        for p in everything:  # scheduler, nannies and their worker processes at once (fastest)
-            try:
-                p.send_signal(signal.SIGTERM)
-            except psutil.NoSuchProcess:
-                pass
-        for p in procs:
-            try:
-                p.wait(timeout=20)
-            except subprocess.TimeoutExpired:
-                p.kill()
-        _, alive = psutil.wait_procs(everything, timeout=10)
+        alive = stop_all(procs)  # scheduler, nannies and their worker processes at once (fastest)
     assert alive == []
     assert all(p.poll() is not None for p in procs)
 

@@ -1,20 +1,17 @@
 """``havmj population --scheduler``: a real dask scheduler and two workers started as separate
 processes on 127.0.0.1 run a population of a few thousand hands, and the robust objective of a
 short robust design; both equal the serial run to round-off, and afterwards no process is left. The process
-helpers are the engine tests' own."""
+helpers are tests/processes.py's."""
 
 from __future__ import annotations
 
 import csv
 import io
 import json
-import signal
-import subprocess
 
 import numpy as np
-import psutil
 import pytest
-from test_engine import all_processes, dask_cli, free_port, wait_for_workers
+from processes import all_processes, dask_cli, free_port, stop_all, wait_for_workers
 
 from analytics.optimize import OptimizeSettings, optimize
 from havmj import population as P
@@ -55,15 +52,7 @@ def test_population_through_a_scheduler_and_two_workers_equals_the_serial_run(cl
             remote_front = optimize(settings, hands=hands, engine=engine)
         assert len([t for t in stream.data if "apply_slices" in str(t["key"])]) >= 2
     finally:
-        everything = all_processes(procs)
-        for p in reversed(procs):
-            p.send_signal(signal.SIGTERM)
-        for p in procs:
-            try:
-                p.wait(timeout=20)
-            except subprocess.TimeoutExpired:
-                p.kill()
-        _, alive = psutil.wait_procs(everything, timeout=10)
+        alive = stop_all(procs)
     assert alive == []
     assert all(p.poll() is not None for p in procs)
 
