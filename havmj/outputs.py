@@ -107,7 +107,7 @@ def check_target(path: str | Path, what: str = "output") -> Path:
     return p
 
 
-def check_folder(path: str | Path, what: str = "--out") -> Path:
+def check_folder(path: str | Path, what: str = "out") -> Path:
     """``path`` as a ``Path`` a folder can be written to: a folder, or creatable."""
     p = Path(path)
     if p.exists() and not p.is_dir():
@@ -192,7 +192,7 @@ def _interrupt_after() -> Iterator[None]:
 
 
 @contextlib.contextmanager
-def output_dir(path: str | Path, what: str = "--out") -> Iterator[Path]:
+def output_dir(path: str | Path, what: str = "out") -> Iterator[Path]:
     """Yield a temporary folder beside ``path``; when the block ends normally, move every file in it
     into ``path`` (creating it and sub-folders), each with an atomic rename. On any exception the
     temporary folder is removed and ``path`` is untouched."""

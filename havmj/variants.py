@@ -396,7 +396,7 @@ def write_family(family: Family, directory: str | Path, *, timestep: float | Non
     from analytics.modes import natural_frequencies
     from havmj.mjcf import to_xml
 
-    target = outputs.check_folder(directory, "-o")
+    target = outputs.check_folder(directory, "output")
     freqs = [tuple(float(x) for x in natural_frequencies(m.mechanism)) for m in family]
     texts = {
         f"{m.name}.xml": to_xml(
@@ -424,7 +424,7 @@ def write_family(family: Family, directory: str | Path, *, timestep: float | Non
         "columns": {"f<i>_hz": "natural frequencies in Hz, ascending (model-based, analytics.modes)"},
         "units": "SI: kg, N/m, N s/m, m, s; frequencies in Hz",
     }
-    with outputs.output_dir(target, "-o") as tmp:
+    with outputs.output_dir(target, "output") as tmp:
         for fname, text in texts.items():
             (tmp / fname).write_text(text, encoding="utf-8")
         (tmp / MANIFEST).write_text(outputs.to_csv(header, columns), encoding="utf-8")

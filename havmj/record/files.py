@@ -50,12 +50,12 @@ def spawn_recording(log: Callable[[rr.RecordingStream], T], *, executable: str |
     try:
         rr.spawn(recording=rec, executable_path=executable)
     except RuntimeError as exc:
-        raise HavmjError(f"--spawn: cannot start the rerun viewer: {str(exc).splitlines()[0]}") from None
+        raise HavmjError(f"spawn: cannot start the rerun viewer: {str(exc).splitlines()[0]}") from None
     try:
         done = log(rec)
         rec.flush()
     except RuntimeError as exc:
-        raise HavmjError(f"--spawn: the recording was not delivered: {str(exc).splitlines()[0]}") from None
+        raise HavmjError(f"spawn: the recording was not delivered: {str(exc).splitlines()[0]}") from None
     finally:
         rec.disconnect()
     return done
