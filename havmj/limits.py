@@ -34,7 +34,7 @@ MAX_FREQUENCIES = 10_000_000
 #: Estimated MuJoCo time of one job, s (all its runs, steps x ``step_seconds``).
 MAX_MUJOCO_SECONDS = 120.0
 #: Estimated time of the solve_ivp reference of one job, s.
-MAX_SOLVE_IVP_SECONDS = 300.0
+MAX_SOLVE_IVP_SECONDS = 120.0
 #: Estimated time of one multi-harmonic balance or shooting job, s.
 MAX_HARMONIC_SECONDS = 120.0
 #: Most harmonics of a multi-harmonic balance (the AFT grid grows as 16 H).
@@ -64,6 +64,8 @@ MEMORY_FRACTION = 0.5
 #: STEP_SECONDS_PER_DOF n`` s (9 us for the 6-DOF glove model, 53 us for a 100-body chain).
 STEP_SECONDS = 5e-6
 STEP_SECONDS_PER_DOF = 4.8e-7
+#: Measured cost of one sample of one frequency of a multisine excitation (cos, sin, sum), s.
+SYNTH_SECONDS = 3e-8
 #: Measured cost of the multi-harmonic balance per frequency: ``HARMONIC_SECONDS +
 #: HARMONIC_SECONDS_PER_UNKNOWN2 ((2 H + 1) n)^2`` s (a few Newton steps on the glove model).
 HARMONIC_SECONDS = 1e-3
@@ -173,12 +175,19 @@ def step_seconds(n_dof: int) -> float:
 
 
 def check_mujoco(
-    what: str, steps: float, n_dof: int, change: str, detail: str = "", params: tuple[str, ...] = ()
+    what: str,
+    steps: float,
+    n_dof: int,
+    change: str,
+    detail: str = "",
+    params: tuple[str, ...] = (),
+    extra_seconds: float = 0.0,
 ) -> float:
-    """Refuse a MuJoCo job of ``steps`` RK4 steps (all runs) of an ``n_dof``-DOF model above
-    ``MAX_MUJOCO_SECONDS``; returns the estimate in s. ``detail`` says where the steps come from,
-    ``params`` the parameters ``change`` names."""
-    seconds = float(steps) * step_seconds(n_dof)
+    """Refuse a MuJoCo job of ``steps`` RK4 steps (all runs) of an ``n_dof``-DOF model, plus
+    ``extra_seconds`` of other work (the excitation's synthesis), above ``MAX_MUJOCO_SECONDS``;
+    returns the estimate in s. ``detail`` says where the steps come from, ``params`` the
+    parameters ``change`` names."""
+    seconds = float(steps) * step_seconds(n_dof) + extra_seconds
     head = f"{float(steps):.3g} MuJoCo steps" + (f" ({detail})" if detail else "")
     return check_time(what, seconds, MAX_MUJOCO_SECONDS, head, change, params)
 

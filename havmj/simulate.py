@@ -45,7 +45,7 @@ from threadpoolctl import threadpool_limits
 from analytics.hbm import check_frequencies
 from analytics.modes import modes
 from havmj.errors import HavmjError, check_integer, check_number
-from havmj.limits import check_mujoco
+from havmj.limits import SYNTH_SECONDS, check_mujoco
 from havmj.mechanism import Mechanism
 from havmj.mjcf import MjcfModel, build, default_timestep
 from havmj.signals import TimeResponse, fit_harmonics, settling_time
@@ -68,6 +68,8 @@ TRANSIENT_EXTRA = 0.25
 TRANSIENT_RESIDUAL = 1e-9
 #: Mechanisms packed side by side into one MuJoCo model by ``steady_states`` (``pack``).
 PACK = 10
+#: Samples x frequencies of a multisine evaluated at once (bounds the memory of ``Multisine.terms``).
+SYNTH_CHUNK = 4_000_000
 #: Packed models per batched ``rollout`` call (bounds the memory of the recorded states: about
 #: 20 MB per packed model on the 5 Hz front grid).
 BATCH_MODELS = 4
@@ -104,10 +106,18 @@ class Multisine:
         return float(np.max(self.freq_hz))
 
     def terms(self, t: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """``(z_b(t), z_b'(t))`` in m and m/s, each of the shape of ``t``."""
+        """``(z_b(t), z_b'(t))`` in m and m/s, each of the shape of ``t`` (summed in chunks of
+        ``SYNTH_CHUNK`` samples x frequencies, so that memory stays bounded)."""
         w = 2 * np.pi * self.freq_hz
-        arg = np.multiply.outer(np.asarray(t, float), w) + self.phase
-        return np.cos(arg) @ self.amplitude, -np.sin(arg) @ (self.amplitude * w)
+        t = np.asarray(t, float)
+        flat = t.reshape(-1)
+        z, v = np.empty(flat.size), np.empty(flat.size)
+        step = max(1, SYNTH_CHUNK // max(1, w.size))
+        for i in range(0, flat.size, step):
+            arg = np.multiply.outer(flat[i : i + step], w) + self.phase
+            z[i : i + step] = np.cos(arg) @ self.amplitude
+            v[i : i + step] = -np.sin(arg) @ (self.amplitude * w)
+        return z.reshape(t.shape), v.reshape(t.shape)
 
     def displacement(self, t: np.ndarray) -> np.ndarray:
         """``z_b(t)`` in m, shape of ``t``."""
@@ -407,10 +417,15 @@ class SteadyState:
 def grid_step(freq_hz: np.ndarray, max_denominator: int = 1000) -> float | None:
     """Largest ``r`` (Hz) of which every frequency is an integer multiple, if the frequencies are
     rationals with denominators <= ``max_denominator`` (to 1e-9 relative); else ``None``."""
+    f = np.asarray(freq_hz, float)
+    if f.size > 2:  # an evenly spaced set has the step of its first two (f0 + k d: gcd(f0, d))
+        d = np.diff(f)
+        if np.all(np.abs(d - d[0]) <= 1e-12 * np.maximum(1.0, f[1:])):
+            return grid_step(f[:2], max_denominator)
     fracs = []
-    for f in np.asarray(freq_hz, float):
-        q = Fraction(float(f)).limit_denominator(max_denominator)
-        if q == 0 or abs(float(q) - f) > 1e-9 * max(1.0, f):
+    for x in f:
+        q = Fraction(float(x)).limit_denominator(max_denominator)
+        if q == 0 or abs(float(q) - x) > 1e-9 * max(1.0, x):
             return None
         fracs.append(q)
     den = math.lcm(*(q.denominator for q in fracs))
@@ -430,7 +445,8 @@ def plan(freq_hz: np.ndarray, max_window: float = MAX_WINDOW) -> list[tuple[np.n
     r = grid_step(f)
     if r is not None and 1.0 / r <= max_window * (1 + 1e-12):
         return [(np.arange(f.size), 1.0 / r)]
-    for groups in range(1, f.size + 1):
+    groups, tried = 1, 0
+    while True:
         runs = []
         for g in range(groups):
             idx = np.arange(g, f.size, groups)
@@ -440,7 +456,9 @@ def plan(freq_hz: np.ndarray, max_window: float = MAX_WINDOW) -> list[tuple[np.n
             runs.append((idx, window))
         if max(w for _, w in runs) <= max(max_window, 1.0 / f[0] + 1e-12) or groups == f.size:
             return runs
-    raise AssertionError("unreachable")
+        # one group more at a time, then doubling: a dense set needs many groups, found in log steps
+        tried += 1
+        groups = min(f.size, groups + 1 if tried < 16 else 2 * groups)
 
 
 def fit_periodic(t: np.ndarray, y: np.ndarray, freq_hz: np.ndarray, window: float) -> np.ndarray:
@@ -561,7 +579,9 @@ def _settled_steps(window: float, dt: float, t_settle: float) -> int:
     return (math.ceil(t_settle / window - 1e-9) + 1) * n_win
 
 
-def check_settled(mech: Mechanism, steps: int, t_settle: float, runs: int, method: str, dt: float) -> None:
+def check_settled(
+    mech: Mechanism, steps: int, t_settle: float, runs: int, method: str, dt: float, samples: int = 0
+) -> None:
     """Refuse a settled steady state of ``steps`` MuJoCo steps above ``havmj.limits``, naming what
     sets them: the step, the runs and the settling time (from the slowest decay rate)."""
     sigma = modes(mech).slowest_decay_rate
@@ -572,6 +592,7 @@ def check_settled(mech: Mechanism, steps: int, t_settle: float, runs: int, metho
         f"MuJoCo steady state of {mech.name!r}", steps, mech.n_dof, change,
         f"{runs} run(s) at a step of {dt:.3g} s, each settling {t_settle:.3g} s: the slowest mode "
         f"decays at {sigma:.3g} 1/s", params=("method", "timestep"),
+        extra_seconds=samples * SYNTH_SECONDS,
     )  # fmt: skip
 
 
@@ -661,12 +682,13 @@ def steady_state(
     sim = simulator or Simulator(mech)
     t_settle = settling_time(modes(mech).slowest_decay_rate, tolerance)
     runs = [(np.array([i]), 1.0 / f[i]) for i in range(f.size)] if method == "sine" else plan(f, max_window)
-    steps, dts_planned = [], []
+    steps, dts_planned, samples = [], [], 0
     for idx, window in runs:
         dt = float(timestep) if exact_timestep else _run_step(mech, f[idx], window, timestep)
         steps.append(_settled_steps(window, dt, t_settle))
         dts_planned.append(dt)
-    check_settled(mech, sum(steps), t_settle, len(runs), method, min(dts_planned))
+        samples += steps[-1] * idx.size if not _periodic(f[idx], window) else round(window / dt) * idx.size
+    check_settled(mech, sum(steps), t_settle, len(runs), method, min(dts_planned), samples)
     Z = np.empty((f.size, mech.n_dof), complex)
     start_steps = sim.steps
     t0 = time.perf_counter()
@@ -788,17 +810,19 @@ def _steady_states_on(pool, mechs, f_in, threads, timestep, tolerance, max_windo
     start_steps = [s.steps for s in sims]
     runs = plan(f, max_window)
     amplitude = min(run_amplitude(m) for m in mechs)  # one excitation for every packed model
-    steps = 0
+    steps, samples = 0, 0
     for idx, window in runs:
         for mech in mechs:
             n_win = round(window / _run_step(mech, f[idx], window, timestep))
             steps += n_win + math.ceil(TRANSIENT_EXTRA * n_win)
+            samples += n_win * idx.size
     check_mujoco(
         "MuJoCo steady states" if len(mechs) > 1 else f"MuJoCo steady state of {mechs[0].name!r}",
         steps, max(m.n_dof for m in mechs),
-        "use fewer or higher frequencies (a grid step of at least 1 / max_window Hz), a larger timestep"
+        "use fewer or higher frequencies (on a common grid), a larger timestep"
         + (" or fewer designs" if len(mechs) > 1 else ""),
         f"{len(mechs)} mechanism(s) x {len(runs)} run(s)", params=("timestep",),
+        extra_seconds=samples * SYNTH_SECONDS,
     )  # fmt: skip
     Z = [np.empty((f.size, m.n_dof), complex) for m in mechs]
     dts: list[list[float]] = [[] for _ in mechs]

@@ -10,8 +10,11 @@ points every output option at one of them.
 
 from __future__ import annotations
 
+import json
+import math
 import subprocess
 import sys
+import tomllib
 from pathlib import Path
 
 import pytest
@@ -20,6 +23,15 @@ from havmj.cli import main
 from havmj.hand_arm import model
 
 ROOT = Path(__file__).resolve().parents[1]
+
+
+def _one_body(body: str = "a", stiffness: float = 1e4, damping: float = 1.0) -> str:
+    """A one-body mechanism on a base link ``k``."""
+    return (
+        f'name = "m"\n[[body]]\nname = "{body}"\nmass = 1.0\n[[link]]\nname = "k"\nfrom = "{body}"\n'
+        f'to = "base"\nstiffness = {stiffness}\ndamping = {damping}\n'
+    )
+
 
 #: Files each case may refer to, written before it runs.
 FILES = {
@@ -48,6 +60,20 @@ FILES = {
     "zero_m0.toml": "m0 = 0.0\n",
     "huge_bounds.toml": "k4 = [1e300, 1e300]\n",
     "folder.toml/x": "",
+    # bounded work: a valid mechanism whose slowest mode decays at 5e-7 1/s (settling 4.6e7 s)
+    "light.toml": _one_body(stiffness=1e4, damping=1e-6),
+    "force_body_list.toml": _one_body() + '[[force]]\nname = "f"\nbody = ["a"]\nforce = 1.0\n',
+    "unicode_body.toml": _one_body(body="\u00e9"),
+    "long_body.toml": _one_body(body="b" * 65),
+    "derived_name.toml": _one_body() + '[[force]]\nname = "k_spring"\nbody = "a"\nforce = 1.0\n',
+    "undamped_glove.toml": "".join(
+        f"{c} = 0.0\n" for c in ("c0", "cw", "c1", "c2", "c3", "cs", "c4", "c6", "c7")
+    ),
+    "tool_huge.csv": "band_hz,accel_m_s2\n10,1e300\n",
+    "subjects_unknown.csv": "zz\n1\n",
+    "family_names.toml": 'model = "gloved"\n[[member]]\nname = "a,b\\nc"\nk6 = 1e5\n',
+    "family_big.toml": 'model = "gloved"\n[grid]\n"scale.masses" = [%s]\n"scale.stiffness" = [%s]\n'
+    % ((", ".join(str(1 + i / 100) for i in range(100)),) * 2),
 }
 
 CASES = [
@@ -88,6 +114,114 @@ CASES = [
     ("name-comma", ["frf", "{tmp}/comma_name.toml"], 2, "safe in MJCF"),
     ("name-dashes", ["mjcf", "{tmp}/dashes_name.toml"], 2, "no '--'"),
     ("name-xml", ["mjcf", "{tmp}/xml_name.toml"], 2, "safe in MJCF"),
+    ("body-unicode", ["frf", "{tmp}/unicode_body.toml"], 2, "ASCII letters"),
+    ("body-too-long", ["mjcf", "{tmp}/long_body.toml"], 2, "at most 64"),
+    ("name-havmj-derives", ["mjcf", "{tmp}/derived_name.toml", "-o", "{tmp}/keep.xml"], 2, "rename it"),
+    ("member-name", ["mjcf", "--family", "{tmp}/family_names.toml", "-o", "{tmp}/outdir"], 2, "letters"),
+    # class 2: work beyond havmj.limits is refused at once, saying why and what to change
+    ("settling-unbounded", ["validate", "{tmp}/light.toml", "--freqs", "10"], 2, "--method 'transient'"),
+    (
+        "settling-sine",
+        ["validate", "{tmp}/light.toml", "--freqs", "10", "--method", "sine"],
+        2,
+        "decays at 5e-07",
+    ),
+    ("freq-too-high", ["validate", "bare", "--freqs", "1e9"], 2, "limit of 1e+06 Hz"),
+    ("freq-overflows", ["frf", "bare", "--freqs", "1e308", "-o", "{tmp}/keep.csv"], 2, "limit of 1e+06 Hz"),
+    ("freq-tiny", ["validate", "bare", "--freqs", "1e-9"], 2, "--allow-long"),
+    ("timestep-tiny", ["validate", "bare", "--timestep", "1e-9", "--freqs", "10"], 2, "larger --timestep"),
+    ("timestep-too-long", ["validate", "bare", "--timestep", "1e-2", "--freqs", "10"], 2, "below 0.0017 s"),
+    (
+        "grid-too-dense",
+        ["validate", "bare", "--fmin", "1", "--fmax", "500", "--df", "0.001"],
+        2,
+        "MuJoCo steps",
+    ),
+    (
+        "solve-ivp-long",
+        ["validate", "bare", "--fmin", "0.01", "--fmax", "1", "--df", "0.01", "--solve-ivp"],
+        2,
+        "leave out --solve-ivp",
+    ),
+    (
+        "multisine-long",
+        ["validate", "bare", "--fmin", "1", "--fmax", "10000", "--df", "1", "--method", "transient"],
+        2,
+        "MuJoCo steps",
+    ),
+    (
+        "record-samples",
+        ["record", "bare", "--freq", "60", "--rate", "1e9", "--out", "{tmp}/keep.rrd"],
+        2,
+        "shorten --duration or lower --rate",
+    ),
+    (
+        "record-steps",
+        ["record", "bare", "--freq", "60", "--duration", "5000", "--rate", "200", "--out", "{tmp}/keep.rrd"],
+        2,
+        "shorten the --duration",
+    ),
+    (
+        "record-scale",
+        ["record", "bare", "--freq", "60", "--scale", "1e300", "--out", "{tmp}/keep.rrd"],
+        2,
+        "--scale",
+    ),
+    (
+        "record-no-df",
+        ["record", "bare", "--freq", "60", "--df", "1", "--out", "{tmp}/keep.rrd"],
+        2,
+        "unrecognized arguments: --df",
+    ),
+    (
+        "harmonics-many",
+        ["frf", "gloved", "--amplitude", "1e-3", "--harmonics", "1000", "--freqs", "10"],
+        2,
+        "limit of 200",
+    ),
+    (
+        "harmonics-long",
+        ["frf", "gloved", "--amplitude", "1e-3", "--harmonics", "20", "--df", "0.01", "-o", "{tmp}/keep.csv"],
+        2,
+        "fewer frequencies or --harmonics",
+    ),
+    ("iso-harmonics", ["iso10819", "--harmonics", "10000", "--level", "10"], 2, "--harmonics"),
+    (
+        "validate-harmonics",
+        [
+            "validate",
+            "gloved",
+            "--amplitude",
+            "1e-3",
+            "--glove-law",
+            "illustrative",
+            "--freqs",
+            "10",
+            "--harmonics",
+            "500",
+        ],
+        2,
+        "limit of 200",
+    ),
+    ("optimize-pop", ["optimize", "-q", "--pop", "100000", "--out", "{tmp}/outdir"], 2, "limit of 5000"),
+    (
+        "optimize-long",
+        ["optimize", "-q", "--robust", "1000", "--out", "{tmp}/outdir"],
+        2,
+        "fewer --robust hands",
+    ),
+    ("family-long", ["mjcf", "--family", "{tmp}/family_big.toml", "-o", "{tmp}/outdir"], 2, "fewer members"),
+    ("population-memory", ["population", "-q", "--n", "1000000000", "--out", "{tmp}/outdir"], 2, "memory"),
+    # class 3 and 4: wrong answers and tracebacks that are now one line
+    ("undamped-area", ["transmissibility", "--params", "{tmp}/undamped_glove.toml"], 2, "undamped mode"),
+    ("force-body-list", ["modes", "{tmp}/force_body_list.toml"], 2, "unknown body ['a']"),
+    ("tool-huge", ["exposure", "--tool", "{tmp}/tool_huge.csv", "--hours", "8"], 2, "limit of 100000 m/s^2"),
+    (
+        "subjects-column",
+        ["population", "--population", "{tmp}/subjects_unknown.csv", "--out", "{tmp}/outdir"],
+        2,
+        "unknown parameter 'zz'",
+    ),
 ]
 
 
@@ -105,7 +239,11 @@ def _prepare(tmp: Path) -> dict[Path, bytes]:
 def test_bad_input_is_one_line_and_changes_no_file(tmp_path, capsys, argv, code, needle):
     before = _prepare(tmp_path)
     args = [a.format(tmp=tmp_path) for a in argv]
-    assert main(args) == code
+    try:
+        status = main(args)
+    except SystemExit as exc:  # an argument the command does not know (argparse)
+        status = exc.code
+    assert status == code
     out, err = capsys.readouterr()
     assert out == ""
     assert err.count("\n") == 1 and err.startswith(f"havmj {args[0]}: error: "), err
@@ -149,3 +287,69 @@ def test_a_defect_is_one_line_with_exit_3(monkeypatch, capsys):
     assert main(["modes", "bare"]) == 3
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "internal error: ZeroDivisionError: simulated defect" in err
+
+
+def test_a_body_no_excitation_reaches_has_zero_error_not_nan(tmp_path, cli):
+    """Body ``b`` hangs on the ground only: its exact amplitude is 0, and so is MuJoCo's. Its error
+    is the absolute one per unit base amplitude (0), not 0/0; the model passes."""
+    path = tmp_path / "apart.toml"
+    path.write_text(
+        _one_body() + '[[body]]\nname = "b"\nmass = 1.0\n'
+        '[[link]]\nname = "g"\nfrom = "b"\nto = "ground"\nstiffness = 1e4\ndamping = 10.0\n'
+    )
+    code, out, err = cli("validate", str(path), "--freqs", "10,20", "--format", "json")
+    assert code == 0, err
+    result = json.loads(out)
+    assert result["passed"] and result["per_dof"]["b"] == [0.0, 0.0]
+    assert 0 < result["max_rel_error"] < 1e-4  # body a is checked as before
+
+
+def test_a_lightly_damped_mechanism_validates_without_settling(tmp_path, cli):
+    """Damping 1e-6 N s/m: settling would take 4.6e7 s (refused, see the table), but the transient
+    fit needs none and agrees with the exact solution."""
+    path = tmp_path / "light.toml"
+    path.write_text(FILES["light.toml"])
+    code, out, err = cli("validate", str(path), "--freqs", "10", "--method", "transient", "--format", "json")
+    assert code == 0, err
+    assert json.loads(out)["max_rel_error"] < 1e-4
+
+
+def test_a_stiff_mechanism_validates_at_a_small_amplitude(tmp_path, cli):
+    """k/m = 1e11 1/s^2: at the 1 m validation amplitude the accelerations (1e11 m/s^2) exceed
+    MuJoCo's limit of 1e10 and MuJoCo reset the run ("use a smaller timestep"). The check is linear,
+    so it runs at a power-of-2 amplitude that keeps them near 1e8 m/s^2 and passes."""
+    from havmj.mechanism import Mechanism
+    from havmj.simulate import ACCELERATION_TARGET, run_amplitude
+
+    text = _one_body(stiffness=1e11, damping=2e4)
+    amp = run_amplitude(Mechanism.from_dict(tomllib.loads(text)))
+    assert amp < 1e-2 and math.log2(amp).is_integer() and 1e11 * amp < ACCELERATION_TARGET
+    path = tmp_path / "stiff.toml"
+    path.write_text(text)
+    code, out, err = cli("validate", str(path), "--freqs", "10", "--format", "json")
+    assert code == 0, err
+    assert json.loads(out)["passed"]
+
+
+def test_allow_long_lifts_the_time_limits_but_nothing_else(monkeypatch, cli):
+    from havmj import limits
+
+    monkeypatch.setattr(limits, "MAX_MUJOCO_SECONDS", 1e-4)
+    code, _, err = cli("validate", "bare", "--freqs", "10")
+    assert code == 2 and "above havmj's limit" in err and "--allow-long" in err
+    code, _, err = cli("validate", "bare", "--freqs", "10", "--allow-long")
+    assert code == 0, err
+    code, _, err = cli("validate", "bare", "--freqs", "1e9", "--allow-long")  # not a time limit
+    assert code == 2 and "1e+06 Hz" in err
+
+
+def test_as_flags_maps_the_head_and_every_named_parameter():
+    from havmj.cli import as_flags
+
+    flags = {"duration": "--duration", "rate_hz": "--rate", "allow_long": "--allow-long"}
+    message = "duration x rate_hz: 2e+09 samples; shorten duration or lower rate_hz, or allow_long"
+    assert as_flags(message, flags, ("duration", "rate_hz", "allow_long")) == (
+        "--duration x --rate: 2e+09 samples; shorten --duration or lower --rate, or --allow-long"
+    )
+    assert as_flags("solve_ivp reference: 5 s", flags) == "solve_ivp reference: 5 s"  # not a parameter
+    assert as_flags("durations: x", flags, ("duration",)) == "durations: x"  # whole words only

@@ -100,7 +100,10 @@ def as_flags(message: str, flags: dict[str, str], names: tuple[str, ...] = ()) -
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the ``havmj`` console script; returns the exit code."""
     parser = build_parser()
-    args = parser.parse_args(argv)
+    args, extra = parser.parse_known_args(argv)
+    if extra:  # named by the command that did not take them, with its own --help
+        sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
+        sub.choices[args.command].error(f"unrecognized arguments: {' '.join(extra)}")
     try:
         with allow_long(bool(getattr(args, "allow_long", False))):
             code = args.run(args)

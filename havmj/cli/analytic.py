@@ -129,10 +129,12 @@ def run_transmissibility(args: argparse.Namespace) -> int:
 def _run_mhb(args: argparse.Namespace, mech, f) -> int:
     from analytics.mhb import multi_harmonic_balance
 
-    if f[0] == 0 and args.freqs is None:
-        print("frf: 0 Hz left out (a periodic steady state needs a frequency > 0)", file=sys.stderr)
+    zero_left_out = bool(f[0] == 0 and args.freqs is None)
+    if zero_left_out:
         f = f[1:]
     r = multi_harmonic_balance(mech, f, args.amplitude, args.harmonics)
+    if zero_left_out:  # said after the work, so that an error stays the only line
+        print("frf: 0 Hz left out (a periodic steady state needs a frequency > 0)", file=sys.stderr)
     if args.format == "json":
         text = common.to_json(r.to_dict())
     else:
