@@ -26,6 +26,28 @@ from havmj.errors import HavmjError
 
 # --- values --------------------------------------------------------------------------------------
 
+#: Element values (SI). Beyond them the system matrices are so badly scaled that no solver here can
+#: be trusted in double precision (and MuJoCo refuses masses below 1e-15 kg): a value outside is
+#: refused, not computed with.
+MASS_LIMITS_KG = (1e-9, 1e6)
+STIFFNESS_MAX_N_PER_M = 1e12
+DAMPING_MAX_N_S_PER_M = 1e9
+#: Stiffening laws: at most this many breakpoints per link, each at most this elongation (m); their
+#: extra stiffnesses obey ``STIFFNESS_MAX_N_PER_M``. Static forces at most this large (N).
+MAX_BREAKPOINTS = 32
+BREAKPOINT_MAX_M = 10.0
+FORCE_MAX_N = 1e9
+#: Most bodies a mechanism may have. The exact solvers are O(n^3) per frequency, MuJoCo's step
+#: O(n^2) with the tendons here; at 100 bodies every command takes seconds (see docs/drafts/harden.md).
+MAX_BODIES = 100
+#: Longest mechanism, body, link and force name (they name MJCF elements, CSV columns, JSON keys).
+MAX_NAME_LENGTH = 64
+#: Largest input file havmj reads (bytes): parameter, mechanism, bounds, population, family, tool
+#: and subject files, and MJCF files, are small.
+MAX_INPUT_BYTES = 10_000_000
+#: Most MuJoCo steps one run of an MJCF file as it stands may take (``validate FILE.xml``).
+MAX_FILE_RUN_STEPS = 4_000_000
+
 #: Highest frequency any command accepts, Hz. A lumped hand-arm model says nothing above a few kHz;
 #: far above it the products ``w^2 m`` overflow in double precision.
 FREQ_MAX_HZ = 1e6
@@ -99,6 +121,20 @@ class Limit:
 _LONG = "allow_long() / --allow-long"
 #: Every limit, for the README and ``havmj models``-style listings.
 LIMITS: tuple[Limit, ...] = (
+    Limit("MASS_LIMITS_KG", MASS_LIMITS_KG[0], "kg (lowest; highest 1e6 kg)", "double precision; MuJoCo's "
+          "smallest mass is 1e-15 kg", ""),
+    Limit("STIFFNESS_MAX_N_PER_M", STIFFNESS_MAX_N_PER_M, "N/m", "conditioning of K - w^2 M", ""),
+    Limit("DAMPING_MAX_N_S_PER_M", DAMPING_MAX_N_S_PER_M, "N s/m", "conditioning of C", ""),
+    Limit("MAX_BREAKPOINTS", MAX_BREAKPOINTS, "breakpoints per link", "a stiffening law is a short table",
+          ""),
+    Limit("BREAKPOINT_MAX_M", BREAKPOINT_MAX_M, "m", "a glove compresses by millimetres", ""),
+    Limit("FORCE_MAX_N", FORCE_MAX_N, "N", "a static grip or push force", ""),
+    Limit("MAX_BODIES", MAX_BODIES, "bodies", "every command stays within seconds at 100 bodies", ""),
+    Limit("MAX_NAME_LENGTH", MAX_NAME_LENGTH, "characters", "names are MJCF names, CSV columns, JSON keys",
+          ""),
+    Limit("MAX_INPUT_BYTES", MAX_INPUT_BYTES, "bytes", "input files are small", ""),
+    Limit("MAX_FILE_RUN_STEPS", MAX_FILE_RUN_STEPS, "steps per run", "an MJCF file runs at its own step",
+          "a larger <option timestep> in the file"),
     Limit("FREQ_MAX_HZ", FREQ_MAX_HZ, "Hz", "a lumped model means nothing far above a few kHz; "
           "w^2 m overflows beyond", ""),
     Limit("MAX_FREQUENCIES", MAX_FREQUENCIES, "frequencies", "each is a row of every result", ""),
@@ -237,3 +273,11 @@ def check_memory(what: str, need: float, change: str, available: int | None = No
             f"{what}: needs about {gigabytes(need)} of memory and {gigabytes(have)} is available; {change}"
         )
     return need
+
+
+def markdown_table() -> str:
+    """``LIMITS`` as a markdown table (name, value, unit, why, how to go beyond), for the README."""
+    rows = ["| limit | value | unit | why | beyond it |", "|---|---|---|---|---|"]
+    for lim in LIMITS:
+        rows.append(f"| `{lim.name}` | {lim.value:g} | {lim.unit} | {lim.why} | {lim.override or '-'} |")
+    return "\n".join(rows) + "\n"

@@ -60,6 +60,17 @@ import tomli_w
 
 from havmj import outputs
 from havmj.errors import HavmjError, check_number
+from havmj.limits import (
+    BREAKPOINT_MAX_M,
+    DAMPING_MAX_N_S_PER_M,
+    FORCE_MAX_N,
+    MASS_LIMITS_KG,
+    MAX_BODIES,
+    MAX_BREAKPOINTS,
+    MAX_INPUT_BYTES,
+    MAX_NAME_LENGTH,
+    STIFFNESS_MAX_N_PER_M,
+)
 
 GROUND = "ground"
 BASE = "base"
@@ -74,25 +85,11 @@ ROLES = ("arm", "palm", "fingers", "palm_tissue", "finger_tissue", "handle")
 #: Spacing (m) of bodies laid out along x when the mechanism gives them no position.
 LAYOUT_SPACING = 0.1
 
-#: Documented limits on element values (SI). Beyond them the system matrices are so badly scaled
-#: that no solver here can be trusted in double precision (and MuJoCo refuses masses below
-#: 1e-15 kg): a value outside is refused, not computed with.
-MASS_LIMITS_KG = (1e-9, 1e6)
-STIFFNESS_MAX_N_PER_M = 1e12
-DAMPING_MAX_N_S_PER_M = 1e9
-#: Stiffening laws: at most this many breakpoints per link, each at most this elongation (m); their
-#: extra stiffnesses obey ``STIFFNESS_MAX_N_PER_M``. Static forces at most this large (N).
-MAX_BREAKPOINTS = 32
-BREAKPOINT_MAX_M = 10.0
-FORCE_MAX_N = 1e9
-#: Most bodies a mechanism may have (the exact solvers are O(n^3) per frequency, MuJoCo's step
-#: O(n^2) with the tendons here).
-MAX_BODIES = 100
 #: A mechanism name: letters, digits, ``_ . + -`` (no ``--``, which XML comments forbid), at most
-#: 64 characters; it names the MJCF model and its default class, so it must not be one of the
-#: class names MuJoCo and havmj use.
+#: ``MAX_NAME_LENGTH`` characters; it names the MJCF model and its default class, so it must not be
+#: one of the class names MuJoCo and havmj use. (The limits on element values, bodies, names and
+#: input files are ``havmj.limits``'.)
 NAME_PATTERN = re.compile(r"[A-Za-z0-9](?:[A-Za-z0-9_.+]|-(?!-))*")
-MAX_NAME_LENGTH = 64
 RESERVED_MODEL_NAMES = ("main", "visual")
 
 
@@ -674,10 +671,6 @@ class Mechanism:
     def load(cls, path: str | Path) -> Mechanism:
         """Read a mechanism TOML file; any problem raises a one-line ``HavmjError``."""
         return cls.from_dict(read_toml(path), source=str(path))
-
-
-#: Largest input file havmj reads (bytes): parameter, mechanism, bounds and population files are small.
-MAX_INPUT_BYTES = 10_000_000
 
 
 def read_toml(path: str | Path) -> dict[str, Any]:

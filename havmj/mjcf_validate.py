@@ -44,7 +44,7 @@ from analytics.hbm import check_frequencies, frequency_response
 from analytics.modes import modes, state_matrix
 from havmj import outputs
 from havmj.errors import HavmjError, check_number
-from havmj.limits import MAX_MUJOCO_SECONDS, check_time, step_seconds
+from havmj.limits import MAX_FILE_RUN_STEPS, MAX_MUJOCO_SECONDS, check_time, step_seconds
 from havmj.mechanism import Mechanism
 from havmj.mjcf import nice_step
 from havmj.mjcf_read import HAVMJ_HISTORY, INTERP, MjcfFile, inspect, set_havmj_history
@@ -54,8 +54,8 @@ from havmj.validate import TOLERANCE, Validation, relative_error
 
 #: Order of accuracy of each integrator MuJoCo offers (the error of a linear model falls as dt^p).
 ORDER = {"RK4": 4, "Euler": 1, "implicit": 1, "implicitfast": 1}
-#: Largest number of MuJoCo steps one run may take (about a minute here); beyond, a one-line error.
-MAX_STEPS = 4_000_000
+#: Largest number of MuJoCo steps one run may take (``havmj.limits.MAX_FILE_RUN_STEPS``).
+MAX_STEPS = MAX_FILE_RUN_STEPS
 #: The suggestion search aims at this fraction of the tolerance, and runs at most MAX_RUNS times.
 TARGET = 0.8
 MAX_RUNS = 4

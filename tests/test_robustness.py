@@ -353,3 +353,24 @@ def test_as_flags_maps_the_head_and_every_named_parameter():
     )
     assert as_flags("solve_ivp reference: 5 s", flags) == "solve_ivp reference: 5 s"  # not a parameter
     assert as_flags("durations: x", flags, ("duration",)) == "durations: x"  # whole words only
+
+
+def test_every_limit_is_listed_once_and_the_draft_shows_them_all():
+    """``havmj.limits.LIMITS`` holds every limit constant of the module, and the README draft's table
+    is ``markdown_table()`` as it stands (so the documentation says what the code does)."""
+    from havmj import limits
+
+    constants = {
+        n
+        for n, v in vars(limits).items()
+        if n.isupper()
+        and (
+            n.startswith("MAX_")
+            or n.endswith(
+                ("_MAX_HZ", "_LIMITS_KG", "_MAX_M", "_MAX_N", "_MAX_N_PER_M", "_MAX_N_S_PER_M", "_FRACTION")
+            )
+        )
+    }
+    listed = [lim.name for lim in limits.LIMITS]
+    assert len(listed) == len(set(listed)) and constants == set(listed)
+    assert limits.markdown_table() in (ROOT / "docs" / "drafts" / "harden.md").read_text()
