@@ -20,6 +20,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from havmj.errors import HavmjError
+from havmj.limits import FREQ_MAX_HZ, MAX_FREQUENCIES
 from havmj.mechanism import Mechanism, SystemMatrices, as_system, role_dof
 
 #: The two roles whose transmissibility the paper studies (``zp`` and ``zf`` in its models).
@@ -35,11 +36,13 @@ def frequency_grid(fmin: float = 0.0, fmax: float = 500.0, df: float = 1.0) -> n
         raise HavmjError(f"fmin: must be >= 0 Hz, got {fmin!r}")
     if fmax <= fmin:
         raise HavmjError(f"fmax: must be > fmin ({fmin!r} Hz), got {fmax!r}")
+    if fmax > FREQ_MAX_HZ:
+        raise HavmjError(f"fmax: {fmax!r} Hz is above havmj's limit of {FREQ_MAX_HZ:g} Hz")
     if df <= 0 or df > fmax - fmin:
         raise HavmjError(f"df: must be in (0, fmax - fmin] = (0, {fmax - fmin!r}] Hz, got {df!r}")
     n = int(np.floor((fmax - fmin) / df + 1e-9)) + 1
-    if n > 10_000_000:
-        raise HavmjError(f"df: {df!r} Hz gives {n} frequencies; at most 10,000,000")
+    if n > MAX_FREQUENCIES:
+        raise HavmjError(f"df: {df!r} Hz gives {n} frequencies; at most {MAX_FREQUENCIES:,}")
     return fmin + df * np.arange(n)
 
 
@@ -58,6 +61,10 @@ def check_frequencies(
     if bad.any():
         bound = "> 0" if positive else ">= 0"
         raise HavmjError(f"{where}: each must be a finite number {bound} Hz, got {float(f[bad][0])!r}")
+    if f.size > MAX_FREQUENCIES:
+        raise HavmjError(f"{where}: {f.size} frequencies; at most {MAX_FREQUENCIES:,}")
+    if f.max() > FREQ_MAX_HZ:
+        raise HavmjError(f"{where}: {float(f.max())!r} Hz is above havmj's limit of {FREQ_MAX_HZ:g} Hz")
     return f
 
 
@@ -174,7 +181,10 @@ def relative_transmissibility(
     gloved: Mechanism | SystemMatrices, bare: Mechanism | SystemMatrices, freq_hz
 ) -> Transmissibility:
     """Transmissibility of palm and fingers with and without the glove (Eqs. 17-21); each model
-    says which of its bodies are the palm and the fingers (their roles)."""
+    says which of its bodies are the palm and the fingers (their roles). A model with an undamped
+    mode is refused: the area under its resonance diverges, so a grid's trapezoid is no answer."""
+    for label, system in (("gloved", gloved), ("bare", bare)):
+        _check_damped(as_system(system), label)
     g = frequency_response(gloved, freq_hz)
     b = frequency_response(bare, freq_hz)
     for role in (PALM, FINGER):
@@ -191,6 +201,22 @@ def relative_transmissibility(
         np.abs(g.role(PALM)),
         np.abs(g.role(FINGER)),
     )
+
+
+def _check_damped(s: SystemMatrices, label: str) -> None:
+    """One line when a (single, unbatched) model has an undamped mode."""
+    if s.M.ndim != 2:
+        return
+    from analytics.modes import state_matrix
+
+    lam = np.linalg.eigvals(state_matrix(s))
+    undamped = -lam.real <= 1e-9 * np.maximum(np.abs(lam), 1e-300)
+    if np.any(undamped & (np.abs(lam) > 0)):
+        f = float(np.abs(lam[undamped]).min() / (2 * np.pi))
+        raise HavmjError(
+            f"relative transmissibility: the {label} model has an undamped mode at {f:.4g} Hz, where its "
+            "transmissibility is infinite and the area diverges; give it some damping"
+        )
 
 
 def area(freq_hz: np.ndarray, curve: np.ndarray) -> np.ndarray:

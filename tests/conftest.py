@@ -69,4 +69,3 @@ def demo(tmp_path_factory):
     small = OptimizeSettings(pop=12, gens=4, robust=8)
     grip = {"gloves": ("paper-optimum",), "grips": (30.0,), "levels": (10.0, 60.0), "harmonics": 3}
     return pipeline.demo(tmp_path_factory.mktemp("demo"), lambda step: None, robust=small, grip=grip)
-
