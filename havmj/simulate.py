@@ -63,9 +63,15 @@ CHUNK_STEPS = 200_000
 #: (to 1e-7 of |Z|, the difference to a settled run); a shorter record would leave the two slow
 #: arm modes poorly separated, which ``TRANSIENT_RESIDUAL`` catches.
 TRANSIENT_EXTRA = 0.25
-#: ``method="transient"``: largest RMS misfit of the free-response model, relative to the RMS of
-#: the response, before a run falls back to settling.
+#: ``method="transient"``: largest out-of-sample RMS misfit of the free-response model on any DOF
+#: (``remove_free_response``), relative to that DOF's RMS response (or ``AMPLITUDE_FLOOR`` of the
+#: largest, if it is smaller), before a run falls back to settling. The paper's models fit to about
+#: 2e-13; a chain of 100 bodies (200 free modes in a record that cannot tell them apart) to 0.2.
 TRANSIENT_RESIDUAL = 1e-9
+#: Amplitudes below this fraction of the base amplitude (m/m) are not resolved relative to
+#: themselves: a settled fit starts when the transient is down to about 1e-9 of it
+#: (``signals.settling_time``). Far below the smallest amplitude of a built-in model (1e-6).
+AMPLITUDE_FLOOR = 1e-8
 #: Mechanisms packed side by side into one MuJoCo model by ``steady_states`` (``pack``).
 PACK = 10
 #: Samples x frequencies of a multisine evaluated at once (bounds the memory of ``Multisine.terms``).
@@ -519,23 +525,36 @@ def _free_basis(mu: np.ndarray, k: np.ndarray, shift: int | None = None) -> np.n
 
 
 def remove_free_response(y: np.ndarray, mu: np.ndarray, n_win: int, n_extra: int) -> tuple[np.ndarray, float]:
-    """Steady part of ``y`` over steps ``n_extra .. n_extra + n_win - 1``, and the relative RMS misfit.
+    """Steady part of ``y`` over steps ``n_extra .. n_extra + n_win - 1``, and the largest relative RMS
+    misfit of a DOF (see ``TRANSIENT_RESIDUAL``).
 
     ``y`` ``(n_win + n_extra + 1, n)`` holds the DOF positions at steps ``0 .. n_win + n_extra`` of a
     run from rest whose excitation repeats every ``n_win`` steps; ``mu`` are the model's step
     eigenvalues (:func:`step_modes`). The differences ``y(k + n_win) - y(k)``, ``k < n_extra``, are
     the free response alone; their least-squares fit gives its coefficients, and the free response
-    is subtracted over the window."""
+    is subtracted over the window. The misfit is out of sample: coefficients fitted to the first
+    ``HOLDOUT`` of the differences predict the rest, so a fit with more free modes than the record
+    can tell apart (it matches its samples and extrapolates wildly) is caught."""
     diff = y[n_win : n_win + n_extra] - y[:n_extra]
     A = _free_basis(mu, np.arange(n_extra), shift=n_win)
     scale = np.linalg.norm(A, axis=0)
     scale[scale == 0] = 1.0
-    coef, *_ = np.linalg.lstsq(A / scale, diff, rcond=1e-12)
-    coef /= scale[:, None]
-    rms_y = max(float(np.sqrt(np.mean(y**2))), np.finfo(float).tiny)
-    misfit = float(np.sqrt(np.mean((diff - A @ coef) ** 2))) / rms_y
+    A /= scale
+
+    def fit(rows: slice) -> np.ndarray:
+        return np.linalg.lstsq(A[rows], diff[rows], rcond=1e-12)[0]
+
+    held = slice(int(HOLDOUT * n_extra), None)
+    rms_y = np.sqrt(np.mean(y**2, axis=0))
+    floor = max(AMPLITUDE_FLOOR * float(rms_y.max()), np.finfo(float).tiny)
+    predicted = A[held] @ fit(slice(0, held.start))
+    misfit = float(np.max(np.sqrt(np.mean((diff[held] - predicted) ** 2, axis=0)) / np.maximum(rms_y, floor)))
     window = np.arange(n_extra, n_extra + n_win)
-    return y[window] - _free_basis(mu, window) @ coef, misfit
+    return y[window] - _free_basis(mu, window) @ (fit(slice(None)) / scale[:, None]), misfit
+
+
+#: ``remove_free_response``: the fraction of the free-response record its out-of-sample check fits.
+HOLDOUT = 0.75
 
 
 #: Largest acceleration (m/s^2) a steady-state run is meant to reach, far below MuJoCo's limit of

@@ -1,7 +1,8 @@
 """Cross-validation: MuJoCo's steady state against the exact harmonic balance (and solve_ivp).
 
 For every DOF ``i`` and frequency ``f`` the error is the relative error of the complex amplitude,
-``|Z_mujoco - Z_hbm| / |Z_hbm|``, which bounds both the magnitude and the phase error. A mechanism
+``|Z_mujoco - Z_hbm| / |Z_hbm|``, which bounds both the magnitude and the phase error (amplitudes
+below ``AMPLITUDE_FLOOR`` of the base amplitude are compared absolutely). A mechanism
 passes when the largest error is within ``tolerance`` (default 1e-4); with ``solve_ivp=True`` the
 independent ``scipy`` integration (``analytics.time_domain.steady_state``) must pass too.
 """
@@ -22,7 +23,7 @@ from analytics.time_domain import steady_state as ivp_steady_state
 from havmj.errors import HavmjError, check_integer, check_number
 from havmj.limits import MAX_HARMONICS
 from havmj.mechanism import Mechanism
-from havmj.simulate import steady_state, steady_states
+from havmj.simulate import AMPLITUDE_FLOOR, steady_state, steady_states
 
 #: Default largest relative error of the complex amplitude, for every DOF and frequency.
 TOLERANCE = 1e-4
@@ -34,13 +35,13 @@ DEFAULT_FREQS_HZ = frequency_grid(*DEFAULT_GRID_HZ)
 
 
 def relative_error(z: np.ndarray, reference: np.ndarray) -> np.ndarray:
-    """``|z - reference| / |reference|`` elementwise (complex amplitudes per unit base amplitude, of
-    the same shape). Where the exact amplitude is 0 (a body the excitation does not reach) there is
-    nothing to be relative to: the error there is the absolute one, ``|z|`` per unit base amplitude
-    (m/m), so a solver that also gives 0 has error 0."""
-    diff = np.abs(z - reference)
-    ref = np.abs(reference)
-    return np.divide(diff, ref, out=diff.copy(), where=ref > 0)
+    """``|z - reference| / max(|reference|, AMPLITUDE_FLOOR)`` elementwise (complex amplitudes per
+    unit base amplitude, of the same shape): the relative error, and where the exact amplitude is
+    below ``havmj.simulate.AMPLITUDE_FLOOR`` the absolute one in units of that floor. An amplitude
+    that small is not measured relative to itself: the far end of a long chain (1e-80 of the base
+    motion) would turn round-off into an error of 1e75, and a body the excitation does not reach
+    (exact amplitude 0) into 0/0."""
+    return np.abs(z - reference) / np.maximum(np.abs(reference), AMPLITUDE_FLOOR)
 
 
 @dataclass(frozen=True)
@@ -118,8 +119,8 @@ class Validation:
         if self.solve_ivp_error is not None:
             head += f"  {'ivp_max':>9}"
         lines = [
-            f"model {self.model}: relative error |Z_mujoco - Z_hbm| / |Z_hbm| per DOF "
-            f"({self.integrator}, dt = {self.timestep:g} s, {self._how()}, {self.steps} steps)",
+            f"model {self.model}: relative error |Z_mujoco - Z_hbm| / max(|Z_hbm|, {AMPLITUDE_FLOOR:g})"
+            f" per DOF ({self.integrator}, dt = {self.timestep:g} s, {self._how()}, {self.steps} steps)",
             head,
         ]
         for j, f in enumerate(self.freq_hz):

@@ -291,7 +291,7 @@ def test_a_defect_is_one_line_with_exit_3(monkeypatch, capsys):
 
 def test_a_body_no_excitation_reaches_has_zero_error_not_nan(tmp_path, cli):
     """Body ``b`` hangs on the ground only: its exact amplitude is 0, and so is MuJoCo's. Its error
-    is the absolute one per unit base amplitude (0), not 0/0; the model passes."""
+    is compared absolutely (0), not 0/0; the model passes."""
     path = tmp_path / "apart.toml"
     path.write_text(
         _one_body() + '[[body]]\nname = "b"\nmass = 1.0\n'

@@ -107,3 +107,26 @@ def test_a_wrong_tendon_stiffness_is_caught_as_clearly_as_by_settling(gloved):
         assert right < TOLERANCE < bad
         ratios[method] = bad / right
     assert ratios["transient"] >= 0.99 * ratios["multisine"] and ratios["transient"] > 100
+
+
+def _chain(n: int) -> Mechanism:
+    """``n`` bodies of 0.1 kg in a chain from the base (1e5 N/m, 1 N s/m), each also on the ground
+    (1e3 N/m, 2 N s/m): ``2n`` free modes between 16 and 319 Hz, too many for the short record."""
+    from havmj.mechanism import Body, Link
+
+    bodies = tuple(Body(f"b{i}", 0.1) for i in range(n))
+    chain = [Link(f"k{i}", f"b{i}", "base" if i == 0 else f"b{i - 1}", 1e5, 1.0) for i in range(n)]
+    ground = [Link(f"g{i}", f"b{i}", "ground", 1e3, 2.0) for i in range(n)]
+    return Mechanism(f"chain{n}", bodies, tuple(chain + ground))
+
+
+def test_a_free_response_the_record_cannot_resolve_falls_back_to_settling(monkeypatch):
+    """A 30-body chain: 60 free modes fit the record's samples but not what follows. The out-of-sample
+    check sends the run to settling, so the result is the settled one exactly; trusting the fit
+    (no check) would be wrong by more than 1e-3 of the base amplitude."""
+    mech = _chain(30)
+    settled = steady_state(mech, FRONT_HZ, method="multisine").response
+    np.testing.assert_array_equal(steady_state(mech, FRONT_HZ, method="transient").response, settled)
+    monkeypatch.setattr(sim_module, "TRANSIENT_RESIDUAL", np.inf)
+    trusted = steady_state(mech, FRONT_HZ, method="transient").response
+    assert np.abs(trusted - settled).max() > 1e-3

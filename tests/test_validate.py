@@ -148,3 +148,14 @@ def test_optimize_validates_the_whole_front(cli, tmp_path):
     assert summary["n_designs"] == len(rows) >= 1
     assert summary["all_passed"] and np.max(rows[:, 3]) == pytest.approx(summary["max_rel_error"])
     assert np.all(rows[:, 3] < 1e-4)
+
+
+def test_an_amplitude_below_the_floor_is_compared_absolutely():
+    """The far end of a long chain moves 1e-80 of the base motion: round-off there is not an error of
+    1e60; above the floor the error is relative, and an exact 0 matched by 0 is 0."""
+    from havmj.simulate import AMPLITUDE_FLOOR
+    from havmj.validate import relative_error
+
+    ref = np.array([1e-80, 0.0, 0.5, 2 * AMPLITUDE_FLOOR])
+    z = ref + np.array([1e-20, 0.0, 5e-6, AMPLITUDE_FLOOR * 1e-5])
+    np.testing.assert_allclose(relative_error(z, ref), [1e-20 / AMPLITUDE_FLOOR, 0.0, 1e-5, 5e-6], rtol=1e-9)
