@@ -38,7 +38,7 @@ MAX_BREAKPOINTS = 32
 BREAKPOINT_MAX_M = 10.0
 FORCE_MAX_N = 1e9
 #: Most bodies a mechanism may have. The exact solvers are O(n^3) per frequency, MuJoCo's step
-#: O(n^2) with the tendons here; at 100 bodies every command takes seconds (see docs/drafts/harden.md).
+#: O(n^2) with the tendons here; at 100 bodies every command takes seconds (see docs/robustness.md).
 MAX_BODIES = 100
 #: Longest mechanism, body, link and force name (they name MJCF elements, CSV columns, JSON keys).
 MAX_NAME_LENGTH = 64

@@ -356,7 +356,7 @@ def test_as_flags_maps_the_head_and_every_named_parameter():
 
 
 def test_every_limit_is_listed_once_and_the_draft_shows_them_all():
-    """``havmj.limits.LIMITS`` holds every limit constant of the module, and the README draft's table
+    """``havmj.limits.LIMITS`` holds every limit constant of the module, and docs/robustness.md's table
     is ``markdown_table()`` as it stands (so the documentation says what the code does)."""
     from havmj import limits
 
@@ -373,4 +373,4 @@ def test_every_limit_is_listed_once_and_the_draft_shows_them_all():
     }
     listed = [lim.name for lim in limits.LIMITS]
     assert len(listed) == len(set(listed)) and constants == set(listed)
-    assert limits.markdown_table() in (ROOT / "docs" / "drafts" / "harden.md").read_text()
+    assert limits.markdown_table() in (ROOT / "docs" / "robustness.md").read_text()
