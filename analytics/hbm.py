@@ -35,11 +35,13 @@ def frequency_grid(fmin: float = 0.0, fmax: float = 500.0, df: float = 1.0) -> n
     if fmin < 0:
         raise HavmjError(f"fmin: must be >= 0 Hz, got {fmin!r}")
     if fmax <= fmin:
-        raise HavmjError(f"fmax: must be > fmin ({fmin!r} Hz), got {fmax!r}")
+        raise HavmjError(f"fmax: must be > fmin ({fmin!r} Hz), got {fmax!r}", params=("fmin",))
     if fmax > FREQ_MAX_HZ:
         raise HavmjError(f"fmax: {fmax!r} Hz is above havmj's limit of {FREQ_MAX_HZ:g} Hz")
     if df <= 0 or df > fmax - fmin:
-        raise HavmjError(f"df: must be in (0, fmax - fmin] = (0, {fmax - fmin!r}] Hz, got {df!r}")
+        raise HavmjError(
+            f"df: must be in (0, fmax - fmin] = (0, {fmax - fmin!r}] Hz, got {df!r}", params=("fmin", "fmax")
+        )
     n = int(np.floor((fmax - fmin) / df + 1e-9)) + 1
     if n > MAX_FREQUENCIES:
         raise HavmjError(f"df: {df!r} Hz gives {n} frequencies; at most {MAX_FREQUENCIES:,}")

@@ -257,7 +257,7 @@ def test_bad_settings(kwargs, match):
     "argv, start",
     [
         (["--pop", "2"], "--pop: must be an integer >= 4, got 2"),
-        (["--df", "0"], "--df: must be in (0, fmax - fmin]"),
+        (["--df", "0"], "--df: must be in (0, --fmax - --fmin]"),
         (["--workers", "0"], "--workers: must be an integer >= 1"),
     ],
 )
