@@ -71,20 +71,22 @@ def modes(system: Mechanism | SystemMatrices) -> Modes:
     s = as_system(system)
     lam, X = np.linalg.eig(state_matrix(s))
     if not np.all(np.isfinite(lam)):
-        raise HavmjError("modes: the eigenvalues are not finite (badly scaled element values)")
-    keep = np.flatnonzero(lam.imag >= -1e-12 * np.maximum(1.0, np.abs(lam)))
+        raise HavmjError("modal analysis: the eigenvalues are not finite (badly scaled element values)")
+    # one of each conjugate pair; round-off of a real eigenvalue's imaginary part is relative to
+    # the largest eigenvalue (a system whose eigenvalues are all tiny keeps one of each pair too)
+    keep = np.flatnonzero(lam.imag >= -1e-12 * np.max(np.abs(lam)))
     keep = keep[np.argsort(np.abs(lam[keep]), kind="stable")]
     lam = lam[keep]
     mag = np.abs(lam)
     if np.any(mag == 0):
         raise HavmjError(
-            "modes: a zero eigenvalue (a body free to drift: no stiffness path to ground or base)"
+            "modal analysis: a zero eigenvalue (a body free to drift: no stiffness path to ground or base)"
         )
     v = X[: s.n_dof, keep].T  # (n_modes, n) displacement parts
     rows, top = np.arange(len(keep)), np.argmax(np.abs(v), axis=1)
     v = v / v[rows, top][:, None]
     v[rows, top] = 1.0  # exactly, not to round-off
-    return Modes(mag / (2 * np.pi), -lam.real / mag, lam, v)
+    return Modes(mag / (2 * np.pi), -lam.real / mag + 0.0, lam, v)  # + 0.0: no -0.0 ratio
 
 
 def natural_frequencies(system: Mechanism | SystemMatrices) -> np.ndarray:

@@ -29,6 +29,7 @@ import numpy as np
 
 from havmj.errors import HavmjError, check_number
 from havmj.hand_arm import AXIS_ORDER
+from havmj.limits import FORCE_MAX_N
 from havmj.mechanism import BASE, GROUND, Link, Mechanism, StaticForce
 
 #: Largest static residual in N that ``equilibrium`` accepts.
@@ -259,8 +260,8 @@ def preload(
     point is what the preload sets. Roles find the bodies, so any mechanism with the roles
     ``arm, palm, fingers, handle`` and contact links to the handle works.
     """
-    grip = check_number(grip, "grip", "N", positive=False)
-    push = check_number(push, "push", "N", positive=False)
+    grip = check_number(grip, "grip", "N", positive=False, high=FORCE_MAX_N)
+    push = check_number(push, "push", "N", positive=False, high=FORCE_MAX_N)
     contacts = contact_links(mech)
     sides = {c.side for c in contacts}
     for side in ("palm", "fingers"):

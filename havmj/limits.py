@@ -37,6 +37,9 @@ DAMPING_MAX_N_S_PER_M = 1e9
 MAX_BREAKPOINTS = 32
 BREAKPOINT_MAX_M = 10.0
 FORCE_MAX_N = 1e9
+#: Base amplitudes of a nonlinear validation (m): its solve_ivp reference loses its step size far
+#: below, and a hand-held tool moves by millimetres.
+AMPLITUDE_LIMITS_M = (1e-12, 10.0)
 #: Most bodies a mechanism may have. The exact solvers are O(n^3) per frequency, MuJoCo's step
 #: O(n^2) with the tendons here; at 100 bodies every command takes seconds (see docs/robustness.md).
 MAX_BODIES = 100
@@ -129,6 +132,8 @@ LIMITS: tuple[Limit, ...] = (
           ""),
     Limit("BREAKPOINT_MAX_M", BREAKPOINT_MAX_M, "m", "a glove compresses by millimetres", ""),
     Limit("FORCE_MAX_N", FORCE_MAX_N, "N", "a static grip or push force", ""),
+    Limit("AMPLITUDE_LIMITS_M", AMPLITUDE_LIMITS_M[0], "m (lowest; highest 10 m)",
+          "validate and record --amplitude: solve_ivp's step fails far below, rerun stores float32", ""),
     Limit("MAX_BODIES", MAX_BODIES, "bodies", "every command stays within seconds at 100 bodies", ""),
     Limit("MAX_NAME_LENGTH", MAX_NAME_LENGTH, "characters", "names are MJCF names, CSV columns, JSON keys",
           ""),
@@ -181,7 +186,9 @@ def long_allowed() -> bool:
 
 
 def duration(seconds: float) -> str:
-    """``seconds`` in words: ``"40 s"``, ``"12 min"``, ``"3.1 h"``, ``"2.4e+05 days"``."""
+    """``seconds`` in words: ``"40 s"``, ``"12 min"``, ``"3.1 h"``, ``"2.4e+05 days"``, ``"forever"``."""
+    if not math.isfinite(seconds):
+        return "forever"
     if seconds < 120:
         return f"{seconds:.2g} s"
     if seconds < 7200:
@@ -224,7 +231,8 @@ def check_mujoco(
     returns the estimate in s. ``detail`` says where the steps come from, ``params`` the
     parameters ``change`` names."""
     seconds = float(steps) * step_seconds(n_dof) + extra_seconds
-    head = f"{float(steps):.3g} MuJoCo steps" + (f" ({detail})" if detail else "")
+    count = f"{float(steps):.3g} MuJoCo steps" if math.isfinite(steps) else "MuJoCo steps beyond counting"
+    head = count + (f" ({detail})" if detail else "")
     return check_time(what, seconds, MAX_MUJOCO_SECONDS, head, change, params)
 
 

@@ -86,6 +86,8 @@ DEFAULT_MODEL_NAME = "MuJoCo Model"
 _ACTUATOR_NAME = re.compile(r"^(?P<link>.+)_(?P<kind>spring|damper)$")
 _STIFFENING_NAME = re.compile(r"^(?P<link>.+)_stiffening(?P<i>[1-9][0-9]*)$")
 _DSBL = mujoco.mjtDisableBit
+#: The root element's name, after an XML declaration, comments, a DOCTYPE and white space.
+_ROOT = re.compile(r"\ufeff?(?:\s+|<\?.*?\?>|<!--.*?-->|<!DOCTYPE(?:[^\[>]|\[.*?\])*>)*<([^\s/>!?]+)", re.S)
 
 
 @dataclass(frozen=True)
@@ -171,9 +173,12 @@ def load_spec(source: str | Path) -> mujoco.MjSpec:
     if b"\0" in head[:4096] or p.suffix.lower() == ".mjb":
         raise HavmjError(f"MJCF {str(p)!r}: a binary file (e.g. a compiled .mjb), expected MJCF XML text")
     try:
-        head.decode("utf-8")
+        text = head.decode("utf-8")
     except UnicodeDecodeError:
         raise HavmjError(f"MJCF {str(p)!r}: not UTF-8 text, expected MJCF XML") from None
+    root = _ROOT.match(text)
+    if root is not None and root.group(1) != "mujoco":  # MuJoCo also reads URDF (<robot>)
+        raise HavmjError(f"MJCF {str(p)!r}: root element <{root.group(1)}>, expected MJCF's <mujoco>")
     try:
         return mujoco.MjSpec.from_file(str(p))
     except Exception as exc:  # MuJoCo raises ValueError with its parser's message
@@ -238,6 +243,10 @@ class _Reader:
     # --- global settings and unsupported elements -------------------------------------------
     def check_options(self) -> None:
         m, opt = self.m, self.m.opt
+        if m.nbody < 2:
+            raise self.fail("has no body besides the world")
+        if not (math.isfinite(opt.timestep) and opt.timestep > 0):
+            raise self.fail(f"option timestep={opt.timestep:g}: must be a finite number > 0 s")
         dis = int(opt.disableflags)
         if np.any(opt.gravity != 0) and not dis & _DSBL.mjDSBL_GRAVITY:
             g = " ".join(f"{v:g}" for v in opt.gravity)

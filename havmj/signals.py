@@ -6,6 +6,7 @@ of ``a cos(w t) + b sin(w t)`` gives ``Z = a - i b``.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -101,4 +102,10 @@ def settling_time(decay_rate: float, tolerance: float = 1e-9) -> float:
             f"settling time: the slowest mode does not decay (decay rate {decay_rate!r} 1/s: an undamped "
             "mode), so the response never settles; add damping to it"
         )
-    return float(np.log(1 / tolerance) / decay_rate)
+    t = float(np.log(1 / tolerance) / decay_rate)
+    if not math.isfinite(t):
+        raise HavmjError(
+            f"settling time: the slowest mode decays at {decay_rate:.3g} 1/s, so the response would take "
+            "longer than double precision can count to settle; add damping to it"
+        )
+    return t

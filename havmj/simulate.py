@@ -592,10 +592,14 @@ def _periodic(fr: np.ndarray, window: float) -> bool:
     return bool(np.all(np.abs(cycles - np.round(cycles)) < 1e-9 * np.maximum(1, cycles)))
 
 
-def _settled_steps(window: float, dt: float, t_settle: float) -> int:
-    """Steps of one settled run: whole windows of settling, then the fit window."""
+def _settled_steps(window: float, dt: float, t_settle: float) -> float:
+    """Steps of one settled run: whole windows of settling, then the fit window (``inf`` beyond
+    counting, for ``check_settled`` to refuse)."""
     n_win = math.ceil(window / dt - 1e-9)
-    return (math.ceil(t_settle / window - 1e-9) + 1) * n_win
+    windows = float(t_settle) / float(window)
+    if not windows < 1e300:
+        return math.inf
+    return (math.ceil(windows - 1e-9) + 1) * n_win
 
 
 def check_settled(

@@ -35,7 +35,7 @@ from analytics.hbm import FINGER, PALM, frequency_response
 from analytics.modes import Modes, modes
 from havmj.errors import HavmjError
 from havmj.mechanism import Mechanism
-from havmj.signals import TimeResponse, cycle_amplitudes
+from havmj.signals import TimeResponse, cycle_amplitudes, settling_time
 from havmj.simulate import Chirp, respond
 
 #: Largest dimensionless sweep rate ``alpha = (df/dt) / (zeta f_n)^2`` of a quasi-static sweep.
@@ -81,7 +81,8 @@ def sweep_rate(system: Mechanism | Modes, chirp: Chirp) -> SweepRate:
     crossed = (md.freq_hz >= chirp.fmin) & (md.freq_hz <= chirp.fmax)
     f, zeta = md.freq_hz[crossed], md.damping_ratio[crossed]
     rate = chirp.sweep_rate(f)
-    return SweepRate(f, zeta, rate, rate / (zeta * f) ** 2)
+    with np.errstate(divide="ignore"):  # an undamped mode: alpha = inf, never quasi-static
+        return SweepRate(f, zeta, rate, rate / (zeta * f) ** 2)
 
 
 def quasi_static_duration(system: Mechanism | Modes, fmin: float, fmax: float) -> float:
@@ -95,7 +96,7 @@ def start_time(system: Mechanism | Modes) -> float:
     """When the comparison starts (s): the transient from rest has decayed to ``START_TRANSIENT``,
     ``ln(1 / START_TRANSIENT) / sigma`` with ``sigma`` the slowest decay rate (1/s)."""
     md = system if isinstance(system, Modes) else modes(system)
-    return math.log(1 / START_TRANSIENT) / md.slowest_decay_rate
+    return settling_time(md.slowest_decay_rate, START_TRANSIENT)
 
 
 def compared_cycles(chirp: Chirp, start: float) -> float:

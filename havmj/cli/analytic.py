@@ -50,17 +50,25 @@ def register(sub) -> None:
 
 
 def _small_amplitude(mech):
-    """The linear model of small vibrations: a nonlinear or preloaded mechanism's tangent model."""
+    """The linear model of small vibrations (a nonlinear or preloaded mechanism's tangent model),
+    and the note saying so ("" for a linear one), printed after the work so that an error stays the
+    only line."""
     from analytics.static import small_amplitude
 
     if mech.is_linear and not mech.forces:
-        return mech
-    print(
+        return mech, ""
+    note = (
         f"{mech.name}: small-amplitude limit, the tangent model about the static equilibrium "
-        "(give --amplitude for the nonlinear steady state)",
-        file=sys.stderr,
+        "(give --amplitude for the nonlinear steady state)"
     )
-    return small_amplitude(mech)
+    return small_amplitude(mech), note
+
+
+def _notes(*lines: str) -> None:
+    """Print the non-empty ``lines`` on stderr (after the output is written)."""
+    for line in lines:
+        if line:
+            print(line, file=sys.stderr)
 
 
 def run_models(args: argparse.Namespace) -> int:
@@ -80,11 +88,13 @@ def run_models(args: argparse.Namespace) -> int:
 
 
 def run_frf(args: argparse.Namespace) -> int:
+    common.check_output(args)
     mech = common.mechanism(args)
     f = common.frequencies(args)
     if args.amplitude is not None:
         return _run_mhb(args, mech, f)
-    H = frequency_response(_small_amplitude(mech), f)
+    linear, note = _small_amplitude(mech)
+    H = frequency_response(linear, f)
     if args.format == "json":
         text = common.to_json(
             {
@@ -99,10 +109,12 @@ def run_frf(args: argparse.Namespace) -> int:
         cols = [f] + [getattr(H.dof(d), part) for d in H.dofs for part in ("real", "imag")]
         text = common.to_csv(header, cols)
     common.emit(text, args.output)
+    _notes(note)
     return 0
 
 
 def run_transmissibility(args: argparse.Namespace) -> int:
+    common.check_output(args)
     f = common.frequencies(args)
     t = relative_transmissibility(model("gloved", args.params), model("bare", args.params), f)
     groups = {
@@ -111,18 +123,19 @@ def run_transmissibility(args: argparse.Namespace) -> int:
         "relative": {"palm": t.relative_palm, "finger": t.relative_finger},
     }
     areas = {"palm": float(t.area_palm), "finger": float(t.area_finger)}
+    note = ""
     if args.format == "json":
         text = common.to_json({"freq_hz": f, **groups, "area": areas})
     else:
         header = ["freq_hz"] + [f"{g}_{part}" for g in groups for part in ("palm", "finger")]
         cols = [f] + [groups[g][part] for g in groups for part in ("palm", "finger")]
         text = common.to_csv(header, cols)
-        print(
+        note = (
             f"area_palm = {areas['palm']!r} Hz, area_finger = {areas['finger']!r} Hz "
-            f"(trapezoid over {f[0]:g}-{f[-1]:g} Hz)",
-            file=sys.stderr,
+            f"(trapezoid over {f[0]:g}-{f[-1]:g} Hz)"
         )
     common.emit(text, args.output)
+    _notes(note)
     return 0
 
 
@@ -133,23 +146,24 @@ def _run_mhb(args: argparse.Namespace, mech, f) -> int:
     if zero_left_out:
         f = f[1:]
     r = multi_harmonic_balance(mech, f, args.amplitude, args.harmonics)
-    if zero_left_out:  # said after the work, so that an error stays the only line
-        print("frf: 0 Hz left out (a periodic steady state needs a frequency > 0)", file=sys.stderr)
+    # notes are said after the work, so that an error stays the only line
+    notes = ["frf: 0 Hz left out (a periodic steady state needs a frequency > 0)" if zero_left_out else ""]
     if args.format == "json":
         text = common.to_json(r.to_dict())
     else:
         text = common.to_csv(*r.columns())
-        print(
+        notes.append(
             f"{mech.name}: multi-harmonic balance, Z0 = {args.amplitude:g} m, H = {r.harmonics}, "
-            f"{r.samples} AFT samples, largest residual {r.residual.max():.2e} N",
-            file=sys.stderr,
+            f"{r.samples} AFT samples, largest residual {r.residual.max():.2e} N"
         )
     common.emit(text, args.output)
+    _notes(*notes)
     return 0
 
 
 def run_modes(args: argparse.Namespace) -> int:
-    mech = _small_amplitude(common.mechanism(args))
+    common.check_output(args)
+    mech, note = _small_amplitude(common.mechanism(args))
     m = modes(mech)
     if args.format == "json":
         text = common.to_json({"model": mech.name, "freq_hz": m.freq_hz, "damping_ratio": m.damping_ratio})
@@ -164,4 +178,5 @@ def run_modes(args: argparse.Namespace) -> int:
         ]
         text = "\n".join(rows) + "\n"
     common.emit(text, args.output)
+    _notes(note)
     return 0

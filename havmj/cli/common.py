@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from collections.abc import Sequence
+from pathlib import Path
 
 import numpy as np
 
@@ -111,6 +113,24 @@ def frequencies(args: argparse.Namespace) -> np.ndarray:
 
 
 clean, to_json, to_csv = outputs.clean, outputs.to_json, outputs.to_csv
+
+
+#: Options that name a file the command reads.
+INPUT_OPTIONS = {"model": "MODEL", "params": "--params", "glove_law": "--glove-law", "family": "--family"}
+
+
+def check_output(args: argparse.Namespace) -> None:
+    """Refuse a bad ``-o`` path (a folder, under a file, unwritable, or a file the command reads)
+    before any work starts."""
+    output = getattr(args, "output", None)
+    if output is None:
+        return
+    target = outputs.check_target(output, "-o")
+    for dest, flag in INPUT_OPTIONS.items():
+        source = getattr(args, dest, None)
+        if isinstance(source, str) and target.exists() and Path(source).exists():
+            if os.path.samefile(source, target):
+                raise HavmjError(f"-o {output!r}: is the {flag} file this command reads; give another name")
 
 
 def emit(text: str, output: str | None) -> None:

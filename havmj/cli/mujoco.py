@@ -123,6 +123,7 @@ def run_mjcf(args: argparse.Namespace) -> int:
         raise HavmjError(
             "MODEL: give a model (bare, gloved or a mechanism TOML file), --all DIR or --family FILE"
         )
+    common.check_output(args)
     mech = common.mechanism(args)
     source = provenance(args.params) if args.model in MODELS else f"mechanism file {Path(args.model).name}"
     if args.glove_law is not None:
@@ -137,6 +138,7 @@ def run_mjcf(args: argparse.Namespace) -> int:
 def run_validate(args: argparse.Namespace) -> int:
     from havmj.validate import validate
 
+    common.check_output(args)
     if args.family is not None:
         return _validate_family(args)
     if args.fix and (args.model is None or not args.model.endswith(".xml")):

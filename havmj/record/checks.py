@@ -7,10 +7,12 @@ Bad values raise a one-line ``HavmjError`` named after the parameter of ``havmj.
 from __future__ import annotations
 
 from havmj.errors import HavmjError, check_number
-from havmj.limits import FREQ_MAX_HZ, MAX_SAMPLES, MAX_SCALE
+from havmj.limits import AMPLITUDE_LIMITS_M, FREQ_MAX_HZ, MAX_SAMPLES, MAX_SCALE
 
 #: Highest driving frequency, Hz: the FRF curves beside the motion reach 1.5 times it.
 RECORD_FREQ_MAX_HZ = FREQ_MAX_HZ / 1.5
+#: Lowest driving frequency, Hz: the viewer's time axis (int64 nanoseconds) spans 10 periods.
+RECORD_FREQ_MIN_HZ = 1e-6
 
 
 def check_positive(name: str, value: float, unit: str) -> float:
@@ -33,9 +35,10 @@ def check_inputs(
 ) -> tuple[float, float, float, float, float | None]:
     """Validated ``(freq_hz, duration s, amplitude m, rate_hz, scale)``; the rate defaulted by
     ``sample_rate``. Bad values raise a one-line ``HavmjError`` named after the parameter."""
-    freq_hz = check_number(freq_hz, "freq_hz", "Hz", high=RECORD_FREQ_MAX_HZ)
+    freq_hz = check_number(freq_hz, "freq_hz", "Hz", low=RECORD_FREQ_MIN_HZ, high=RECORD_FREQ_MAX_HZ)
     duration = check_positive("duration", duration, "s")
-    amplitude = check_positive("amplitude", amplitude, "m")
+    low, high = AMPLITUDE_LIMITS_M
+    amplitude = check_number(amplitude, "amplitude", "m", low=low, high=high)
     rate = sample_rate(freq_hz, rate_hz)
     check_samples(duration, rate)
     return freq_hz, duration, amplitude, rate, check_scale(scale)
