@@ -39,7 +39,8 @@ BREAKPOINT_MAX_M = 10.0
 FORCE_MAX_N = 1e9
 #: Base amplitudes of a nonlinear validation (m): its solve_ivp reference loses its step size far
 #: below, and a hand-held tool moves by millimetres.
-AMPLITUDE_LIMITS_M = (1e-12, 10.0)
+AMPLITUDE_MIN_M = 1e-12
+AMPLITUDE_MAX_M = 10.0
 #: Most bodies a mechanism may have. The exact solvers are O(n^3) per frequency, MuJoCo's step
 #: O(n^2) with the tendons here; at 100 bodies every command takes seconds (see docs/robustness.md).
 MAX_BODIES = 100
@@ -132,7 +133,7 @@ LIMITS: tuple[Limit, ...] = (
           ""),
     Limit("BREAKPOINT_MAX_M", BREAKPOINT_MAX_M, "m", "a glove compresses by millimetres", ""),
     Limit("FORCE_MAX_N", FORCE_MAX_N, "N", "a static grip or push force", ""),
-    Limit("AMPLITUDE_LIMITS_M", AMPLITUDE_LIMITS_M[0], "m (lowest; highest 10 m)",
+    Limit("AMPLITUDE_MAX_M", AMPLITUDE_MAX_M, "m (lowest 1e-12 m, AMPLITUDE_MIN_M)",
           "validate and record --amplitude: solve_ivp's step fails far below, rerun stores float32", ""),
     Limit("MAX_BODIES", MAX_BODIES, "bodies", "every command stays within seconds at 100 bodies", ""),
     Limit("MAX_NAME_LENGTH", MAX_NAME_LENGTH, "characters", "names are MJCF names, CSV columns, JSON keys",

@@ -336,7 +336,7 @@ def validate_file(
     if steps_needed > max_steps:
         raise HavmjError(
             f"{where}: its timestep {dt:g} s needs {steps_needed} MuJoCo steps for these frequencies "
-            f"(at most {max_steps} per run); use fewer or lower frequencies, or a larger timestep"
+            f"(max_steps {max_steps}); use fewer or lower frequencies, or a larger timestep"
         )
     reason = ""
     if rho > 1 + 1e-9:

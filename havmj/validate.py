@@ -21,7 +21,7 @@ import numpy as np
 from analytics.hbm import check_frequencies, frequency_grid, frequency_response
 from analytics.time_domain import steady_state as ivp_steady_state
 from havmj.errors import HavmjError, check_integer, check_number
-from havmj.limits import AMPLITUDE_LIMITS_M, MAX_HARMONICS
+from havmj.limits import AMPLITUDE_MAX_M, AMPLITUDE_MIN_M, MAX_HARMONICS
 from havmj.mechanism import Mechanism
 from havmj.simulate import AMPLITUDE_FLOOR, steady_state, steady_states
 
@@ -506,7 +506,7 @@ def validate_nonlinear(
 
     check_number(tolerance, "tolerance", "(relative)")
     check_integer(harmonics, "harmonics", 1, high=MAX_HARMONICS)
-    check_number(amplitude, "amplitude", "m", low=AMPLITUDE_LIMITS_M[0], high=AMPLITUDE_LIMITS_M[1])
+    check_number(amplitude, "amplitude", "m", low=AMPLITUDE_MIN_M, high=AMPLITUDE_MAX_M)
     seconds = {}
     t0 = time.perf_counter()
     top = max(*HARMONIC_LADDER, harmonics)

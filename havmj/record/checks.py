@@ -7,7 +7,7 @@ Bad values raise a one-line ``HavmjError`` named after the parameter of ``havmj.
 from __future__ import annotations
 
 from havmj.errors import HavmjError, check_number
-from havmj.limits import AMPLITUDE_LIMITS_M, FREQ_MAX_HZ, MAX_SAMPLES, MAX_SCALE
+from havmj.limits import AMPLITUDE_MAX_M, AMPLITUDE_MIN_M, FREQ_MAX_HZ, MAX_SAMPLES, MAX_SCALE
 
 #: Highest driving frequency, Hz: the FRF curves beside the motion reach 1.5 times it.
 RECORD_FREQ_MAX_HZ = FREQ_MAX_HZ / 1.5
@@ -37,8 +37,7 @@ def check_inputs(
     ``sample_rate``. Bad values raise a one-line ``HavmjError`` named after the parameter."""
     freq_hz = check_number(freq_hz, "freq_hz", "Hz", low=RECORD_FREQ_MIN_HZ, high=RECORD_FREQ_MAX_HZ)
     duration = check_positive("duration", duration, "s")
-    low, high = AMPLITUDE_LIMITS_M
-    amplitude = check_number(amplitude, "amplitude", "m", low=low, high=high)
+    amplitude = check_number(amplitude, "amplitude", "m", low=AMPLITUDE_MIN_M, high=AMPLITUDE_MAX_M)
     rate = sample_rate(freq_hz, rate_hz)
     check_samples(duration, rate)
     return freq_hz, duration, amplitude, rate, check_scale(scale)
