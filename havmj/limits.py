@@ -32,6 +32,10 @@ from havmj.errors import HavmjError
 MASS_LIMITS_KG = (1e-9, 1e6)
 STIFFNESS_MAX_N_PER_M = 1e12
 DAMPING_MAX_N_S_PER_M = 1e9
+#: Smallest nonzero link stiffness (N/m) and damping (N s/m): 0 means none; a value like 1e-300
+#: is no element at all, and its settling time and step sizes overflow.
+STIFFNESS_MIN_N_PER_M = 1e-9
+DAMPING_MIN_N_S_PER_M = 1e-9
 #: Stiffening laws: at most this many breakpoints per link, each at most this elongation (m); their
 #: extra stiffnesses obey ``STIFFNESS_MAX_N_PER_M``. Static forces at most this large (N).
 MAX_BREAKPOINTS = 32
@@ -129,6 +133,9 @@ LIMITS: tuple[Limit, ...] = (
           "smallest mass is 1e-15 kg", ""),
     Limit("STIFFNESS_MAX_N_PER_M", STIFFNESS_MAX_N_PER_M, "N/m", "conditioning of K - w^2 M", ""),
     Limit("DAMPING_MAX_N_S_PER_M", DAMPING_MAX_N_S_PER_M, "N s/m", "conditioning of C", ""),
+    Limit("STIFFNESS_MIN_N_PER_M", STIFFNESS_MIN_N_PER_M, "N/m (unless 0)", "a smaller spring is none; its "
+          "settling time overflows", ""),
+    Limit("DAMPING_MIN_N_S_PER_M", DAMPING_MIN_N_S_PER_M, "N s/m (unless 0)", "a smaller damper is none", ""),
     Limit("MAX_BREAKPOINTS", MAX_BREAKPOINTS, "breakpoints per link", "a stiffening law is a short table",
           ""),
     Limit("BREAKPOINT_MAX_M", BREAKPOINT_MAX_M, "m", "a glove compresses by millimetres", ""),

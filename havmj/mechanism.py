@@ -63,6 +63,7 @@ from havmj.errors import HavmjError, check_number
 from havmj.limits import (
     BREAKPOINT_MAX_M,
     DAMPING_MAX_N_S_PER_M,
+    DAMPING_MIN_N_S_PER_M,
     FORCE_MAX_N,
     MASS_LIMITS_KG,
     MAX_BODIES,
@@ -70,6 +71,7 @@ from havmj.limits import (
     MAX_INPUT_BYTES,
     MAX_NAME_LENGTH,
     STIFFNESS_MAX_N_PER_M,
+    STIFFNESS_MIN_N_PER_M,
 )
 
 GROUND = "ground"
@@ -443,6 +445,13 @@ class Mechanism:
             c = check_number(
                 link.damping, f"{lw}: damping", "N s/m", positive=False, high=DAMPING_MAX_N_S_PER_M
             )
+            for value, what, unit, low in ((k, "stiffness", "N/m", STIFFNESS_MIN_N_PER_M),
+                                           (c, "damping", "N s/m", DAMPING_MIN_N_S_PER_M)):  # fmt: skip
+                if 0 < value < low:
+                    raise HavmjError(
+                        f"{lw}: {what}: {value!r} {unit} is below havmj's smallest nonzero value of "
+                        f"{low:g} {unit}; use 0 for none"
+                    )
             _check_stiffening(link.stiffening, lw)
             if k == 0 and c == 0 and not link.stiffening:
                 raise HavmjError(f"{lw}: stiffness and damping are both 0")

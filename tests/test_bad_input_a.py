@@ -7,6 +7,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from havmj.cli import main
@@ -37,8 +38,10 @@ FILES = {
     "force_dampers.toml": _ONE.format(mass="1.0")
     + '[[link]]\nname = "k"\nfrom = "a"\nto = "base"\ndamping = 10.0\n'
     + '[[force]]\nname = "f"\nbody = "a"\nforce = 1.0\n',
-    # k = c = 1e-300 on 1e6 kg: settling would take 4.6e307 s
+    # k = c = 1e-300 is refused as no element at all; at the smallest nonzero values (1e-9) on
+    # 1e6 kg settling takes 4e16 s, refused by the cost estimate
     "tiny.toml": _one(mass="1e6", k="1e-300", c="1e-300"),
+    "slow.toml": _one(mass="1e6", k="1e-9", c="1e-9"),
     "undamped.toml": _one(c="0.0"),
 }
 
@@ -78,12 +81,13 @@ CASES = [
     ("xml-urdf", ["validate", "{tmp}/urdf.xml", "--freqs", "10"], 2, "root element <robot>"),
     ("xml-empty", ["validate", "{tmp}/empty.xml", "--freqs", "10"], 2, "no body besides the world"),
     # settling beyond double precision: an OverflowError
-    ("settling-overflow", ["validate", "{tmp}/tiny.toml", "--freqs", "10,20"], 2, "beyond counting"),
+    ("no-element", ["validate", "{tmp}/tiny.toml", "--freqs", "10,20"], 2, "smallest nonzero value"),
+    ("settling-long", ["validate", "{tmp}/slow.toml", "--freqs", "10,20"], 2, "above havmj's limit"),
     (
-        "settling-overflow-sine",
-        ["validate", "{tmp}/tiny.toml", "--freqs", "10", "--method", "sine"],
+        "settling-long-sine",
+        ["validate", "{tmp}/slow.toml", "--freqs", "10", "--method", "sine"],
         2,
-        "forever",
+        "above havmj's limit",
     ),
     # grip and push obey the static-force limit (a 1e300 N grip printed numpy warnings)
     ("grip-huge", ["validate", "gloved", "--grip", "1e300", "--freqs", "10"], 2, "--grip: 1e+300 N is above"),
@@ -152,9 +156,10 @@ def test_modes_of_a_slow_system_are_one_per_pair_and_never_minus_zero():
     import tomllib
 
     from analytics.modes import modes
-    from havmj.mechanism import Mechanism
+    from havmj.mechanism import Mechanism, SystemMatrices
 
-    slow = modes(Mechanism.from_dict(tomllib.loads(FILES["tiny.toml"])))
+    one = np.ones((1, 1))  # below the mechanism's limits, so as matrices
+    slow = modes(SystemMatrices(1e6 * one, 1e-300 * one, 1e-300 * one, np.array([1e-300]), np.zeros(1)))
     assert slow.freq_hz.shape == (1,)
     assert math.isclose(slow.freq_hz[0], math.sqrt(1e-300 / 1e6) / (2 * math.pi), rel_tol=1e-12)
     assert math.isclose(slow.damping_ratio[0], 1e-300 / (2 * math.sqrt(1e-300 * 1e6)), rel_tol=1e-12)

@@ -56,6 +56,8 @@ FILES = {
     "xml_name.toml": model("bare").to_toml().replace('name = "bare"', 'name = "<a&b>"', 1),
     "tiny_mass.toml": model("bare").to_toml().replace("mass = 6.015", "mass = 1e-300", 1),
     "huge_mass.toml": model("bare").to_toml().replace("mass = 6.015", "mass = 1e300", 1),
+    "tiny_spring.toml": _one_body(stiffness=1e-300, damping=0.0),
+    "tiny_damper.toml": _one_body(stiffness=1e4, damping=5e-324),
     "no_base.toml": "ks = 0.0\ncs = 0.0\n",
     "zero_m0.toml": "m0 = 0.0\n",
     "huge_bounds.toml": "k4 = [1e300, 1e300]\n",
@@ -98,6 +100,13 @@ CASES = [
     ("no-excitation", ["transmissibility", "--params", "{tmp}/no_base.toml"], 2, "base"),
     ("zero-mass-param", ["frf", "bare", "--params", "{tmp}/zero_m0.toml"], 2, "m0 = 0.0 kg"),
     ("tiny-mass", ["modes", "{tmp}/tiny_mass.toml"], 2, "below havmj's limit"),
+    (
+        "tiny-spring",
+        ["record", "{tmp}/tiny_spring.toml", "--sweep", "5:50", "--out", "{tmp}/keep.rrd"],
+        2,
+        "stiffness: 1e-300 N/m is below havmj's smallest nonzero value",
+    ),
+    ("tiny-damper", ["validate", "{tmp}/tiny_damper.toml"], 2, "damping: 5e-324 N s/m is below"),
     ("huge-mass", ["modes", "{tmp}/huge_mass.toml"], 2, "above havmj's limit"),
     ("freqs-nan", ["frf", "bare", "--freqs", "nan"], 2, "--freqs"),
     # class 4: files that are not what they claim
@@ -367,7 +376,17 @@ def test_every_limit_is_listed_once_and_the_draft_shows_them_all():
         and (
             n.startswith("MAX_")
             or n.endswith(
-                ("_MAX_HZ", "_LIMITS_KG", "_MAX_M", "_MAX_N", "_MAX_N_PER_M", "_MAX_N_S_PER_M", "_FRACTION")
+                (
+                    "_MAX_HZ",
+                    "_LIMITS_KG",
+                    "_MAX_M",
+                    "_MAX_N",
+                    "_MAX_N_PER_M",
+                    "_MAX_N_S_PER_M",
+                    "_MIN_N_PER_M",
+                    "_MIN_N_S_PER_M",
+                    "_FRACTION",
+                )
             )
         )
     }
