@@ -78,7 +78,8 @@ def random_mechanisms(draw):
         a = draw(st.sampled_from(names))
         b = draw(st.sampled_from([*names, "ground", "base"]))
         if a != b:
-            links.append(Link(f"x{j}", a, b, draw(st.floats(0.0, 1e5)), draw(st.floats(0.1, 100.0))))
+            k = draw(st.just(0.0) | st.floats(1e-3, 1e5))  # a spring, or none (havmj.limits)
+            links.append(Link(f"x{j}", a, b, k, draw(st.floats(0.1, 100.0))))
     return Mechanism("random", tuple(bodies), tuple(links))
 
 
