@@ -52,7 +52,15 @@ from havmj.hand_arm import (
     glove_parameters,
     unit,
 )
-from havmj.limits import EVALUATION_SECONDS, MAX_OPTIMIZE_SECONDS, MAX_POP, SORT_SECONDS, check_time
+from havmj.limits import (
+    DAMPING_MIN_N_S_PER_M,
+    EVALUATION_SECONDS,
+    MAX_OPTIMIZE_SECONDS,
+    MAX_POP,
+    SORT_SECONDS,
+    STIFFNESS_MIN_N_PER_M,
+    check_time,
+)
 from havmj.mechanism import DAMPING_MAX_N_S_PER_M, MASS_LIMITS_KG, STIFFNESS_MAX_N_PER_M, read_toml
 
 #: The default objectives (the paper's pair), in the order of the columns of ``F``.
@@ -114,6 +122,8 @@ TABLE1_GLOVE = np.array([TABLE1[p] for p in GLOVE_PARAMETERS], float)
 
 #: Largest bound a glove parameter may have, by unit: the hub's documented limits.
 VALUE_LIMITS = {"kg": MASS_LIMITS_KG[1], "N/m": STIFFNESS_MAX_N_PER_M, "N s/m": DAMPING_MAX_N_S_PER_M}
+#: Smallest nonzero stiffness and damping a design may take (a link's limits, ``havmj.limits``).
+NONZERO_MIN = {"N/m": STIFFNESS_MIN_N_PER_M, "N s/m": DAMPING_MIN_N_S_PER_M}
 
 #: Algorithms ``optimize`` knows, by CLI name.
 ALGORITHMS = ("nsga2", "nsga3", "smsemoa", "spea2")
@@ -122,7 +132,8 @@ BOUNDS_HELP = """\
 Bounds file (TOML): one entry per glove parameter to change, 'name = [lower, upper]' in SI units
 (masses mg1..mg6 in kg, stiffnesses k4..k7 in N/m, dampings c4..c7 in N s/m); parameters not listed
 keep the paper's bounds. Values must be finite and >= 0 with lower <= upper (lower == upper fixes
-the parameter), and at most havmj's limits (1e6 kg, 1e12 N/m, 1e9 N s/m). Example:
+the parameter), and at most havmj's limits (1e6 kg, 1e12 N/m, 1e9 N s/m); a stiffness or damping
+range is [0, 0] (none) or starts at 1e-9 or more. Example:
     mg5 = [0.0, 0.0]        # no glove mass on the handle side
     k4 = [1e5, 5e5]         # N/m
 """
@@ -271,6 +282,11 @@ def bounds_from_dict(data: Mapping[str, Any], where: str = "bounds") -> Bounds:
         ]
         if pair[0] > pair[1]:
             raise HavmjError(f"{where}: {name} lower {pair[0]!r} {u} > upper {pair[1]!r} {u}")
+        if u in NONZERO_MIN and pair[0] < NONZERO_MIN[u] and pair[1] > 0:
+            raise HavmjError(
+                f"{where}: {name} = [{pair[0]!r}, {pair[1]!r}] {u} reaches below havmj's smallest nonzero "
+                f"value of {NONZERO_MIN[u]:g} {u}; give a lower bound of at least that, or [0, 0] for none"
+            )
         i = GLOVE_PARAMETERS.index(name)
         lower[i], upper[i] = pair
     return Bounds(lower, upper, source=where)

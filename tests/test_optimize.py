@@ -281,6 +281,7 @@ def test_bad_settings_at_the_cli_name_the_flags(cli, tmp_path, argv, start):
         ("k7 = [1e5]", r"k7 must be \[lower, upper\]"),
         ('mg2 = ["a", 1]', r"mg2 lower: expected a number in kg, got 'a'"),
         ("k4 = [1e5, 1e6", r"malformed TOML"),
+        ("c4 = [0.0, 50]", r"c4 = \[0.0, 50.0\] N s/m reaches below havmj's smallest nonzero value"),
     ],
 )
 def test_bounds_file_errors(tmp_path, capsys, text, match):
