@@ -45,7 +45,14 @@ from analytics.mhb import HarmonicResponse, Target, multi_harmonic_balance
 from analytics.static import ISO_GRIP, ISO_PUSH, contact_links, operating_point, preload
 from havmj.errors import HavmjError, check_integer, check_number
 from havmj.hand_arm import glove_stiffening, load_glove_law, model
-from havmj.limits import MAX_HARMONICS, check_harmonic_balance
+from havmj.limits import (
+    AMPLITUDE_MAX_M,
+    AMPLITUDE_MIN_M,
+    LEVEL_MIN_M_S2,
+    MAX_HARMONICS,
+    MAX_LEVEL_M_S2,
+    check_harmonic_balance,
+)
 from havmj.mechanism import Mechanism
 
 #: Gauss-Legendre nodes per band the band integration starts from (doubled until converged), and
@@ -203,9 +210,9 @@ def iso_at_level(
     if (level is None) == (amplitude is None):
         raise HavmjError("iso_at_level: give exactly one of level (m/s^2) and amplitude (m)")
     if level is not None:
-        level = check_number(level, "level", "m/s^2")
+        level = check_number(level, "level", "m/s^2", low=LEVEL_MIN_M_S2, high=MAX_LEVEL_M_S2)
     else:
-        amplitude = check_number(amplitude, "amplitude", "m")
+        amplitude = check_number(amplitude, "amplitude", "m", low=AMPLITUDE_MIN_M, high=AMPLITUDE_MAX_M)
     handle = mech.dof_of("handle")
     # at worst every doubling of the band nodes up to MAX_NODES_PER_BAND
     check_integer(harmonics, "harmonics", 1, high=MAX_HARMONICS)

@@ -51,7 +51,7 @@ from analytics.hbm import frequency_response
 from havmj import outputs
 from havmj.errors import HavmjError, check_number
 from havmj.hand_arm import BARE, GLOVED, parameters
-from havmj.limits import MAX_TOOL_ACCEL_M_S2
+from havmj.limits import MAX_TOOL_ACCEL_M_S2, TOOL_A_HW_MIN_M_S2
 from havmj.mechanism import MAX_INPUT_BYTES, Mechanism, SystemMatrices, as_system, role_dof
 
 MODEL_CAVEAT = (
@@ -573,6 +573,13 @@ def read_tool_spectrum(path: str | Path, name: str | None = None, illustrative: 
     accel = np.array([found[n] for n in numbers])
     if not np.any(accel > 0):
         raise HavmjError(f"{where}: every acceleration is 0 m/s^2; nothing to weight")
+    weighted = w_h(Bands(numbers).center_hz) * accel
+    a_hw = float(np.max(weighted) * np.sqrt(np.sum((weighted / np.max(weighted)) ** 2)))
+    if not a_hw >= TOOL_A_HW_MIN_M_S2:
+        raise HavmjError(
+            f"{where}: the W_h-weighted acceleration a_hw = {a_hw:.3g} m/s^2 is below havmj's limit of "
+            f"{TOOL_A_HW_MIN_M_S2:g} m/s^2 (no vibration to speak of)"
+        )
     return ToolSpectrum(name or p.stem, Bands(numbers), accel, str(p), illustrative)
 
 

@@ -38,7 +38,7 @@ from analytics.hbm import check_frequencies, frequency_response
 from analytics.static import TOLERANCE as STATIC_TOLERANCE
 from analytics.static import equilibrium
 from havmj.errors import HavmjError, check_integer, check_number
-from havmj.limits import MAX_HARMONICS, check_harmonic_balance
+from havmj.limits import AMPLITUDE_MAX_M, AMPLITUDE_MIN_M, MAX_HARMONICS, check_harmonic_balance
 from havmj.mechanism import Mechanism, role_dof
 
 #: Default number of harmonics above the mean.
@@ -443,7 +443,7 @@ def multi_harmonic_balance(
     check_number(rtol, "rtol", "(relative)")
     z0 = np.broadcast_to(np.asarray(amplitude, dtype=float), f.shape).copy()
     for a in z0:
-        check_number(float(a), "amplitude", "m")
+        check_number(float(a), "amplitude", "m", low=AMPLITUDE_MIN_M, high=AMPLITUDE_MAX_M)
     tgt = None
     if target is not None:
         if target.dof not in mech.dofs:

@@ -37,6 +37,7 @@ from analytics.optimize import (
 from havmj import outputs
 from havmj.errors import HavmjError, check_integer
 from havmj.hand_arm import GLOVE_PARAMETERS, GLOVED, PAPER_OPTIMUM, column, parameters, unit
+from havmj.limits import MAX_WORKERS
 from havmj.mechanism import Mechanism
 from havmj.population import RobustComparison, available_memory, compare_on_holdout, load_population
 from havmj.validate import DEFAULT_FREQS_HZ, TOLERANCE, Validation, validate, validate_many
@@ -288,16 +289,16 @@ def run(
     on that cluster (``havmj.engine``; the objectives equal the in-process ones to round-off), as
     does the MuJoCo validation of every front design."""
     settings.check()
-    check_integer(workers, "workers", 1)
+    check_integer(workers, "workers", 1, high=MAX_WORKERS)
     if scheduler is not None:
-        from havmj.engine import Engine
+        from havmj.engine import check_reachable
 
-        Engine(scheduler)  # checks the address; starts nothing
         if settings.robust is None and not validate_front_designs:
             raise HavmjError(
                 "scheduler: a cluster runs the robust objective or the front validation; set robust or "
                 "validate_front_designs"
             )
+        check_reachable(scheduler)  # before the search, not after it; starts nothing
     if settings.robust is not None and params is not None:
         raise HavmjError(
             "params: robust design draws its hands from the population (centred on Table 1's hand); "

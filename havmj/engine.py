@@ -29,12 +29,14 @@ import logging
 import math
 import os
 import signal
+import socket
 import threading
 import time
 from collections.abc import Callable, Mapping, Sequence
 from typing import Any
 
-from havmj.errors import HavmjError
+from havmj.errors import HavmjError, check_integer
+from havmj.limits import MAX_WORKERS
 
 #: Round trip of one trivial task on a 2-worker ``LocalCluster`` (s), as ``task_overhead``
 #: measures it on the project's machine (``benchmarks/bench_engine.py``; the measured range is in
@@ -69,8 +71,8 @@ def chunk_size(n_items: int, n_workers: int, item_seconds: float) -> int:
 
 
 def _check_workers(workers: int | None) -> None:
-    if workers is not None and (isinstance(workers, bool) or not isinstance(workers, int) or workers < 1):
-        raise HavmjError(f"workers: must be an integer >= 1, got {workers!r}")
+    if workers is not None:
+        check_integer(workers, "workers", 1, high=MAX_WORKERS)
 
 
 def _check_scheduler(scheduler) -> None:
@@ -78,6 +80,30 @@ def _check_scheduler(scheduler) -> None:
         return
     if not isinstance(scheduler, str) or "://" not in scheduler or not scheduler.split("://", 1)[1]:
         raise HavmjError(f"scheduler: expected an address like tcp://host:8786, got {scheduler!r}")
+
+
+def check_reachable(scheduler, timeout: float = 10.0) -> None:
+    """Fail at once, in one line, when a ``tcp://`` or ``tls://`` scheduler address cannot answer: a
+    port out of range, an unknown host, a refused connection (dask's client would retry until its
+    timeout). Opens one TCP connection and closes it; anything else is left to the client."""
+    _check_scheduler(scheduler)
+    if not isinstance(scheduler, str):
+        return
+    scheme, _, rest = scheduler.partition("://")
+    if scheme not in ("tcp", "tls"):
+        return
+    rest = rest.rstrip("/")
+    host, sep, port = rest.rpartition(":") if not rest.endswith("]") else (rest, ":", "8786")
+    if not sep:  # no port: dask's default
+        host, port = rest, "8786"
+    if not host or not port.isdigit() or not 0 < int(port) < 65536:
+        raise HavmjError(f"scheduler: expected an address like tcp://host:8786 (port 1-65535), got {scheduler!r}")
+    try:
+        with socket.create_connection((host.strip("[]"), int(port)), timeout=timeout):
+            pass
+    except OSError as exc:
+        reason = exc.strerror or str(exc) or type(exc).__name__
+        raise HavmjError(f"scheduler: cannot connect to {scheduler!r} ({reason})") from None
 
 
 def _is_client(obj: object) -> bool:
@@ -148,8 +174,13 @@ class Engine:
         elif not self._own_client:
             self.client = self.scheduler
         else:
+            check_reachable(self.scheduler, self.connect_timeout)
             try:
                 self.client = Client(self.scheduler, timeout=self.connect_timeout)
+            except MemoryError:  # the other end answered, but not as a dask scheduler
+                raise HavmjError(
+                    f"scheduler: {self.scheduler!r} answered, but not as a dask.distributed scheduler"
+                ) from None
             except Exception as exc:  # OSError, TimeoutError or a group of them
                 reason = str(exc).splitlines()[0] if str(exc) else type(exc).__name__
                 raise HavmjError(f"scheduler: cannot connect to {self.scheduler!r} ({reason})") from None

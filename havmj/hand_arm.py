@@ -16,13 +16,14 @@ the handle. ``DOF_ROLES`` is the one place that says so; generic code asks the m
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
 from havmj.errors import HavmjError, check_number
+from havmj.limits import DAMPING_MAX_N_S_PER_M, STIFFNESS_MAX_N_PER_M
 from havmj.mechanism import (
     BASE,
     GROUND,
@@ -93,6 +94,16 @@ def provenance(params: str | Path | None) -> str:
 def unit(name: str) -> str:
     """SI unit of a named parameter (``kg``, ``N/m`` or ``N s/m``)."""
     return UNITS[name[0]]
+
+
+#: Largest value of a parameter, by its first letter (``havmj.limits``: a mass, a stiffness, a
+#: damping). A body's mass (a sum of parameters) must also be at least ``MASS_LIMITS_KG[0]``.
+MAXIMA = {"m": MASS_LIMITS_KG[1], "k": STIFFNESS_MAX_N_PER_M, "c": DAMPING_MAX_N_S_PER_M}
+
+
+def maximum(name: str) -> float:
+    """Largest value havmj accepts for a named parameter, in its SI unit (``MAXIMA``)."""
+    return MAXIMA[name[0]]
 
 
 #: Column-name suffix of each unit in CSV files (``pareto.csv``, ``subjects.csv``).
@@ -270,11 +281,39 @@ def check_parameters(params: Mapping[str, float], where: str = "parameters") -> 
     for name in TABLE1:
         if name not in params:
             raise HavmjError(f"{where}: missing parameter {name!r}")
-        out[name] = check_number(params[name], f"{where}: {name}", unit(name), positive=False)
+        out[name] = check_number(
+            params[name], f"{where}: {name}", unit(name), positive=False, high=maximum(name)
+        )
     unknown = set(params) - set(TABLE1)
     if unknown:
         raise HavmjError(f"{where}: unknown parameter {sorted(unknown)[0]!r}")
+    check_body_masses(out, where)
     return out
+
+
+def check_body_masses(
+    params: Mapping[str, float | np.ndarray], where: str = "parameters", at: Callable[[int], str] | None = None
+) -> None:
+    """Every body of the built-in models (``MODELS``) must have a mass (the sum of its parameters,
+    e.g. ``mtf + mtp + mH`` for the bare handle) of at least ``MASS_LIMITS_KG[0]``: a zero or
+    vanishing mass makes the mass matrix singular. ``params`` values are scalars or arrays ``(N,)``;
+    the first bad one is named, with ``at(i)`` (default ``[i]``) for element ``i`` of a batch."""
+    low = MASS_LIMITS_KG[0]
+    for template in MODELS.values():
+        for dof, terms in template.bodies:
+            mass = sum(np.asarray(params[p], dtype=float) for p in terms)
+            bad = ~(np.asarray(mass) >= low)
+            if not bad.any():
+                continue
+            i = int(np.argmax(bad)) if np.ndim(mass) else None
+            pick = (lambda v: float(np.asarray(v, float).reshape(-1)[i])) if i is not None else float
+            values = ", ".join(f"{p} = {pick(params[p])!r} kg" for p in terms)
+            what = values if len(terms) == 1 else f"{' + '.join(terms)} ({values})"
+            label = "" if i is None else (at(i) if at is not None else f"[{i}]")
+            raise HavmjError(
+                f"{where}{label}: {what} is the mass of body {dof!r} of the {template.name} model and "
+                f"must be at least {low:g} kg"
+            )
 
 
 def check_parameter_arrays(
@@ -294,16 +333,21 @@ def check_parameter_arrays(
                 f"{where}: {name}: expected numbers in {unit(name)}, got {params[name]!r}"
             ) from None
         bad = ~np.isfinite(v) | (v < 0)
-        if bad.any():
-            i = np.argwhere(bad)[0]
+        high = ~bad & (v > maximum(name))
+        if bad.any() or high.any():
+            i = np.argwhere(bad if bad.any() else high)[0]
             at = f"[{', '.join(str(int(j)) for j in i)}]" if v.ndim else ""
+            x = float(v[tuple(i)])
+            if bad.any():
+                raise HavmjError(f"{where}: {name}{at}: must be a finite number >= 0 {unit(name)}, got {x!r}")
             raise HavmjError(
-                f"{where}: {name}{at}: must be a finite number >= 0 {unit(name)}, got {float(v[tuple(i)])!r}"
+                f"{where}: {name}{at}: {x!r} {unit(name)} is above havmj's limit of {maximum(name):g} {unit(name)}"
             )
         out[name] = v
     unknown = set(params) - set(TABLE1)
     if unknown:
         raise HavmjError(f"{where}: unknown parameter {sorted(unknown)[0]!r}")
+    check_body_masses(out, where)
     return out
 
 

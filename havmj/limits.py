@@ -84,6 +84,21 @@ MAX_SAMPLES = 5_000_000
 MAX_SCALE = 1e12
 #: Largest acceleration of a tool spectrum band, m/s^2 (a hand-held tool: tens; a hammer: hundreds).
 MAX_TOOL_ACCEL_M_S2 = 1e5
+#: Handle acceleration amplitude of a stepped-sine ISO 10819 test (``level``), m/s^2: at most this
+#: (as a tool band), at least ``LEVEL_MIN_M_S2`` (below it the base amplitudes underflow in the
+#: harmonic balance).
+MAX_LEVEL_M_S2 = MAX_TOOL_ACCEL_M_S2
+LEVEL_MIN_M_S2 = 1e-6
+#: Base amplitude of a multi-harmonic steady state (``amplitude``), m: at most this, at least
+#: ``AMPLITUDE_MIN_M`` (a hand-arm vibrates by micrometres to millimetres; far outside, Newton's
+#: residuals under- or overflow).
+AMPLITUDE_MAX_M = 1.0
+AMPLITUDE_MIN_M = 1e-10
+#: Smallest W_h-weighted acceleration a_hw of a tool spectrum, m/s^2: below it there is no vibration
+#: to speak of and the hours to the EU values overflow.
+TOOL_A_HW_MIN_M_S2 = 1e-6
+#: Most threads or worker processes one job may ask for (MuJoCo's pool, a local cluster).
+MAX_WORKERS = 256
 #: Largest coefficient of variation of a population parameter (a lognormal with cv 3 already spans
 #: four decades between its 1st and 99th percentiles).
 MAX_CV = 3.0
@@ -168,6 +183,10 @@ LIMITS: tuple[Limit, ...] = (
     Limit("MAX_SAMPLES", MAX_SAMPLES, "samples", "a recording's duration x rate, logged in memory", ""),
     Limit("MAX_SCALE", MAX_SCALE, "(dimensionless)", "rerun stores positions as float32", ""),
     Limit("MAX_TOOL_ACCEL_M_S2", MAX_TOOL_ACCEL_M_S2, "m/s^2", "far beyond any hand-held tool", ""),
+    Limit("MAX_LEVEL_M_S2", MAX_LEVEL_M_S2, "m/s^2 (lowest 1e-6 m/s^2)", "a stepped-sine handle level", ""),
+    Limit("AMPLITUDE_MAX_M", AMPLITUDE_MAX_M, "m (lowest 1e-10 m)", "a base amplitude of the multi-harmonic "
+          "balance", ""),
+    Limit("MAX_WORKERS", MAX_WORKERS, "threads or processes", "each costs memory and start-up time", ""),
     Limit("MAX_CV", MAX_CV, "(std/mean)", "a population's lognormal spread", ""),
     Limit("MEMORY_FRACTION", MEMORY_FRACTION, "of the available memory", "a job that does not fit "
           "cannot finish", ""),

@@ -54,12 +54,14 @@ from havmj.hand_arm import (
     GLOVED,
     PARAMETER_SETS,
     TABLE1,
+    check_body_masses,
     check_parameter_arrays,
     column,
+    maximum,
     parameters,
     unit,
 )
-from havmj.limits import MAX_CV, MAX_POPULATION_SECONDS, check_time
+from havmj.limits import MAX_CV, MAX_INPUT_BYTES, MAX_POPULATION_SECONDS, check_time
 from havmj.mechanism import BASE, read_toml
 
 
@@ -384,6 +386,9 @@ def read_subjects(path: str | Path) -> SubjectPopulation:
     p = Path(path)
     where = f"population file {str(p)!r}"
     try:
+        size = p.stat().st_size
+        if size > MAX_INPUT_BYTES:
+            raise HavmjError(f"{where}: {size} bytes; input files may have at most {MAX_INPUT_BYTES}")
         text = p.read_bytes().decode("utf-8-sig")
     except OSError as exc:
         raise HavmjError(f"{where}: cannot read: {exc.strerror or exc}") from None
@@ -428,8 +433,10 @@ def read_subjects(path: str | Path) -> SubjectPopulation:
                     f"{where}: line {line}: {name}: expected a number in {unit(name)}, got {row[i]!r}"
                 ) from None
             values[r, PERSON_PARAMETERS.index(name)] = check_number(
-                x, f"{where}: line {line}: {name}", unit(name), positive=False
+                x, f"{where}: line {line}: {name}", unit(name), positive=False, high=maximum(name)
             )
+    lines = [line for line, _ in rows[1:]]
+    check_body_masses({**TABLE1, **_columns(values)}, where, at=lambda i: f": line {lines[i]}")
     return SubjectPopulation(Hands(values, str(p)), str(p))
 
 
