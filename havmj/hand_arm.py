@@ -306,7 +306,8 @@ def check_body_masses(
             if not bad.any():
                 continue
             i = int(np.argmax(bad)) if np.ndim(mass) else None
-            pick = (lambda v: float(np.asarray(v, float).reshape(-1)[i])) if i is not None else float
+            shape = np.shape(mass)
+            pick = float if i is None else (lambda v: float(np.broadcast_to(np.asarray(v, float), shape)[i]))
             values = ", ".join(f"{p} = {pick(params[p])!r} kg" for p in terms)
             what = values if len(terms) == 1 else f"{' + '.join(terms)} ({values})"
             label = "" if i is None else (at(i) if at is not None else f"[{i}]")

@@ -100,7 +100,7 @@ def _cell(v: Any, where: str = "result") -> str:
 def check_target(path: str | Path, what: str = "output") -> Path:
     """``path`` as a ``Path`` that a file can be written to: not a folder, its parent a folder or
     creatable. Checked before any work starts, so a bad path fails at once."""
-    p = Path(path)
+    p = _nonempty(path, what)
     if p.is_dir():
         raise HavmjError(f"{what} {str(p)!r}: is a folder, expected a file name")
     _check_ancestors(p, p.parent, what)
@@ -109,21 +109,35 @@ def check_target(path: str | Path, what: str = "output") -> Path:
 
 def check_folder(path: str | Path, what: str = "out") -> Path:
     """``path`` as a ``Path`` a folder can be written to: a folder, or creatable."""
-    p = Path(path)
+    p = _nonempty(path, what)
     if p.exists() and not p.is_dir():
         raise HavmjError(f"{what} {str(p)!r}: is a file, expected a folder")
     _check_ancestors(p, p, what)
     return p
 
 
+def _nonempty(path: str | Path, what: str) -> Path:
+    """``path`` as a ``Path``; an empty one (``Path("")`` is the current folder) is refused."""
+    if not str(path).strip():
+        raise HavmjError(f"{what} {str(path)!r}: empty path; give a file or folder name")
+    return Path(path)
+
+
 def _check_ancestors(target: Path, folder: Path, what: str) -> None:
-    """The nearest existing one of ``folder`` and its parents must be a writable folder."""
+    """The nearest existing one of ``folder`` and its parents must be a folder that a file can be
+    created in: tried with a temporary folder, removed at once (``os.access`` says yes to root,
+    and on ``/proc`` or a read-only file system)."""
     for q in (folder, *folder.parents):
         if q.exists():
             if not q.is_dir():
                 raise HavmjError(f"{what} {str(target)!r}: {str(q)!r} is not a folder")
             if not os.access(q, os.W_OK | os.X_OK):
                 raise HavmjError(f"{what} {str(target)!r}: folder {str(q)!r} is not writable")
+            try:
+                os.rmdir(tempfile.mkdtemp(prefix=_TMP_PREFIX, dir=q))
+            except OSError as exc:
+                reason = exc.strerror or str(exc)
+                raise HavmjError(f"{what} {str(target)!r}: cannot create files in {str(q)!r}: {reason}") from None
             return
 
 
