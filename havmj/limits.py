@@ -89,11 +89,6 @@ MAX_TOOL_ACCEL_M_S2 = 1e5
 #: harmonic balance).
 MAX_LEVEL_M_S2 = MAX_TOOL_ACCEL_M_S2
 LEVEL_MIN_M_S2 = 1e-6
-#: Base amplitude of a multi-harmonic steady state (``amplitude``), m: at most this, at least
-#: ``AMPLITUDE_MIN_M`` (a hand-arm vibrates by micrometres to millimetres; far outside, Newton's
-#: residuals under- or overflow).
-AMPLITUDE_MAX_M = 1.0
-AMPLITUDE_MIN_M = 1e-10
 #: Smallest W_h-weighted acceleration a_hw of a tool spectrum, m/s^2: below it there is no vibration
 #: to speak of and the hours to the EU values overflow.
 TOOL_A_HW_MIN_M_S2 = 1e-6
@@ -184,8 +179,6 @@ LIMITS: tuple[Limit, ...] = (
     Limit("MAX_SCALE", MAX_SCALE, "(dimensionless)", "rerun stores positions as float32", ""),
     Limit("MAX_TOOL_ACCEL_M_S2", MAX_TOOL_ACCEL_M_S2, "m/s^2", "far beyond any hand-held tool", ""),
     Limit("MAX_LEVEL_M_S2", MAX_LEVEL_M_S2, "m/s^2 (lowest 1e-6 m/s^2)", "a stepped-sine handle level", ""),
-    Limit("AMPLITUDE_MAX_M", AMPLITUDE_MAX_M, "m (lowest 1e-10 m)", "a base amplitude of the multi-harmonic "
-          "balance", ""),
     Limit("MAX_WORKERS", MAX_WORKERS, "threads or processes", "each costs memory and start-up time", ""),
     Limit("MAX_CV", MAX_CV, "(std/mean)", "a population's lognormal spread", ""),
     Limit("MEMORY_FRACTION", MEMORY_FRACTION, "of the available memory", "a job that does not fit "
