@@ -97,7 +97,9 @@ def check_reachable(scheduler, timeout: float = 10.0) -> None:
     if not sep:  # no port: dask's default
         host, port = rest, "8786"
     if not host or not port.isdigit() or not 0 < int(port) < 65536:
-        raise HavmjError(f"scheduler: expected an address like tcp://host:8786 (port 1-65535), got {scheduler!r}")
+        raise HavmjError(
+            f"scheduler: expected an address like tcp://host:8786 (port 1-65535), got {scheduler!r}"
+        )
     try:
         with socket.create_connection((host.strip("[]"), int(port)), timeout=timeout):
             pass

@@ -292,7 +292,9 @@ def check_parameters(params: Mapping[str, float], where: str = "parameters") -> 
 
 
 def check_body_masses(
-    params: Mapping[str, float | np.ndarray], where: str = "parameters", at: Callable[[int], str] | None = None
+    params: Mapping[str, float | np.ndarray],
+    where: str = "parameters",
+    at: Callable[[int], str] | None = None,
 ) -> None:
     """Every body of the built-in models (``MODELS``) must have a mass (the sum of its parameters,
     e.g. ``mtf + mtp + mH`` for the bare handle) of at least ``MASS_LIMITS_KG[0]``: a zero or
@@ -306,9 +308,10 @@ def check_body_masses(
             if not bad.any():
                 continue
             i = int(np.argmax(bad)) if np.ndim(mass) else None
-            shape = np.shape(mass)
-            pick = float if i is None else (lambda v: float(np.broadcast_to(np.asarray(v, float), shape)[i]))
-            values = ", ".join(f"{p} = {pick(params[p])!r} kg" for p in terms)
+            picked = [np.broadcast_to(np.asarray(params[p], float), np.shape(mass)) for p in terms]
+            values = ", ".join(
+                f"{p} = {float(v if i is None else v[i])!r} kg" for p, v in zip(terms, picked, strict=True)
+            )
             what = values if len(terms) == 1 else f"{' + '.join(terms)} ({values})"
             label = "" if i is None else (at(i) if at is not None else f"[{i}]")
             raise HavmjError(
@@ -341,8 +344,9 @@ def check_parameter_arrays(
             x = float(v[tuple(i)])
             if bad.any():
                 raise HavmjError(f"{where}: {name}{at}: must be a finite number >= 0 {unit(name)}, got {x!r}")
+            u = unit(name)
             raise HavmjError(
-                f"{where}: {name}{at}: {x!r} {unit(name)} is above havmj's limit of {maximum(name):g} {unit(name)}"
+                f"{where}: {name}{at}: {x!r} {u} is above havmj's limit of {maximum(name):g} {u}"
             )
         out[name] = v
     unknown = set(params) - set(TABLE1)

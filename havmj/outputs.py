@@ -137,7 +137,9 @@ def _check_ancestors(target: Path, folder: Path, what: str) -> None:
                 os.rmdir(tempfile.mkdtemp(prefix=_TMP_PREFIX, dir=q))
             except OSError as exc:
                 reason = exc.strerror or str(exc)
-                raise HavmjError(f"{what} {str(target)!r}: cannot create files in {str(q)!r}: {reason}") from None
+                raise HavmjError(
+                    f"{what} {str(target)!r}: cannot create files in {str(q)!r}: {reason}"
+                ) from None
             return
 
 

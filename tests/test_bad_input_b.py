@@ -46,23 +46,54 @@ EXP = ["exposure", "--tool", "grinder-illustrative", "--hours", "8", "-o", "{tmp
 CASES = [
     # parameter files: the element limits and the body-mass floor hold wherever --params is read
     ("iso-zero-mass", ["iso10819", "--params", PARAMS], 2, "m0 = 0.0 kg is the mass of body 'z0'"),
-    ("iso-huge-mass", ["iso10819", "--params", "{tmp}/huge_m0.toml"], 2, "m0: 1e+300 kg is above havmj's limit"),
-    ("iso-huge-k", ["iso10819", "--params", "{tmp}/huge_k4.toml"], 2, "k4: 1e+300 N/m is above havmj's limit"),
+    (
+        "iso-huge-mass",
+        ["iso10819", "--params", "{tmp}/huge_m0.toml"],
+        2,
+        "m0: 1e+300 kg is above havmj's limit",
+    ),
+    (
+        "iso-huge-k",
+        ["iso10819", "--params", "{tmp}/huge_k4.toml"],
+        2,
+        "k4: 1e+300 N/m is above havmj's limit",
+    ),
     ("iso-handle-no-mass", ["iso10819", "--params", "{tmp}/tiny_handle.toml"], 2, "mtf + mtp + mH"),
     ("exposure-huge-c", [*EXP, "--params", "{tmp}/huge_c4.toml"], 2, "c4: 1e+300 N s/m is above"),
     ("optimize-zero-mass", [*OPT, "--params", PARAMS], 2, "zero_m0.toml: m0 = 0.0 kg"),
     ("population-glove-huge-k", [*POP, "--glove", "{tmp}/huge_k4.toml"], 2, "k4: 1e+300 N/m"),
     # subjects: the same limits, named by the line of the file
-    ("subjects-zero-mass", [*POP[:2], "--out", "{tmp}/outdir", "--population", "{tmp}/subjects_zero.csv"],
-     2, "line 3: m0 = 0.0 kg"),
-    ("subjects-huge-k", [*POP[:2], "--out", "{tmp}/outdir", "--population", "{tmp}/subjects_huge.csv"],
-     2, "line 2: k0: 1e+300 N/m is above"),
-    ("subjects-tiny-mass", [*POP[:2], "--out", "{tmp}/outdir", "--population", "{tmp}/subjects_tiny.csv"],
-     2, "line 2: mp = 1e-300 kg"),
+    (
+        "subjects-zero-mass",
+        [*POP[:2], "--out", "{tmp}/outdir", "--population", "{tmp}/subjects_zero.csv"],
+        2,
+        "line 3: m0 = 0.0 kg",
+    ),
+    (
+        "subjects-huge-k",
+        [*POP[:2], "--out", "{tmp}/outdir", "--population", "{tmp}/subjects_huge.csv"],
+        2,
+        "line 2: k0: 1e+300 N/m is above",
+    ),
+    (
+        "subjects-tiny-mass",
+        [*POP[:2], "--out", "{tmp}/outdir", "--population", "{tmp}/subjects_tiny.csv"],
+        2,
+        "line 2: mp = 1e-300 kg",
+    ),
     # a tool with no vibration to speak of: no NaN TR_w, no infinite hours
-    ("exposure-tool-tiny", ["exposure", "--tool", "{tmp}/tool_tiny.csv", "--hours", "8"], 2, "a_hw = 1.6e-301"),
-    ("optimize-tool-tiny", [*OPT, "--objectives", "exposure:{tmp}/tool_tiny.csv,area_palm"], 2,
-     "below havmj's limit of 1e-06 m/s^2"),
+    (
+        "exposure-tool-tiny",
+        ["exposure", "--tool", "{tmp}/tool_tiny.csv", "--hours", "8"],
+        2,
+        "a_hw = 1.6e-301",
+    ),
+    (
+        "optimize-tool-tiny",
+        [*OPT, "--objectives", "exposure:{tmp}/tool_tiny.csv,area_palm"],
+        2,
+        "below havmj's limit of 1e-06 m/s^2",
+    ),
     # forces, levels and amplitudes: refused before numpy overflows
     ("iso-grip-huge", ["iso10819", "--grip", "1e300"], 2, "--grip: 1e+300 N is above havmj's limit"),
     ("iso-push-huge", ["iso10819", "--push", "1e12"], 2, "--push: 1000000000000.0 N is above"),
@@ -71,20 +102,38 @@ CASES = [
     ("iso-amplitude-huge", ["iso10819", "--amplitude", "1e300"], 2, "--amplitude: 1e+300 m is above"),
     ("iso-amplitude-tiny", ["iso10819", "--amplitude", "1e-300"], 2, "--amplitude: 1e-300 m is below"),
     # bounded before it starts: no pool of 100000 MuJoCo threads
-    ("optimize-workers-huge", [*OPT, "--validate-front", "--workers", "100000"], 2, "--workers: 100000 is above"),
+    (
+        "optimize-workers-huge",
+        [*OPT, "--validate-front", "--workers", "100000"],
+        2,
+        "--workers: 100000 is above",
+    ),
     # schedulers that cannot answer fail at once, before the search
-    ("optimize-scheduler-refused", [*OPT, "--validate-front", "--scheduler", "tcp://127.0.0.1:{port}"], 2,
-     "cannot connect to 'tcp://127.0.0.1:"),
-    ("optimize-scheduler-port", [*OPT, "--robust", "16", "--scheduler", "tcp://127.0.0.1:99999"], 2,
-     "port 1-65535"),
+    (
+        "optimize-scheduler-refused",
+        [*OPT, "--validate-front", "--scheduler", "tcp://127.0.0.1:{port}"],
+        2,
+        "cannot connect to 'tcp://127.0.0.1:",
+    ),
+    (
+        "optimize-scheduler-port",
+        [*OPT, "--robust", "16", "--scheduler", "tcp://127.0.0.1:99999"],
+        2,
+        "port 1-65535",
+    ),
     ("population-scheduler-refused", [*POP, "--scheduler", "tcp://127.0.0.1:{port}"], 2, "refused"),
     # output paths: empty (the current folder) or uncreatable, refused before any work
     ("optimize-out-empty", [*OPT[:-1], ""], 2, "--out '': empty path"),
     ("population-out-empty", [*POP[:-1], ""], 2, "--out '': empty path"),
     ("iso-o-empty", ["iso10819", "-o", ""], 2, "-o '': empty path"),
-    ("figures-out-proc", ["figures", "--out", "/proc/havmj-no-such-folder"], 2, "cannot create files in '/proc'"),
+    (
+        "figures-out-proc",
+        ["figures", "--out", "/proc/havmj-no-such-folder"],
+        2,
+        "cannot create files in '/proc'",
+    ),
     ("iso-o-proc", ["iso10819", "-o", "/proc/havmj-no-such-file.csv"], 2, "cannot create files in '/proc'"),
-]  # fmt: skip
+]
 
 
 def _free_port() -> int:
