@@ -45,8 +45,9 @@ from havmj.validate import DEFAULT_FREQS_HZ, TOLERANCE, Validation, validate, va
 #: Held-out hands on which every design of both fronts is compared (robust design).
 FRONT_HOLDOUT_HANDS = 1000
 
-#: The files a design run writes.
+#: The files a design run writes, and those it writes with a front validation or a robust design.
 FILES = ("pareto.csv", "summary.json", "pareto.png")
+OPTIONAL_FILES = ("front_validation.csv", "nominal_pareto.csv", "robust_comparison.png")
 
 
 #: Column-name suffix of each objective unit in ``pareto.csv`` (the ISO figures are ratios).
@@ -361,11 +362,12 @@ def run(
 
 def write_outputs(run: DesignRun, out: str | Path) -> list[Path]:
     """Write ``FILES`` (and ``front_validation.csv`` if the front was validated) into ``out``, all
-    or none (``havmj.outputs.output_dir``); returns the paths."""
+    or none (``havmj.outputs.output_dir``); an earlier run's ``OPTIONAL_FILES`` that this run does
+    not write are removed, so ``out`` holds one run. Returns the paths."""
     from havmj.figures import plot_pareto
 
     out = Path(out)
-    with outputs.output_dir(out) as tmp:
+    with outputs.output_dir(out, stale=OPTIONAL_FILES) as tmp:
         (tmp / "pareto.csv").write_text(pareto_csv(run.result))
         (tmp / "summary.json").write_text(outputs.to_json(run.summary()))
         plot_pareto(run.result).savefig(tmp / "pareto.png", dpi=120)

@@ -179,6 +179,10 @@ LIMITS: tuple[Limit, ...] = (
     Limit("MAX_SCALE", MAX_SCALE, "(dimensionless)", "rerun stores positions as float32", ""),
     Limit("MAX_TOOL_ACCEL_M_S2", MAX_TOOL_ACCEL_M_S2, "m/s^2", "far beyond any hand-held tool", ""),
     Limit("MAX_LEVEL_M_S2", MAX_LEVEL_M_S2, "m/s^2 (lowest 1e-6 m/s^2)", "a stepped-sine handle level", ""),
+    Limit("LEVEL_MIN_M_S2", LEVEL_MIN_M_S2, "m/s^2", "below it the harmonic balance's base amplitudes "
+          "underflow", ""),
+    Limit("TOOL_A_HW_MIN_M_S2", TOOL_A_HW_MIN_M_S2, "m/s^2 (W_h-weighted)", "no vibration to speak of; the "
+          "hours to the EU values overflow", ""),
     Limit("MAX_WORKERS", MAX_WORKERS, "threads or processes", "each costs memory and start-up time", ""),
     Limit("MAX_CV", MAX_CV, "(std/mean)", "a population's lognormal spread", ""),
     Limit("MEMORY_FRACTION", MEMORY_FRACTION, "of the available memory", "a job that does not fit "

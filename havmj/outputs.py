@@ -23,7 +23,7 @@ import shutil
 import signal
 import tempfile
 import threading
-from collections.abc import Iterator, Sequence
+from collections.abc import Iterable, Iterator, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -208,10 +208,15 @@ def _interrupt_after() -> Iterator[None]:
 
 
 @contextlib.contextmanager
-def output_dir(path: str | Path, what: str = "out") -> Iterator[Path]:
+def output_dir(path: str | Path, what: str = "out", stale: Iterable[str] = ()) -> Iterator[Path]:
     """Yield a temporary folder beside ``path``; when the block ends normally, move every file in it
     into ``path`` (creating it and sub-folders), each with an atomic rename. On any exception the
-    temporary folder is removed and ``path`` is untouched."""
+    temporary folder is removed and ``path`` is untouched.
+
+    ``stale``: names (relative to ``path``) of files this kind of job may write. Those an earlier run
+    left in ``path`` and this one did not write are removed with the moves, so the folder never
+    mixes two runs (a ``front_validation.csv`` beside the ``summary.json`` of a run without one).
+    Other files in ``path`` are never touched."""
     target = check_folder(path, what)
     try:
         target.parent.mkdir(parents=True, exist_ok=True)
@@ -225,12 +230,16 @@ def output_dir(path: str | Path, what: str = "out") -> Iterator[Path]:
             dest = target / f.relative_to(tmp)
             if dest.is_dir():
                 raise HavmjError(f"{what} {str(dest)!r}: is a folder, cannot replace it with a file")
+        written = {f.relative_to(tmp) for f in files}
+        old = [target / n for n in stale if Path(n) not in written and (target / n).is_file()]
         with _interrupt_after():  # a Ctrl-C here would leave a mix of old and new files
             for f in files:
                 dest = target / f.relative_to(tmp)
                 dest.parent.mkdir(parents=True, exist_ok=True)
                 _keep_mode(dest, f)
                 os.replace(f, dest)
+            for f in old:
+                f.unlink()
     except OSError as exc:
         raise HavmjError(f"{what} {str(target)!r}: cannot write: {exc.strerror or exc}") from None
     finally:

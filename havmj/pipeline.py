@@ -236,6 +236,17 @@ class JobResult:
     seconds: float
 
 
+#: Figures only some runs render (with a robust design, with the grip study), as PNG and SVG.
+OPTIONAL_FIGURES = tuple(f"{k}.{e}" for k in ("robust_comparison", "grip_study") for e in ("png", "svg"))
+#: What an earlier ``report`` or ``demo`` may have left that this run does not write
+#: (``outputs.output_dir``'s ``stale``): the optional figures, the optional design files, and a
+#: robust design's folder.
+_STALE_FIGURES = tuple(f"figures/{n}" for n in OPTIONAL_FIGURES)
+_STALE_DESIGN = tuple(f"optimize/{n}" for n in design.OPTIONAL_FILES) + tuple(
+    f"robust/{n}" for n in (*design.FILES, *design.OPTIONAL_FILES)
+)
+
+
 def _moved(tmp: Path, out: Path) -> tuple[Path, ...]:
     return tuple(out / p.relative_to(tmp) for p in sorted(tmp.rglob("*")) if p.is_file())
 
@@ -247,7 +258,7 @@ def figures(
     design and grip study (which take about a minute more)."""
     t0 = time.perf_counter()
     analysis = analyse(step, **(_EXTRA if extra else {}))
-    with outputs.output_dir(out) as tmp:
+    with outputs.output_dir(out, stale=OPTIONAL_FIGURES) as tmp:
         render_figures(tmp, analysis, step, dpi=dpi, svg=svg)
         files = _moved(tmp, Path(out))
     return JobResult(analysis, Path(out), files, time.perf_counter() - t0)
@@ -258,7 +269,7 @@ def report(out: str | Path, step: Step, *, extra: bool = False) -> JobResult:
     ``extra`` also the demo's robust design and grip study."""
     t0 = time.perf_counter()
     analysis = analyse(step, **(_EXTRA if extra else {}))
-    with outputs.output_dir(out) as tmp:
+    with outputs.output_dir(out, stale=_STALE_FIGURES + _STALE_DESIGN) as tmp:
         design.write_outputs(analysis.design, tmp / "optimize")
         made = render_figures(tmp / "figures", analysis, step)
         write_report(tmp / "report.html", analysis, made)
@@ -283,7 +294,7 @@ def demo(
 
     t0 = time.perf_counter()
     out = outputs.check_folder(out)
-    with outputs.output_dir(out) as tmp:
+    with outputs.output_dir(out, stale=_STALE_FIGURES + _STALE_DESIGN) as tmp:
         step("generate the MJCF models (MjSpec) into mjcf/")
         mjcf.write_all(tmp / "mjcf")
         analysis = analyse(step, validate_front=True, robust=robust, grip=grip)

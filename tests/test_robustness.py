@@ -385,6 +385,7 @@ def test_every_limit_is_listed_once_and_the_draft_shows_them_all():
                     "_MAX_N_S_PER_M",
                     "_MIN_N_PER_M",
                     "_MIN_N_S_PER_M",
+                    "_MIN_M_S2",
                     "_FRACTION",
                 )
             )
@@ -393,3 +394,34 @@ def test_every_limit_is_listed_once_and_the_draft_shows_them_all():
     listed = [lim.name for lim in limits.LIMITS]
     assert len(listed) == len(set(listed)) and constants == set(listed)
     assert limits.markdown_table() in (ROOT / "docs" / "robustness.md").read_text()
+
+
+def test_an_output_folder_holds_one_run(tmp_path):
+    """``outputs.output_dir(stale=...)``: the files of an earlier run that this run does not write go
+    with the moves; other files stay; a failed run changes nothing."""
+    from havmj import outputs
+
+    out = tmp_path / "out"
+    out.mkdir()
+    (out / "front_validation.csv").write_text("old front check\n")
+    (out / "summary.json").write_text('{"old": true}\n')
+    (out / "notes.txt").write_text("mine\n")
+    before = {p.name: p.read_bytes() for p in out.iterdir()}
+    with pytest.raises(RuntimeError), outputs.output_dir(out, stale=("front_validation.csv",)) as tmp:
+        (tmp / "summary.json").write_text('{"new": true}\n')
+        raise RuntimeError("the run fails")
+    assert {p.name: p.read_bytes() for p in out.iterdir()} == before
+    with outputs.output_dir(out, stale=("front_validation.csv", "robust_comparison.png")) as tmp:
+        (tmp / "summary.json").write_text('{"new": true}\n')
+    assert sorted(p.name for p in out.iterdir()) == ["notes.txt", "summary.json"]
+    assert (out / "summary.json").read_text() == '{"new": true}\n' and (
+        out / "notes.txt"
+    ).read_text() == "mine\n"
+
+
+def test_optimize_without_the_front_check_removes_the_earlier_front_check(tmp_path, cli):
+    out = tmp_path / "o"
+    small = ("optimize", "-q", "--pop", "8", "--gens", "2", "--out", str(out))
+    assert cli(*small, "--validate-front")[0] == 0 and (out / "front_validation.csv").is_file()
+    assert cli(*small)[0] == 0
+    assert sorted(p.name for p in out.iterdir()) == ["pareto.csv", "pareto.png", "summary.json"]
