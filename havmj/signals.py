@@ -99,8 +99,8 @@ def settling_time(decay_rate: float, tolerance: float = 1e-9) -> float:
     """Time in s for a transient decaying as ``exp(-decay_rate t)`` to fall below ``tolerance``."""
     if not decay_rate > 0:
         raise HavmjError(
-            f"settling time: the slowest mode does not decay (decay rate {decay_rate!r} 1/s: an undamped "
-            "mode), so the response never settles; add damping to it"
+            f"settling time: the slowest mode does not decay (decay rate {decay_rate + 0.0!r} 1/s: an "
+            "undamped mode), so the response never settles; add damping to it"
         )
     t = float(np.log(1 / tolerance) / decay_rate)
     if not math.isfinite(t):
