@@ -47,6 +47,9 @@ HARMONICS = 5
 MIN_SAMPLES = 512
 #: Default largest residual relative to the forcing (N per N).
 RTOL = 1e-10
+#: Round-off of the static forces, relative to the largest (``_Problem.roundoff``): 1000 eps, above
+#: what the AFT and the static equilibrium leave (about 220 eps measured on ISO's 80 N preload).
+ROUNDOFF = 1e3 * np.finfo(float).eps
 #: Newton iterations per frequency before a continuation step is halved.
 MAX_ITER = 40
 #: Largest number of halvings of a continuation step.
@@ -280,6 +283,12 @@ class _Problem:
         drhs = self.forcing(w, np.ones_like(z0)) - self.forcing(w, np.zeros_like(z0))
         return R, L + J, dz0 - drhs
 
+    def roundoff(self, sc: np.ndarray) -> np.ndarray:
+        """Residual ``(F, nh n)`` that round-off alone leaves under the static forces, over the
+        force scales ``sc``: ``ROUNDOFF`` times the largest static force (N). A small vibration on a
+        large preload (1e-12 m on 80 N) cannot be solved below it; Newton stops there."""
+        return ROUNDOFF * np.max(np.abs(self.F), initial=0.0) / sc
+
     def scale(self, w, z0):
         """Force scale in N of each equation, ``(F, nh n)``: the dynamic forcing
         ``|Z0| |kb + i w cb|`` for the harmonics, and the larger of it and the static forces for
@@ -330,7 +339,12 @@ def _newton(
     sc = prob.scale(w, base(u, every))
     R, J = evaluate(u, every, sc)
     it = np.zeros(Fn, int)
-    done = np.max(np.abs(R), axis=1) <= 1e-3 * tol
+
+    def roundoff(sc: np.ndarray) -> np.ndarray:  # and none for the target equation
+        fl = prob.roundoff(sc)
+        return fl if target is None else np.concatenate([fl, np.zeros((fl.shape[0], 1))], axis=1)
+
+    done = np.all(np.abs(R) <= np.maximum(1e-3 * tol, roundoff(sc)), axis=1)
     for _ in range(max_iter):
         a = np.flatnonzero(~done)
         if a.size == 0:
@@ -363,13 +377,13 @@ def _newton(
         R[:, :m] *= sc / sc_new
         J[:, :m] *= (sc / sc_new)[:, :, None]
         sc = sc_new
-        done = np.max(np.abs(R), axis=1) <= 1e-3 * tol
+        done = np.all(np.abs(R) <= np.maximum(1e-3 * tol, roundoff(sc)), axis=1)
         done[stalled] = True  # no further descent: round-off reached, or failed (checked below)
     X = u[:, :m]
     if target is not None:
         z0 = u[:, m]
     res_hb = np.max(np.abs(prob.residual(X, w, z0, L, jacobian=False)[0]), axis=1)
-    converged = np.max(np.abs(R), axis=1) <= tol
+    converged = np.all(np.abs(R) <= np.maximum(tol, roundoff(sc)), axis=1)
     if target is not None:
         converged &= z0 >= 0
     return X, z0, res_hb, it, converged

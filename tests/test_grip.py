@@ -41,6 +41,16 @@ def test_small_level_is_the_tangent_model(preloaded):
     assert contact_margin(r.response)[0].shape == (f.size, 2)
 
 
+def test_a_vibration_at_the_round_off_of_the_preload_is_the_tangent_model(preloaded):
+    """Z0 = 1e-12 m on ISO's 80 N preload: Newton cannot go below the preload's round-off (it used to
+    fail there, after seconds, advising a smaller amplitude); stopped there, the band values are the
+    tangent model's."""
+    r = iso_at_level(preloaded.mechanism, model("bare", "paper-optimum"), amplitude=1e-12, harmonics=3)
+    lin = iso10819(preloaded.tangent, model("bare", "paper-optimum"))
+    np.testing.assert_allclose(r.iso.tr, lin.tr, rtol=1e-6)
+    assert r.tr_m == pytest.approx(float(lin.tr_m), rel=1e-6)
+
+
 def test_the_linear_models_match_the_iso_module():
     """Without a law and preload, the study's linear values are analytics.iso's, which reproduces
     READINGS.md's lab reference (Table 1's glove 0.97 / 0.64, the paper's optimum 0.77 / 0.30)."""
