@@ -201,13 +201,19 @@ class Engine:
         self.client = self.cluster = None
         if not self._own_client:
             client = None
-        for obj in (client, cluster):
-            if obj is None:
-                continue
-            try:
-                obj.close(timeout=CLOSE_TIMEOUT_S)
-            except BaseException:  # closing after an interrupt must not raise
-                pass
+        # After a lost scheduler the client's cancelled reconnection logs a traceback: not for users.
+        if getattr(self, "_lost", False):
+            logging.disable(logging.CRITICAL)
+        try:
+            for obj in (client, cluster):
+                if obj is None:
+                    continue
+                try:
+                    obj.close(timeout=CLOSE_TIMEOUT_S)
+                except BaseException:  # closing after an interrupt must not raise
+                    pass
+        finally:
+            logging.disable(logging.NOTSET)
         _end_processes(self._pids)
         self._pids = set()
 
@@ -299,10 +305,32 @@ class Engine:
                 done += tasks[i][2]
                 if progress is not None:
                     progress(done, total)
-        except BaseException:
-            self.client.cancel(futures)
+        except BaseException as exc:
+            lost = _connection_lost(exc)
+            try:
+                self.client.cancel(futures)
+            except Exception:  # the cluster is gone: nothing left to cancel
+                if not lost:
+                    raise
+            if lost:
+                self._lost = True
+                where = self.scheduler if isinstance(self.scheduler, str) else "the local cluster"
+                raise HavmjError(
+                    f"scheduler: lost the connection to {where} during the job ({type(exc).__name__}); "
+                    "nothing was written; re-run when the cluster is back"
+                ) from None
             raise
         return out
+
+
+def _connection_lost(exc: BaseException) -> bool:
+    """Whether ``exc`` says the cluster went away (scheduler or its connection), not a task's error."""
+    from distributed.client import FutureCancelledError
+    from distributed.comm.core import CommClosedError
+
+    if isinstance(exc, CommClosedError):
+        return True
+    return isinstance(exc, FutureCancelledError) and "connection" in str(exc).lower()
 
 
 def run(

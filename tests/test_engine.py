@@ -136,6 +136,37 @@ def test_ctrl_c_ends_a_long_job_promptly_and_leaves_no_process():
     assert alive == []
 
 
+def test_a_scheduler_that_dies_mid_job_is_one_line_not_a_defect(caplog):
+    """The scheduler is killed while its worker runs a job: the caller gets one ``HavmjError``
+    naming the address (the CLI's exit 2), within seconds, no traceback is logged (the client's
+    cancelled reconnection logs one), and no process is left."""
+    import logging
+    import threading
+
+    port = free_port()
+    address = f"tcp://127.0.0.1:{port}"
+    procs = [dask_cli("scheduler", "--host", "127.0.0.1", "--port", str(port), "--no-dashboard")]
+    try:
+        procs.append(dask_cli("worker", address, "--nthreads", "1", "--no-dashboard", "--host", "127.0.0.1"))
+        wait_for_workers(address, 1)
+        started = threading.Event()
+
+        def tick(done, total):
+            started.set()
+
+        threading.Thread(target=lambda: started.wait(60) and procs[0].kill(), daemon=True).start()
+        t0 = time.monotonic()
+        with pytest.raises(HavmjError, match=f"lost the connection to {address}"), Engine(address) as engine:
+            engine.map(time.sleep, [0.05] * 2000, chunk=1, progress=tick)
+        assert time.monotonic() - t0 < 30
+        assert not [
+            r for r in caplog.records if r.levelno >= logging.ERROR and r.name.startswith("distributed")
+        ]
+    finally:
+        alive = stop_all(procs)
+    assert alive == []
+
+
 def test_chunk_size_rule():
     assert chunk_size(100_000, 2, 1e-4) == 3000  # 0.3 s of work per task
     assert chunk_size(10_000, 2, 1e-4) == 1250  # ... but at least 4 tasks per worker
