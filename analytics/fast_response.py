@@ -207,7 +207,7 @@ def output_integrals(
     system : ``N`` designs (any leading axes), ``(..., n, n)``.
     freq_hz : frequency grid in Hz, ``(F,)``.
     dofs : the ``K`` output DOFs of ``system``.
-    weights : ``(F,)``, e.g. ``analytics.optimize.trapezoid_weights(freq_hz)`` (Hz).
+    weights : ``(F,)``, e.g. ``analytics.hbm.trapezoid_weights(freq_hz)`` (Hz).
     scale : ``(K, F)`` factor on ``|Z|`` (default 1), e.g. ``1 / |Z_bare|`` of one fixed hand.
     reference, reference_of, reference_dofs : optional second batch of systems ``(R, m, m)`` whose
         DOFs ``reference_dofs`` divide ``|Z|``: design ``i`` (in flattened order) is divided by

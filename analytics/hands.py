@@ -16,8 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from analytics.fast_response import output_integrals
-from analytics.hbm import FINGER, PALM, check_frequencies, frequency_grid
-from analytics.optimize import trapezoid_weights
+from analytics.hbm import FINGER, PALM, check_frequencies, frequency_grid, trapezoid_weights
 from havmj.errors import HavmjError
 from havmj.hand_arm import BARE, GLOVE_PARAMETERS, GLOVED, TABLE1, unit
 

@@ -232,3 +232,13 @@ def area(freq_hz: np.ndarray, curve: np.ndarray) -> np.ndarray:
             f"got {f[:5].tolist()}{' ...' if f.size > 5 else ''}"
         )
     return np.trapezoid(curve, f, axis=-1)
+
+
+def trapezoid_weights(freq_hz: np.ndarray) -> np.ndarray:
+    """Weights ``w`` ``(F,)`` in Hz such that ``curve @ w`` is the trapezoid-rule area over ``freq_hz``."""
+    f = np.asarray(freq_hz, float)
+    d = np.diff(f)
+    w = np.zeros_like(f)
+    w[:-1] += d / 2
+    w[1:] += d / 2
+    return w

@@ -26,7 +26,6 @@ from __future__ import annotations
 import time
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, fields
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -37,31 +36,27 @@ from pymoo.operators.mutation.pm import PM
 from pymoo.optimize import minimize
 
 from analytics import iso
+from analytics.bounds import Bounds, paper_bounds
 from analytics.fast_response import output_integrals, output_magnitude
-from analytics.hbm import FINGER, PALM, frequency_grid, frequency_response, relative_transmissibility
+from analytics.hbm import (
+    FINGER,
+    PALM,
+    frequency_grid,
+    frequency_response,
+    relative_transmissibility,
+    trapezoid_weights,
+)
 from analytics.modes import modes
 from havmj.errors import HavmjError, check_integer, check_number
 from havmj.hand_arm import (
     BARE,
-    GLOVE_LOWER,
     GLOVE_PARAMETERS,
-    GLOVE_UPPER,
     GLOVED,
     PAPER_OPTIMUM,
     TABLE1,
     glove_parameters,
-    unit,
 )
-from havmj.limits import (
-    DAMPING_MIN_N_S_PER_M,
-    EVALUATION_SECONDS,
-    MAX_OPTIMIZE_SECONDS,
-    MAX_POP,
-    SORT_SECONDS,
-    STIFFNESS_MIN_N_PER_M,
-    check_time,
-)
-from havmj.mechanism import DAMPING_MAX_N_S_PER_M, MASS_LIMITS_KG, STIFFNESS_MAX_N_PER_M, read_toml
+from havmj.limits import EVALUATION_SECONDS, MAX_OPTIMIZE_SECONDS, MAX_POP, SORT_SECONDS, check_time
 
 #: The default objectives (the paper's pair), in the order of the columns of ``F``.
 OBJECTIVES = ("area_palm", "area_finger")
@@ -120,23 +115,8 @@ def parse_objectives(spec: str | tuple[str, ...] | list[str]) -> tuple[str, str]
 #: Table 1's glove as a vector in ``GLOVE_PARAMETERS`` order (outside the bounds, ERRATA point 6).
 TABLE1_GLOVE = np.array([TABLE1[p] for p in GLOVE_PARAMETERS], float)
 
-#: Largest bound a glove parameter may have, by unit: the hub's documented limits.
-VALUE_LIMITS = {"kg": MASS_LIMITS_KG[1], "N/m": STIFFNESS_MAX_N_PER_M, "N s/m": DAMPING_MAX_N_S_PER_M}
-#: Smallest nonzero stiffness and damping a design may take (a link's limits, ``havmj.limits``).
-NONZERO_MIN = {"N/m": STIFFNESS_MIN_N_PER_M, "N s/m": DAMPING_MIN_N_S_PER_M}
-
 #: Algorithms ``optimize`` knows, by CLI name.
 ALGORITHMS = ("nsga2", "nsga3", "smsemoa", "spea2")
-
-BOUNDS_HELP = """\
-Bounds file (TOML): one entry per glove parameter to change, 'name = [lower, upper]' in SI units
-(masses mg1..mg6 in kg, stiffnesses k4..k7 in N/m, dampings c4..c7 in N s/m); parameters not listed
-keep the paper's bounds. Values must be finite and >= 0 with lower <= upper (lower == upper fixes
-the parameter), and at most havmj's limits (1e6 kg, 1e12 N/m, 1e9 N s/m); a stiffness or damping
-range is [0, 0] (none) or starts at 1e-9 or more. Example:
-    mg5 = [0.0, 0.0]        # no glove mass on the handle side
-    k4 = [1e5, 5e5]         # N/m
-"""
 
 
 def objective_tools(objectives: tuple[str, ...]) -> dict[str, iso.ToolSpectrum]:
@@ -238,76 +218,7 @@ ROBUST_HANDS = 64
 HOLDOUT_HANDS = 10_000
 
 
-# --- bounds -------------------------------------------------------------------------------------
-@dataclass(frozen=True)
-class Bounds:
-    """Box bounds on the 14 glove parameters, ``lower`` and ``upper`` ``(14,)`` in SI units."""
-
-    lower: np.ndarray
-    upper: np.ndarray
-    source: str = "paper Eq. (24)"
-
-    def to_dict(self) -> dict[str, list[float]]:
-        """``{name: [lower, upper]}`` in ``GLOVE_PARAMETERS`` order (SI units)."""
-        return {
-            p: [float(lo), float(hi)]
-            for p, lo, hi in zip(GLOVE_PARAMETERS, self.lower, self.upper, strict=True)
-        }
-
-    def contains(self, x: np.ndarray) -> np.ndarray:
-        """Whether each design of ``x`` ``(..., 14)`` lies within the bounds, shape ``(...)``."""
-        x = np.asarray(x, float)
-        return np.all((x >= self.lower) & (x <= self.upper), axis=-1)
-
-
-def paper_bounds() -> Bounds:
-    """The paper's bounds ``{lb}, {ub}`` (Eq. 24)."""
-    return Bounds(GLOVE_LOWER.copy(), GLOVE_UPPER.copy())
-
-
-def bounds_from_dict(data: Mapping[str, Any], where: str = "bounds") -> Bounds:
-    """Bounds from ``{name: [lower, upper]}`` (SI units) over the paper's; see ``BOUNDS_HELP``."""
-    lower, upper = GLOVE_LOWER.copy(), GLOVE_UPPER.copy()
-    for name, value in data.items():
-        if name not in GLOVE_PARAMETERS:
-            raise HavmjError(
-                f"{where}: unknown glove parameter {name!r} (expected one of {', '.join(GLOVE_PARAMETERS)})"
-            )
-        u = unit(name)
-        if not isinstance(value, list) or len(value) != 2:
-            raise HavmjError(f"{where}: {name} must be [lower, upper] in {u}, got {value!r}")
-        pair = [
-            check_number(v, f"{where}: {name} {label}", u, positive=False, high=VALUE_LIMITS[u])
-            for label, v in zip(("lower", "upper"), value, strict=True)
-        ]
-        if pair[0] > pair[1]:
-            raise HavmjError(f"{where}: {name} lower {pair[0]!r} {u} > upper {pair[1]!r} {u}")
-        if u in NONZERO_MIN and pair[0] < NONZERO_MIN[u] and pair[1] > 0:
-            raise HavmjError(
-                f"{where}: {name} = [{pair[0]!r}, {pair[1]!r}] {u} reaches below havmj's smallest nonzero "
-                f"value of {NONZERO_MIN[u]:g} {u}; give a lower bound of at least that, or [0, 0] for none"
-            )
-        i = GLOVE_PARAMETERS.index(name)
-        lower[i], upper[i] = pair
-    return Bounds(lower, upper, source=where)
-
-
-def load_bounds(path: str | Path) -> Bounds:
-    """Read a bounds TOML file (format in ``BOUNDS_HELP``); any problem is a one-line ``HavmjError``."""
-    return bounds_from_dict(read_toml(path), where=str(path))
-
-
 # --- the problem --------------------------------------------------------------------------------
-def trapezoid_weights(freq_hz: np.ndarray) -> np.ndarray:
-    """Weights ``w`` ``(F,)`` in Hz such that ``curve @ w`` is the trapezoid-rule area over ``freq_hz``."""
-    f = np.asarray(freq_hz, float)
-    d = np.diff(f)
-    w = np.zeros_like(f)
-    w[:-1] += d / 2
-    w[1:] += d / 2
-    return w
-
-
 class GloveProblem(Problem):
     """pymoo problem: 14 glove parameters -> two objectives (default: the areas under the relative
     palm and finger curves, Hz).

@@ -22,8 +22,8 @@ from collections.abc import Mapping
 import numpy as np
 from pymoo.core.problem import Problem
 
+from analytics.bounds import Bounds, paper_bounds
 from analytics.hbm import frequency_grid, relative_transmissibility
-from analytics.optimize import Bounds, paper_bounds
 from havmj.errors import HavmjError
 from havmj.hand_arm import BARE, GLOVE_PARAMETERS, GLOVED, TABLE1
 

@@ -704,15 +704,6 @@ def population_data(run, bins: int = 40) -> PopulationHistograms:
     return PopulationHistograms(title, tuple(panels))
 
 
-def population_figure_data(glove=None, n: int = 10_000, seed: int = 1) -> PopulationHistograms:
-    """:func:`population_data` of ``glove`` (a set name, a file, a mapping or a design ``(14,)``,
-    e.g. a front's knee; default the paper's optimum) on ``n`` hands of the built-in illustrative
-    population (not measured), seeded: what the README and the report show."""
-    from havmj import population
-
-    return population_data(population.run("paper-optimum" if glove is None else glove, n=n, seed=seed))
-
-
 def plot_population(data: PopulationHistograms) -> Figure:
     """One histogram per metric, the nominal hand (black) and the 5th/50th/95th percentiles (grey
     dashed) marked, and the ISO 10819 limit (red) on TR_M and TR_H."""

@@ -50,7 +50,7 @@ from havmj.mjcf import nice_step
 from havmj.mjcf_read import HAVMJ_HISTORY, INTERP, MjcfFile, inspect, set_havmj_history
 from havmj.signals import settling_time
 from havmj.simulate import SETTLE_TOLERANCE, Simulator, plan, steady_state
-from havmj.validate import TOLERANCE, Validation, relative_error
+from havmj.validate import TOLERANCE, Validation, relative_error, validate_many
 
 #: Order of accuracy of each integrator MuJoCo offers (the error of a linear model falls as dt^p).
 ORDER = {"RK4": 4, "Euler": 1, "implicit": 1, "implicitfast": 1}
@@ -663,7 +663,6 @@ def validate_family(
     import time
 
     from analytics.modes import natural_frequencies
-    from havmj.validate import validate_many
     from havmj.variants import read_manifest
 
     tol = _check_tolerance(tolerance)
@@ -690,7 +689,9 @@ def validate_family(
         f"family folder {str(directory)!r}", seconds, MAX_MUJOCO_SECONDS,
         f"MuJoCo runs of {len(rows)} members at their own steps", "use fewer or higher frequencies",
     )  # fmt: skip
-    checks = validate_many([str(r.file) for r in rows], freq, workers=workers, tolerance=tol)
+    checks = validate_many(
+        [str(r.file) for r in rows], freq, workers=workers, as_is=validate_as_is, tolerance=tol
+    )
     results = []
     for row, ok, check in zip(rows, match, checks, strict=True):
         v = check.validation

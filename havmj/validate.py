@@ -205,26 +205,18 @@ def check_solve_ivp(mech: Mechanism, freq_hz: np.ndarray) -> float:
     )  # fmt: skip
 
 
-def validate_one(item: Mechanism | str | Path, freq_hz: np.ndarray | list[float], **kwargs: Any) -> Any:
-    """``validate`` for a mechanism (a ``Validation``); for an MJCF file path, the file as it stands,
-    with its own time step, integrator and control history (a ``FileValidation``, see
-    ``havmj.mjcf_validate.validate_as_is``)."""
-    if isinstance(item, Mechanism):
-        return validate(item, freq_hz, **kwargs)
-    from havmj.mjcf_validate import validate_as_is
-
-    return validate_as_is(item, freq_hz, **kwargs)
-
-
 #: ``validate`` settings the batched path of ``validate_many`` understands.
 _BATCH_SETTINGS = {"tolerance", "timestep", "solve_ivp"}
 
 
-def _validate_item(item: Mechanism | str | Path, freq_hz, method: str, **kwargs: Any) -> Any:
-    """``validate_one`` with ``method`` for a mechanism (a file is run as it stands)."""
+def _validate_item(item: Mechanism | str | Path, freq_hz, method: str, as_is=None, **kwargs: Any) -> Any:
+    """``validate`` with ``method`` for a mechanism; ``as_is(item, freq_hz, **kwargs)`` for anything
+    else (an MJCF file run as it stands)."""
     if isinstance(item, Mechanism):
         return validate(item, freq_hz, method=method, **kwargs)
-    return validate_one(item, freq_hz, **kwargs)
+    if as_is is None:
+        raise HavmjError(f"validate_many: expected a Mechanism, got {item!r} (files need as_is)")
+    return as_is(item, freq_hz, **kwargs)
 
 
 def validate_many(
@@ -235,11 +227,13 @@ def validate_many(
     scheduler: str | None = None,
     progress: Callable[[int, int], None] | None = None,
     method: str = "transient",
+    as_is: Callable[..., Any] | None = None,
     **kwargs: Any,
 ) -> list[Any]:
-    """``validate`` for many mechanisms (e.g. every design of a Pareto front), in input order; an
-    item that is a path is an MJCF file, validated as it stands (``validate_one``: a
-    ``FileValidation`` instead of a ``Validation``).
+    """``validate`` for many mechanisms (e.g. every design of a Pareto front), in input order. An item
+    that is not a ``Mechanism`` goes to ``as_is(item, freq_hz, **kwargs)``, a module-level function
+    (workers import it): ``havmj.mjcf_validate`` passes ``validate_as_is`` for MJCF files run as they
+    stand (a ``FileValidation`` instead of a ``Validation``).
 
     Without ``scheduler``, the mechanisms run in this process with ``method="transient"`` (the
     default: MuJoCo's free response fitted instead of settling, ``havmj.simulate``) as batched,
@@ -247,14 +241,14 @@ def validate_many(
     results are those of ``validate(mech, freq_hz, method="transient")`` exactly. Files (and other
     methods) go to a local dask.distributed cluster of ``workers`` processes (one at a time when
     ``workers == 1``). With ``scheduler`` (``tcp://host:port``) every item goes to that running
-    cluster, one per task (``havmj.engine``). ``kwargs`` go to ``validate`` / ``validate_one``;
+    cluster, one per task (``havmj.engine``). ``kwargs`` go to ``validate`` / ``as_is``;
     ``progress(done, total)`` counts items.
     """
     from havmj.engine import run
 
     check_integer(workers, "workers", 1)
     items = list(mechs)
-    job = functools.partial(_validate_item, freq_hz=freq_hz, method=method, **kwargs)
+    job = functools.partial(_validate_item, freq_hz=freq_hz, method=method, as_is=as_is, **kwargs)
     if scheduler is not None:
         # One item per task: each costs far more than a task's scheduling round trip.
         return run(job, items, scheduler=scheduler, chunk=1, progress=progress)

@@ -11,8 +11,8 @@ import analytics.fast_response as fr
 from analytics import kernel
 from analytics.fast_response import output_integrals
 from analytics.hands import HAND_PARAMETERS, glove_on_hands
-from analytics.hbm import frequency_grid, relative_transmissibility
-from analytics.optimize import TABLE1_GLOVE, GloveProblem, trapezoid_weights
+from analytics.hbm import frequency_grid, relative_transmissibility, trapezoid_weights
+from analytics.optimize import TABLE1_GLOVE, GloveProblem
 from havmj.errors import HavmjError
 from havmj.hand_arm import BARE, GLOVE_LOWER, GLOVE_UPPER, GLOVED, PAPER_OPTIMUM, TABLE1, glove_parameters
 

@@ -11,25 +11,23 @@ import pytest
 import scipy.linalg
 
 import analytics.fast_response as fr
+from analytics.bounds import bounds_from_dict, load_bounds
 from analytics.fast_response import output_magnitude, output_response
-from analytics.hbm import frequency_grid, frequency_response, relative_transmissibility
+from analytics.hbm import frequency_grid, frequency_response, relative_transmissibility, trapezoid_weights
 from analytics.modes import state_matrix
 from analytics.optimize import (
     ALGORITHMS,
     TABLE1_GLOVE,
     GloveProblem,
     OptimizeSettings,
-    bounds_from_dict,
     dominates,
     hypervolume,
     knee_index,
-    load_bounds,
     non_dominated,
     optimize,
     paper_bounds,
     plain_areas,
     recheck,
-    trapezoid_weights,
 )
 from havmj.cli import main
 from havmj.design import column

@@ -325,9 +325,10 @@ def test_cli_bad_scheduler_address_is_one_line(cli, tmp_path):
 
 
 def test_population_figure_for_the_report_is_the_illustrative_population(assert_real_png, tmp_path):
-    from havmj.figures import plot_population, population_figure_data, save
+    from havmj import population
+    from havmj.figures import plot_population, population_data, save
 
-    d = population_figure_data(n=50, seed=2)
+    d = population_data(population.run("paper-optimum", n=50, seed=2))
     assert "paper-optimum on 50 hands (illustrative.toml, seed 2)" in d.title
     assert sum(h.counts.sum() for h in d.panels) == 6 * 50
     (png,) = save(plot_population(d), tmp_path, "population", ("png",))

@@ -5,15 +5,14 @@ from __future__ import annotations
 import argparse
 import sys
 
+from analytics.bounds import BOUNDS_HELP, load_bounds
 from analytics.optimize import (
     ALGORITHMS,
-    BOUNDS_HELP,
     DEFAULTS,
     HOLDOUT_HANDS,
     ROBUST_HANDS,
     OptimizeSettings,
     hypervolume_unit,
-    load_bounds,
     objective_unit,
     parse_objectives,
 )
