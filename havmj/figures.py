@@ -699,7 +699,7 @@ def population_data(run, bins: int = 40) -> PopulationHistograms:
         )
     title = (
         f"glove {run.glove} on {run.n} hands ({run.population.get('source', '')}, seed {run.seed}): "
-        f"{100 * m.pass_fraction:.1f}% meet ISO 10819 (model-based estimate)"
+        f"{outputs.percent(m.pass_fraction)} meet ISO 10819 (model-based estimate)"
     )
     return PopulationHistograms(title, tuple(panels))
 

@@ -678,8 +678,13 @@ class Mechanism:
 
     @classmethod
     def load(cls, path: str | Path) -> Mechanism:
-        """Read a mechanism TOML file; any problem raises a one-line ``HavmjError``."""
-        return cls.from_dict(read_toml(path), source=str(path))
+        """Read a mechanism TOML file; any problem raises a one-line ``HavmjError`` naming the file."""
+        try:
+            return cls.from_dict(read_toml(path), source=str(path))
+        except HavmjError as exc:
+            if str(path) in str(exc):
+                raise
+            raise HavmjError(f"{path}: {exc}", exc.params) from None
 
 
 def read_toml(path: str | Path) -> dict[str, Any]:

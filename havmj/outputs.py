@@ -244,3 +244,16 @@ def output_dir(path: str | Path, what: str = "out", stale: Iterable[str] = ()) -
         raise HavmjError(f"{what} {str(target)!r}: cannot write: {exc.strerror or exc}") from None
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
+
+
+def percent(fraction: float) -> str:
+    """A share as a percentage that never rounds a few cases away: 2 of 10^4 is ``0.02%``, not
+    ``0.0%``; 9998 of 10^4 is ``99.98%``, not ``100.0%``; otherwise one decimal."""
+    p = 100.0 * float(fraction)
+    if p in (0.0, 100.0) or not math.isfinite(p):
+        return f"{p:.0f}%"
+    if p < 1:
+        return f"{p:.2g}%"
+    if p > 99:
+        return f"{p:.{max(1, -math.floor(math.log10(100 - p) + 1e-9))}f}%"
+    return f"{p:.1f}%"

@@ -721,8 +721,9 @@ class PopulationRun:
                 f"{s['nominal_hand'][name]:9.4g}"
             )
         lines.append(
-            f"meets ISO 10819 (TR_M <= 0.90 and TR_H <= 0.60): {100 * s['pass_fraction']:.1f}% of hands "
-            f"(+- {100 * s['pass_fraction_std_error']:.1f}%); nominal hand: "
+            "meets ISO 10819 (TR_M <= 0.90 and TR_H <= 0.60): "
+            f"{outputs.percent(s['pass_fraction'])} of hands "
+            f"(+- {outputs.percent(s['pass_fraction_std_error'])}); nominal hand: "
             f"{'meets' if s['nominal_hand']['passes'] else 'fails'}"
         )
         lines.append(s["caveat"])
@@ -1022,7 +1023,7 @@ class RobustComparison:
             )
         text = (
             f"Knees on {self.n_holdout} held-out hands: " + "; ".join(parts) + f". Pass fraction (ISO 10819) "
-            f"{100 * self.robust.pass_fraction:.1f}% vs {100 * self.nominal.pass_fraction:.1f}%."
+            f"{outputs.percent(self.robust.pass_fraction)} vs {outputs.percent(self.nominal.pass_fraction)}."
         )
         fronts = self.front_summary()
         if fronts:

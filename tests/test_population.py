@@ -342,3 +342,12 @@ def test_the_builtin_population_says_it_is_illustrative():
     assert "NOT measured" in text
     readme = (P.populations_dir() / "README.md").read_text()
     assert "**illustrative, not measured**" in readme
+
+
+def test_a_share_is_never_rounded_away():
+    """2 of 10^4 hands passing reads 0.02%, not 0.0%; 9998 of 10^4 reads 99.98%, not 100.0%."""
+    from havmj.outputs import percent
+
+    assert [percent(x) for x in (0.0, 2e-4, 0.005, 0.5, 0.9998, 0.999, 1.0)] == [
+        "0%", "0.02%", "0.5%", "50.0%", "99.98%", "99.9%", "100%",
+    ]  # fmt: skip
