@@ -40,6 +40,26 @@ class Bounds:
     upper: np.ndarray
     source: str = "paper Eq. (24)"
 
+    def __post_init__(self) -> None:
+        """One line for bounds that are not 14 finite pairs with 0 <= lower <= upper <= the limits."""
+        where = f"bounds ({self.source})"
+        for label in ("lower", "upper"):
+            v = np.asarray(getattr(self, label))
+            if v.dtype.kind not in "iuf" or v.shape != (len(GLOVE_PARAMETERS),):
+                raise HavmjError(
+                    f"{where}: {label} must be {len(GLOVE_PARAMETERS)} real numbers in GLOVE_PARAMETERS "
+                    f"order (SI units), got {v!r:.60}"
+                )
+            object.__setattr__(self, label, v.astype(float))
+        for i, p in enumerate(GLOVE_PARAMETERS):
+            u = unit(p)
+            lo, hi = (
+                check_number(v[i], f"{where}: {p} {label}", u, positive=False, high=VALUE_LIMITS[u])
+                for label, v in (("lower", self.lower), ("upper", self.upper))
+            )
+            if lo > hi:
+                raise HavmjError(f"{where}: {p} lower {lo!r} {u} > upper {hi!r} {u}")
+
     def to_dict(self) -> dict[str, list[float]]:
         """``{name: [lower, upper]}`` in ``GLOVE_PARAMETERS`` order (SI units)."""
         return {
@@ -61,6 +81,10 @@ def paper_bounds() -> Bounds:
 def bounds_from_dict(data: Mapping[str, Any], where: str = "bounds") -> Bounds:
     """Bounds from ``{name: [lower, upper]}`` (SI units) over the paper's; see ``BOUNDS_HELP``."""
     lower, upper = GLOVE_LOWER.copy(), GLOVE_UPPER.copy()
+    if not isinstance(data, Mapping):
+        raise HavmjError(
+            f"{where}: expected a mapping of glove parameter -> [lower, upper], got {data!r:.60}"
+        )
     for name, value in data.items():
         if name not in GLOVE_PARAMETERS:
             raise HavmjError(

@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from havmj.errors import HavmjError
+from havmj.errors import HavmjError, check_number
 from havmj.limits import FREQ_MAX_HZ, MAX_FREQUENCIES
 from havmj.mechanism import Mechanism, SystemMatrices, as_system, role_dof
 
@@ -29,11 +29,8 @@ PALM, FINGER = "palm", "fingers"
 
 def frequency_grid(fmin: float = 0.0, fmax: float = 500.0, df: float = 1.0) -> np.ndarray:
     """Evenly spaced frequencies ``fmin, fmin+df, ..., fmax`` in Hz, shape ``(F,)``."""
-    for label, value in (("fmin", fmin), ("fmax", fmax), ("df", df)):
-        if not np.isfinite(value):
-            raise HavmjError(f"{label}: must be a finite number of Hz, got {value!r}")
-    if fmin < 0:
-        raise HavmjError(f"fmin: must be >= 0 Hz, got {fmin!r}")
+    fmin = check_number(fmin, "fmin", "Hz", positive=False)
+    fmax, df = (check_number(v, label, "Hz", positive=False) for label, v in (("fmax", fmax), ("df", df)))
     if fmax <= fmin:
         raise HavmjError(f"fmax: must be > fmin ({fmin!r} Hz), got {fmax!r}", params=("fmin",))
     if fmax > FREQ_MAX_HZ:
@@ -54,9 +51,12 @@ def check_frequencies(
     """Frequencies as a 1-D float array in Hz; each finite and >= 0 (> 0 with ``positive``, as time
     simulations need). Errors name ``where``."""
     try:
+        kind = np.asarray(freq_hz).dtype.kind
+        if kind not in "iufO":  # not text, bytes, bools or complex numbers (which would be cast)
+            raise TypeError
         f = np.array(freq_hz, dtype=float, ndmin=1)
     except (TypeError, ValueError):
-        raise HavmjError(f"{where}: expected numbers of Hz, got {freq_hz!r}") from None
+        raise HavmjError(f"{where}: expected numbers of Hz, got {freq_hz!r:.80}") from None
     if f.ndim != 1 or f.size == 0:
         raise HavmjError(f"{where}: expected a non-empty list of Hz, got shape {f.shape}")
     bad = ~np.isfinite(f) | ((f <= 0) if positive else (f < 0))
@@ -67,6 +67,18 @@ def check_frequencies(
         raise HavmjError(f"{where}: {f.size} frequencies; at most {MAX_FREQUENCIES:,}")
     if f.max() > FREQ_MAX_HZ:
         raise HavmjError(f"{where}: {float(f.max())!r} Hz is above havmj's limit of {FREQ_MAX_HZ:g} Hz")
+    return f
+
+
+def check_grid(freq_hz: np.ndarray | list[float], where: str = "frequencies") -> np.ndarray:
+    """:func:`check_frequencies` for a grid to integrate over: at least two, strictly increasing
+    (an unsorted grid would give a wrong, even negative, area)."""
+    f = check_frequencies(freq_hz, where=where)
+    if f.size < 2 or np.any(np.diff(f) <= 0):
+        raise HavmjError(
+            f"{where}: needs at least two strictly increasing frequencies (sort them; no duplicates), "
+            f"got {f[:5].tolist()}{' ...' if f.size > 5 else ''}"
+        )
     return f
 
 
@@ -185,6 +197,7 @@ def relative_transmissibility(
     """Transmissibility of palm and fingers with and without the glove (Eqs. 17-21); each model
     says which of its bodies are the palm and the fingers (their roles). A model with an undamped
     mode is refused: the area under its resonance diverges, so a grid's trapezoid is no answer."""
+    check_batches(as_system(gloved), as_system(bare))
     for label, system in (("gloved", gloved), ("bare", bare)):
         _check_damped(as_system(system), label)
     g = frequency_response(gloved, freq_hz)
@@ -203,6 +216,18 @@ def relative_transmissibility(
         np.abs(g.role(PALM)),
         np.abs(g.role(FINGER)),
     )
+
+
+def check_batches(gloved: SystemMatrices, bare: SystemMatrices) -> None:
+    """One line when the design axes of a gloved and a bare system do not broadcast together (the
+    bare model must be unbatched or share the gloved designs' axes)."""
+    try:
+        np.broadcast_shapes(gloved.M.shape[:-2], bare.M.shape[:-2])
+    except ValueError:
+        raise HavmjError(
+            f"gloved, bare: design axes {gloved.M.shape[:-2]} and {bare.M.shape[:-2]} do not match; "
+            "give the bare model no design axes or the same ones"
+        ) from None
 
 
 def _check_damped(s: SystemMatrices, label: str) -> None:
@@ -225,18 +250,22 @@ def area(freq_hz: np.ndarray, curve: np.ndarray) -> np.ndarray:
     """Area under ``curve`` (shape ``(..., F)``) over ``freq_hz`` in Hz, by the trapezoid rule.
     The frequencies must be strictly increasing (an unsorted grid would give a wrong, even
     negative, area)."""
-    f = np.asarray(freq_hz, float)
-    if f.size < 2 or np.any(np.diff(f) <= 0):
+    f = check_grid(freq_hz, "area: freq_hz")
+    try:
+        curve = np.asarray(curve, dtype=float)
+    except (TypeError, ValueError):
+        raise HavmjError(f"area: curve: expected numbers, got {curve!r:.80}") from None
+    if curve.ndim == 0 or curve.shape[-1] != f.size or not np.all(np.isfinite(curve)):
         raise HavmjError(
-            "area: needs at least two strictly increasing frequencies (sort them; no duplicates), "
-            f"got {f[:5].tolist()}{' ...' if f.size > 5 else ''}"
+            f"area: curve must be finite numbers of shape (..., {f.size}) (one per frequency), "
+            f"got shape {curve.shape}{'' if np.all(np.isfinite(curve)) else ' with non-finite values'}"
         )
     return np.trapezoid(curve, f, axis=-1)
 
 
 def trapezoid_weights(freq_hz: np.ndarray) -> np.ndarray:
     """Weights ``w`` ``(F,)`` in Hz such that ``curve @ w`` is the trapezoid-rule area over ``freq_hz``."""
-    f = np.asarray(freq_hz, float)
+    f = check_grid(freq_hz, "freq_hz")
     d = np.diff(f)
     w = np.zeros_like(f)
     w[:-1] += d / 2

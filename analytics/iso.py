@@ -47,9 +47,9 @@ from typing import Any
 import numpy as np
 
 from analytics.fast_response import output_magnitude
-from analytics.hbm import frequency_response
+from analytics.hbm import check_batches, check_frequencies, frequency_response
 from havmj import outputs
-from havmj.errors import HavmjError, check_number
+from havmj.errors import HavmjError, check_integer, check_number, check_path
 from havmj.hand_arm import BARE, GLOVED, parameters
 from havmj.limits import MAX_TOOL_ACCEL_M_S2, TOOL_A_HW_MIN_M_S2
 from havmj.mechanism import MAX_INPUT_BYTES, Mechanism, SystemMatrices, as_system, role_dof
@@ -114,6 +114,7 @@ class Bands:
 
 def band_number(nominal_hz: float) -> int | None:
     """Band number of a nominal label (e.g. ``31.5`` -> 15), or ``None`` if it is not one."""
+    nominal_hz = check_number(nominal_hz, "band: nominal_hz", "Hz", positive=False)
     for n, label in NOMINAL_HZ.items():
         if abs(nominal_hz - label) <= 1e-9 * label:
             return n
@@ -154,6 +155,8 @@ NODES_PER_BAND = 16
 BAND_RTOL = 1e-8
 #: At most this many nodes per band before giving up.
 MAX_NODES_PER_BAND = 1024
+#: The most nodes per band any quadrature may have (the Gauss-Legendre nodes' memory grows as n^2).
+MAX_QUADRATURE_NODES = 4096
 
 
 @dataclass(frozen=True)
@@ -176,9 +179,7 @@ class BandQuadrature:
 
 def band_quadrature(b: Bands = ISO10819_BANDS, nodes_per_band: int = NODES_PER_BAND) -> BandQuadrature:
     """Gauss-Legendre quadrature with ``nodes_per_band`` nodes in each band of ``b``."""
-    n = int(nodes_per_band)
-    if n < 1:
-        raise HavmjError(f"nodes_per_band: must be an integer >= 1, got {nodes_per_band!r}")
+    n = check_integer(nodes_per_band, "nodes_per_band", 1, MAX_QUADRATURE_NODES)
     x, w = np.polynomial.legendre.leggauss(n)
     mid = (b.lower_hz + b.upper_hz) / 2
     half = b.width_hz / 2
@@ -200,7 +201,7 @@ def converged_band_rms(
     Returns the band values ``(..., B)``, the nodes per band used and the largest relative change
     at the last halving (an estimate of the error of the half-node rule, so a bound for the result).
     """
-    n = max(int(nodes_per_band), 2)
+    n = max(check_integer(nodes_per_band, "nodes_per_band", 1, max_nodes), 2)
     coarse = band_quadrature(b, n // 2)
     prev = coarse.rms(curves(coarse.freq_hz))
     while True:
@@ -422,6 +423,7 @@ def iso10819(
     Iso10819 with band arrays ``(..., 18)``.
     """
     g, b = as_system(gloved), as_system(bare)
+    check_batches(g, b)
     _check_roles(g, GLOVED_ROLES, "gloved")
     _check_roles(b, BARE_ROLES, "bare")
     values, n, change = converged_band_rms(_model_curves(g, b), ISO10819_BANDS, nodes_per_band)
@@ -440,6 +442,8 @@ def band_transmissibility(
     """Converged ``TR_b`` ``(..., B)``, band rms of ``|Z_tp / Z_H|``, in any bands (e.g. a tool's,
     6.3-1250 Hz; ISO 10819 has no values below 25 Hz, the model does). A model-based estimate."""
     g = as_system(gloved)
+    if not isinstance(b, Bands):
+        raise HavmjError(f"bands: expected a Bands (e.g. analytics.iso.bands(25, 1250)), got {b!r:.60}")
     _check_roles(g, ("palm_tissue", "handle"), "gloved")
     values, _, _ = converged_band_rms(lambda f: _model_curves(g, None)(f)[..., 0, :], b, nodes_per_band)
     return values
@@ -478,7 +482,10 @@ def w_h(freq_hz: np.ndarray | float) -> np.ndarray:
     ``freq_hz`` (Hz, any shape; the result has the same shape)."""
     import scipy.signal  # only here: it is slow to import, and the CLI starts without it
 
-    f = np.asarray(freq_hz, float)
+    f = np.asarray(freq_hz)
+    if f.size:
+        f = check_frequencies(f.ravel(), where="w_h: freq_hz").reshape(f.shape)
+    f = f.astype(float)
     num, den = w_h_polynomials()
     _, h = scipy.signal.freqs(num, den, worN=2 * np.pi * f.ravel())
     return np.abs(h).reshape(f.shape)
@@ -519,7 +526,7 @@ def read_tool_spectrum(path: str | Path, name: str | None = None, illustrative: 
     """Read a CSV file ``band_hz,accel_m_s2`` (one header row; nominal one-third-octave centres
     6.3-1250 Hz, any subset, each once; rms m/s^2, finite and >= 0, not all 0). Any problem is a
     one-line ``HavmjError`` naming the file, the line and the value."""
-    p = Path(path)
+    p = check_path(path, "tool file")
     where = f"tool file {str(p)!r}"
     try:
         size = p.stat().st_size
@@ -593,6 +600,8 @@ def _float(text: str, where: str, unit: str) -> float:
 def tool_spectrum(tool: str | Path) -> ToolSpectrum:
     """A built-in example spectrum by name (see :func:`builtin_tools`), or a CSV file."""
     known = builtin_tools()
+    if not isinstance(tool, (str, Path)):
+        raise HavmjError(f"tool: expected a built-in tool name or a CSV path, got {tool!r:.60}")
     if str(tool) in known:
         return read_tool_spectrum(known[str(tool)], str(tool), illustrative=True)
     p = Path(tool)
@@ -714,7 +723,11 @@ class Exposure:
 def weighted_exposure(spectrum: ToolSpectrum, tr: np.ndarray, hours: float) -> Exposure:
     """:class:`Exposure` of ``spectrum`` for band transmissibilities ``tr`` ``(..., B)`` in the
     spectrum's bands and ``hours`` per day (h, > 0)."""
-    tr = np.asarray(tr, float)
+    _check_spectrum(spectrum)
+    tr = np.asarray(tr)
+    if tr.dtype.kind not in "iuf" or not np.all(np.isfinite(tr)) or np.any(tr < 0):
+        raise HavmjError(f"tr: band transmissibilities must be finite real numbers >= 0, got {tr!r:.60}")
+    tr = tr.astype(float)
     if tr.shape[-1:] != (len(spectrum.bands),):
         raise HavmjError(f"tr: expected last axis of length {len(spectrum.bands)}, got shape {tr.shape}")
     w = w_h(spectrum.bands.center_hz)
@@ -733,7 +746,15 @@ def exposure(
     """Exposure to ``spectrum`` for ``hours`` per day, without and with the glove of ``gloved``
     (a batch of designs, ``(..., n, n)``): the model's converged ``TR_b`` in the spectrum's bands."""
     h = check_hours(hours)
+    _check_spectrum(spectrum)
     return weighted_exposure(spectrum, band_transmissibility(gloved, spectrum.bands, nodes_per_band), h)
+
+
+def _check_spectrum(spectrum: object) -> None:
+    if not isinstance(spectrum, ToolSpectrum):
+        raise HavmjError(
+            f"spectrum: expected a ToolSpectrum (tool_spectrum(name or CSV path)), got {spectrum!r:.60}"
+        )
 
 
 def tool_exposure(

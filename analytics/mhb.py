@@ -39,7 +39,7 @@ from analytics.static import TOLERANCE as STATIC_TOLERANCE
 from analytics.static import equilibrium
 from havmj.errors import HavmjError, check_integer, check_number
 from havmj.limits import AMPLITUDE_MAX_M, AMPLITUDE_MIN_M, MAX_HARMONICS, check_harmonic_balance
-from havmj.mechanism import Mechanism, role_dof
+from havmj.mechanism import Mechanism, check_mechanism, role_dof
 
 #: Default number of harmonics above the mean.
 HARMONICS = 5
@@ -408,6 +408,14 @@ def _pad(X: np.ndarray, n: int, nh: int) -> np.ndarray:
     return out
 
 
+def _per_frequency(value: object, f: np.ndarray, where: str) -> np.ndarray:
+    """A scalar or ``(F,)`` array of real numbers as a float array ``(F,)``, else one line."""
+    a = np.asarray(value)
+    if a.dtype.kind not in "iuf" or a.shape not in ((), f.shape):
+        raise HavmjError(f"{where}: expected a number in m or one per frequency {f.shape}, got {value!r:.60}")
+    return np.broadcast_to(a.astype(float), f.shape).copy()
+
+
 def multi_harmonic_balance(
     mech: Mechanism,
     freq_hz: np.ndarray | list[float] | float,
@@ -444,6 +452,7 @@ def multi_harmonic_balance(
     HarmonicResponse with ``coefficients`` ``(F, H + 1, n)``. A frequency where Newton does not
     converge even with halved continuation steps is a one-line ``HavmjError``.
     """
+    check_mechanism(mech)
     f = check_frequencies(freq_hz, positive=True)
     H = check_integer(harmonics, "harmonics", 1, high=MAX_HARMONICS)
     check_harmonic_balance(f"multi-harmonic balance of {mech.name!r}", f.size, H, mech.n_dof)
@@ -455,14 +464,19 @@ def multi_harmonic_balance(
     if method not in ("continuation", "batched"):
         raise HavmjError(f"method: expected 'continuation' or 'batched', got {method!r}")
     check_number(rtol, "rtol", "(relative)")
-    z0 = np.broadcast_to(np.asarray(amplitude, dtype=float), f.shape).copy()
+    check_integer(max_iter, "max_iter", 1)
+    z0 = _per_frequency(amplitude, f, "amplitude")
     for a in z0:
         check_number(float(a), "amplitude", "m", low=AMPLITUDE_MIN_M, high=AMPLITUDE_MAX_M)
     tgt = None
+    if target is not None and not isinstance(target, Target):
+        raise HavmjError(f"target: expected a Target(dof, amplitude), got {target!r:.60}")
+    if start is not None and not isinstance(start, HarmonicResponse):
+        raise HavmjError(f"start: expected a HarmonicResponse (a previous solution), got {start!r:.60}")
     if target is not None:
         if target.dof not in mech.dofs:
             raise HavmjError(f"target: unknown DOF {target.dof!r} (model has {', '.join(mech.dofs)})")
-        A = np.broadcast_to(np.asarray(target.amplitude, dtype=float), f.shape).copy()
+        A = _per_frequency(target.amplitude, f, "target amplitude")
         for a in A:
             check_number(float(a), "target amplitude", "m")
         tgt = (mech.index(target.dof), A)

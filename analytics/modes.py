@@ -16,7 +16,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from havmj.errors import HavmjError
+from havmj.errors import HavmjError, check_integer
 from havmj.mechanism import Mechanism, SystemMatrices, as_system
 
 
@@ -54,8 +54,15 @@ class Modes:
         """The real motion ``Re(v_k e^{i w_d t})`` of mode ``k`` at times ``t`` (s), shape ``(T, n)``,
         in units of the largest component's amplitude; with ``decay`` the full free motion
         ``Re(v_k e^{lambda_k t})``."""
+        k = check_integer(k, "mode k", 0, len(self.eigenvalues) - 1)
+        try:
+            t = np.asarray(t, dtype=float)
+        except (TypeError, ValueError):
+            raise HavmjError(f"mode motion: t: expected times in s, got {t!r:.80}") from None
+        if not np.all(np.isfinite(t)):
+            raise HavmjError("mode motion: t: each time must be a finite number of s")
         lam = self.eigenvalues[k] if decay else 1j * self.eigenvalues[k].imag
-        return np.real(np.exp(np.multiply.outer(np.asarray(t, float), lam))[..., None] * self.shapes[k])
+        return np.real(np.exp(np.multiply.outer(t, lam))[..., None] * self.shapes[k])
 
     def __iter__(self):
         return iter((self.freq_hz, self.damping_ratio))

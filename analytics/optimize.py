@@ -41,6 +41,7 @@ from analytics.fast_response import output_integrals, output_magnitude
 from analytics.hbm import (
     FINGER,
     PALM,
+    check_grid,
     frequency_grid,
     frequency_response,
     relative_transmissibility,
@@ -99,8 +100,10 @@ def objective_label(name: str, freq_hz: np.ndarray | None = None) -> str:
 
 def parse_objectives(spec: str | tuple[str, ...] | list[str]) -> tuple[str, str]:
     """Two distinct objective names from ``"A,B"`` (or a sequence); a one-line error otherwise."""
-    names = [n.strip() for n in spec.split(",")] if isinstance(spec, str) else [str(n).strip() for n in spec]
     known = ", ".join(OBJECTIVE_KINDS)
+    if not isinstance(spec, (str, tuple, list)):
+        raise HavmjError(f"objectives: expected two names 'A,B' from {known}, got {spec!r}")
+    names = [n.strip() for n in spec.split(",")] if isinstance(spec, str) else [str(n).strip() for n in spec]
     if len(names) != 2 or not all(names):
         raise HavmjError(f"objectives: expected two names 'A,B' from {known}, got {spec!r}")
     for n in names:
@@ -154,6 +157,11 @@ class OptimizeSettings:
     objectives: tuple[str, ...] = OBJECTIVES
     robust: int | None = None
     quantile: float = 0.9
+
+    def __post_init__(self) -> None:
+        if isinstance(self.objectives, (str, list)):  # "A,B" or [A, B]: the tuple the rest reads
+            names = self.objectives.split(",") if isinstance(self.objectives, str) else self.objectives
+            object.__setattr__(self, "objectives", tuple(str(n).strip() for n in names))
 
     def check(self) -> OptimizeSettings:
         """One-line ``HavmjError`` for impossible settings, before any work starts; returns self."""
@@ -245,8 +253,10 @@ class GloveProblem(Problem):
         objectives: tuple[str, ...] | list[str] | str = OBJECTIVES,
     ) -> None:
         self.objectives = parse_objectives(objectives)
+        if hand is not None and not isinstance(hand, Mapping):
+            raise HavmjError(f"hand: expected a mapping of parameter name -> value, got {hand!r:.60}")
         self.glove_bounds = bounds or paper_bounds()
-        self.freq_hz = frequency_grid() if freq_hz is None else np.asarray(freq_hz, float)
+        self.freq_hz = frequency_grid() if freq_hz is None else check_grid(freq_hz, "freq_hz")
         self.hand = dict(TABLE1 if hand is None else hand)
         self.weights = trapezoid_weights(self.freq_hz)
         bare_system = BARE.matrices(self.hand)
@@ -315,6 +325,18 @@ class GloveProblem(Problem):
 
 
 # --- front analysis -----------------------------------------------------------------------------
+def check_front(F: object, where: str = "F", *, empty: bool = False) -> np.ndarray:
+    """Objective values as a finite float array ``(N, 2)`` (a ``(2,)`` point is one row), ``N >= 1``
+    unless ``empty``; else a one-line ``HavmjError``."""
+    a = np.asarray(F) if not isinstance(F, str) else np.asarray(None)
+    if a.dtype.kind not in "iuf" or a.ndim not in (1, 2) or a.shape[-1] != 2 or not np.all(np.isfinite(a)):
+        raise HavmjError(f"{where}: expected finite objective values of shape (N, 2), got {F!r:.60}")
+    a = np.atleast_2d(a.astype(float))
+    if not empty and len(a) == 0:
+        raise HavmjError(f"{where}: no objective values (shape {a.shape})")
+    return a
+
+
 def dominates(F: np.ndarray, point: np.ndarray) -> np.ndarray:
     """Whether each row of ``F`` ``(N, 2)`` Pareto-dominates ``point`` ``(2,)`` (minimisation)."""
     F, point = np.asarray(F, float), np.asarray(point, float)
@@ -324,7 +346,7 @@ def dominates(F: np.ndarray, point: np.ndarray) -> np.ndarray:
 def non_dominated(F: np.ndarray) -> np.ndarray:
     """Indices of the non-dominated rows of ``F`` ``(N, 2)`` (duplicates kept once), by ascending
     ``F[:, 0]``: after sorting by ``(F0, F1)`` a row survives iff its ``F1`` is below every earlier one."""
-    F = np.asarray(F, float)
+    F = check_front(F)
     order = np.lexsort((F[:, 1], F[:, 0]))
     f1 = F[order, 1]
     earlier = np.concatenate([[np.inf], np.minimum.accumulate(f1)[:-1]])
@@ -335,16 +357,19 @@ def hypervolume(F: np.ndarray, ref: np.ndarray) -> float:
     """Area (Hz^2) dominated by ``F`` ``(N, 2)`` and bounded by the reference point ``ref`` ``(2,)``."""
     from moocore import hypervolume as _hv
 
-    F = np.asarray(F, float)
+    F = check_front(F, empty=True)
+    if np.ndim(ref) != 1:
+        raise HavmjError(f"ref: expected a reference point of shape (2,), got {ref!r:.60}")
+    ref = check_front(ref, "ref")[0]
     F = F[np.all(F < ref, axis=1)]
-    return float(_hv(F, ref=np.asarray(ref, float))) if len(F) else 0.0
+    return float(_hv(F, ref=ref)) if len(F) else 0.0
 
 
 def knee_index(F: np.ndarray) -> int:
     """Index of the knee of a 2-objective front ``F`` ``(N, 2)``: with each objective scaled to
     ``[0, 1]`` over the front, the point farthest from the straight line joining the two extremes
     (the design whose trade-off is most favourable)."""
-    F = np.asarray(F, float)
+    F = check_front(F)
     lo, hi = F.min(axis=0), F.max(axis=0)
     G = (F - lo) / np.where(hi > lo, hi - lo, 1.0)
     a, b = G[np.argmin(G[:, 0])], G[np.argmin(G[:, 1])]
@@ -519,6 +544,14 @@ def optimize(
         designs over (objectives equal to the in-process ones to round-off).
     progress : called with a :class:`Progress` after every generation.
     """
+    if not isinstance(settings, OptimizeSettings):
+        raise HavmjError(f"settings: expected an OptimizeSettings, got {settings!r:.60}")
+    if bounds is not None and not isinstance(bounds, Bounds):
+        raise HavmjError(
+            f"bounds: expected a Bounds (e.g. bounds_from_dict or load_bounds), got {bounds!r:.60}"
+        )
+    if progress is not None and not callable(progress):
+        raise HavmjError(f"progress: expected a function of a Progress, got {progress!r:.60}")
     settings.check()
     pop, gens, seed, algorithm = settings.pop, settings.gens, settings.seed, settings.algorithm
     algo = _algorithm(algorithm, int(pop))

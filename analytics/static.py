@@ -27,10 +27,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from havmj.errors import HavmjError, check_number
+from havmj.errors import HavmjError, check_integer, check_number
 from havmj.hand_arm import AXIS_ORDER
 from havmj.limits import FORCE_MAX_N
-from havmj.mechanism import BASE, GROUND, Link, Mechanism, StaticForce
+from havmj.mechanism import BASE, GROUND, Link, Mechanism, StaticForce, check_mechanism
 
 #: Largest static residual in N that ``equilibrium`` accepts.
 TOLERANCE = 1e-9
@@ -130,6 +130,9 @@ def equilibrium(mech: Mechanism, *, tolerance: float = TOLERANCE, max_iter: int 
     tolerance : largest accepted residual in N (default 1e-9).
     max_iter : Newton iterations before giving up.
     """
+    check_mechanism(mech)
+    check_number(tolerance, "tolerance", "N")
+    check_integer(max_iter, "max_iter", 1)
     K, st, F, energy, residual, jacobian = _energy_terms(mech)
     _check_existence(mech, K, st, F)
     n = mech.n_dof
@@ -260,6 +263,7 @@ def preload(
     point is what the preload sets. Roles find the bodies, so any mechanism with the roles
     ``arm, palm, fingers, handle`` and contact links to the handle works.
     """
+    check_mechanism(mech)
     grip = check_number(grip, "grip", "N", positive=False, high=FORCE_MAX_N)
     push = check_number(push, "push", "N", positive=False, high=FORCE_MAX_N)
     contacts = contact_links(mech)

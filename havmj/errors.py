@@ -7,7 +7,9 @@ it as ``havmj: error: <message>`` and exit non-zero without a traceback.
 from __future__ import annotations
 
 import math
+import os
 from numbers import Real
+from pathlib import Path
 
 import numpy as np
 
@@ -57,3 +59,10 @@ def check_integer(value: object, where: str, low: int = 0, high: int | None = No
     if high is not None and value > high:
         raise HavmjError(f"{where}: {value!r} is above havmj's limit of {high}")
     return int(value)
+
+
+def check_path(value: object, where: str) -> Path:
+    """``value`` (a ``str`` or ``os.PathLike``) as a ``Path``, else a one-line ``HavmjError``."""
+    if not isinstance(value, (str, os.PathLike)) or isinstance(os.fspath(value), bytes):
+        raise HavmjError(f"{where}: expected a file or folder path, got {value!r:.60}")
+    return Path(value)

@@ -22,7 +22,7 @@ from pathlib import Path
 
 import numpy as np
 
-from havmj.errors import HavmjError, check_number
+from havmj.errors import HavmjError, check_number, check_path
 from havmj.limits import DAMPING_MAX_N_S_PER_M, STIFFNESS_MAX_N_PER_M
 from havmj.mechanism import (
     BASE,
@@ -33,6 +33,7 @@ from havmj.mechanism import (
     Mechanism,
     SystemMatrices,
     assemble,
+    check_mechanism,
     incidence,
     read_toml,
 )
@@ -154,8 +155,7 @@ class Template:
         ``params`` maps every name in ``parameters`` to a scalar or an array of shape ``(N,)``;
         the result has shapes ``(N, n, n)`` and ``(N, n)`` (no batch axis if all are scalars).
         """
-        vals = {p: np.asarray(params[p], dtype=float) for p in self.parameters}
-        shape = np.broadcast_shapes(*(v.shape for v in vals.values()))
+        vals, shape = self._values(params)
         masses = np.stack(
             [np.broadcast_to(sum(vals[p] for p in terms), shape) for _, terms in self.bodies], -1
         )
@@ -164,9 +164,48 @@ class Template:
         G, beta = incidence([(a, b) for _, a, b, _, _ in self.links], self.dofs)
         return assemble(G, beta, masses, k, c, self.dofs, self.role_dofs)
 
+    def _values(
+        self, params: Mapping[str, float | np.ndarray]
+    ) -> tuple[dict[str, np.ndarray], tuple[int, ...]]:
+        """``params``' values as float arrays and their broadcast shape; one vectorised check that
+        all are finite, >= 0 and within ``maximum`` and that every body has a mass; only when one is
+        not, :func:`check_parameter_arrays` names it (a one-line ``HavmjError``)."""
+        where = f"{self.name} model parameters"
+        if not isinstance(params, Mapping):
+            raise HavmjError(f"{where}: expected a mapping of parameter name -> value, got {params!r:.60}")
+        vals: dict[str, np.ndarray] = {}
+        for p in self.parameters:
+            if p not in params:
+                raise HavmjError(f"{where}: missing parameter {p!r}")
+            v = np.asarray(params[p])
+            if v.dtype.kind not in "iuf":
+                try:
+                    v = np.asarray(v, dtype=float) if v.dtype.kind == "O" else None
+                except (TypeError, ValueError):
+                    v = None
+                if v is None:
+                    raise HavmjError(
+                        f"{where}: {p}: expected real numbers in {unit(p)}, got {params[p]!r:.60}"
+                    )
+            vals[p] = v.astype(float, copy=False)
+        try:
+            shape = np.broadcast_shapes(*(v.shape for v in vals.values()))
+        except ValueError:
+            shapes = ", ".join(f"{p} {v.shape}" for p, v in vals.items() if v.ndim)
+            raise HavmjError(f"{where}: array values must share one shape (N,), got {shapes}") from None
+        flat = np.concatenate([v.ravel() for v in vals.values()])
+        top = np.repeat([maximum(p) for p in vals], [v.size for v in vals.values()])
+        masses = [sum(vals[p] for p in terms) for _, terms in self.bodies]
+        if not (np.all((flat >= 0) & (flat <= top)) and all(np.all(m >= MASS_LIMITS_KG[0]) for m in masses)):
+            check_parameter_arrays({**TABLE1, **vals}, where)
+            raise HavmjError(f"{where}: a value is out of range")  # not reached: the line above names it
+        return vals, shape
+
     def mechanism(self, params: Mapping[str, float], name: str | None = None) -> Mechanism:
         """The mechanism for one parameter set. A link whose spring and damper are both 0 (e.g.
         Table 1's ``k5 = c5 = 0``) is no link and is left out."""
+        if not isinstance(params, Mapping):
+            raise HavmjError(f"parameters: expected a mapping of parameter name -> value, got {params!r:.60}")
         params = check_parameters(params)
         low = MASS_LIMITS_KG[0]
         for dof, terms in self.bodies:
@@ -374,6 +413,11 @@ def parameters(spec: str | Path | Mapping[str, float] | None = None) -> dict[str
         return dict(TABLE1)
     if isinstance(spec, Mapping):
         return check_parameters({**TABLE1, **spec})
+    if not isinstance(spec, (str, Path)):
+        raise HavmjError(
+            f"params: expected a parameter set name, a .toml path or a mapping of name -> value, "
+            f"got {spec!r:.60}"
+        )
     if str(spec) in PARAMETER_SETS:
         return dict(PARAMETER_SETS[str(spec)])
     if Path(spec).suffix == ".toml" or Path(spec).exists():
@@ -386,7 +430,7 @@ def parameters(spec: str | Path | Mapping[str, float] | None = None) -> dict[str
 
 def model(name: str, params: str | Path | Mapping[str, float] | None = None) -> Mechanism:
     """A built-in model (``bare`` or ``gloved``) for a parameter set."""
-    if name not in MODELS:
+    if not isinstance(name, str) or name not in MODELS:
         raise HavmjError(f"unknown model {name!r} (built-in: {', '.join(MODELS)})")
     label = name
     if isinstance(params, str) and params in PARAMETER_SETS and params != "table1":
@@ -411,9 +455,14 @@ def resolve(model_arg: str, params: str | Path | None = None) -> Mechanism:
 def glove_parameters(x: np.ndarray, hand: Mapping[str, float] | None = None) -> dict[str, np.ndarray]:
     """Full parameter mapping for a batch of glove designs ``x`` of shape ``(N, 14)`` (or ``(14,)``)
     in ``GLOVE_PARAMETERS`` order, on ``hand`` (default: Table 1's)."""
-    x = np.asarray(x, dtype=float)
-    if x.shape[-1] != len(GLOVE_PARAMETERS):
+    x = np.asarray(x)
+    if x.dtype.kind not in "iuf":
+        raise HavmjError(f"glove designs: expected real numbers in SI units, got {x!r:.60}")
+    if x.ndim == 0 or x.shape[-1] != len(GLOVE_PARAMETERS):
         raise HavmjError(f"glove designs: expected last axis of length 14, got shape {x.shape}")
+    if hand is not None and not isinstance(hand, Mapping):
+        raise HavmjError(f"hand: expected a mapping of parameter name -> value, got {hand!r:.60}")
+    x = x.astype(float, copy=False)
     base = dict(TABLE1 if hand is None else hand)
     base.update({p: x[..., i] for i, p in enumerate(GLOVE_PARAMETERS)})
     return base
@@ -450,7 +499,7 @@ class GloveLaw:
 
 def load_glove_law(path: str | Path | None = None) -> GloveLaw:
     """A glove law TOML file (``links``, ``force`` N, ``ratio``); default: the illustrative one."""
-    p = GLOVE_STIFFENING_FILE if path is None else Path(path)
+    p = GLOVE_STIFFENING_FILE if path is None else check_path(path, "glove law")
     data = read_toml(p)
     where = f"glove law {p.name}"
     unknown = set(data) - {"links", "force", "ratio"}
@@ -480,6 +529,7 @@ def glove_stiffening(mech: Mechanism, law: GloveLaw | str | Path | None = None) 
     """``mech`` with the glove law (default: the illustrative one, NOT measured) on its glove links."""
     from dataclasses import replace
 
+    check_mechanism(mech)
     law = law if isinstance(law, GloveLaw) else load_glove_law(law)
     names = [link.name for link in mech.links]
     for name in law.links:

@@ -59,7 +59,7 @@ import numpy as np
 import tomli_w
 
 from havmj import outputs
-from havmj.errors import HavmjError, check_number
+from havmj.errors import HavmjError, check_number, check_path
 from havmj.limits import (
     BREAKPOINT_MAX_M,
     DAMPING_MAX_N_S_PER_M,
@@ -298,15 +298,41 @@ class SystemMatrices:
 
 def role_dof(roles: Mapping[str, str], role: str, where: str) -> str:
     """``roles[role]`` (role -> DOF name), or a one-line ``HavmjError`` naming what is missing."""
-    if role not in roles:
+    if not isinstance(role, str) or role not in roles:
         have = ", ".join(f"{r}={d}" for r, d in roles.items()) or "none"
         raise HavmjError(f"{where}: no body has the role {role!r} (roles: {have})")
     return roles[role]
 
 
+def check_mechanism(mech: object, where: str = "mech") -> Mechanism:
+    """``mech`` itself if it is a ``Mechanism``, else a one-line ``HavmjError`` (a model name, a
+    dict, system matrices)."""
+    if not isinstance(mech, Mechanism):
+        raise HavmjError(
+            f"{where}: expected a Mechanism (e.g. havmj.model('gloved') or Mechanism.load(path)), "
+            f"got {type(mech).__name__} {mech!r:.60}"
+        )
+    return mech
+
+
 def as_system(system: Mechanism | SystemMatrices) -> SystemMatrices:
-    """The system matrices of a mechanism, or ``system`` itself if it already is one."""
-    return system.matrices() if isinstance(system, Mechanism) else system
+    """The system matrices of a mechanism, or ``system`` itself if it already is one; anything else
+    (a model name, a dict, an array) is a one-line ``HavmjError``."""
+    if isinstance(system, Mechanism):
+        return system.matrices()
+    if not isinstance(system, SystemMatrices):
+        raise HavmjError(
+            f"system: expected a Mechanism or SystemMatrices (e.g. havmj.model('gloved')), "
+            f"got {type(system).__name__} {system!r:.60}"
+        )
+    shapes = [np.shape(x) for x in (system.M, system.C, system.K, system.kb, system.cb)]
+    m = shapes[0]
+    if len(m) < 2 or m[-1] != m[-2] or shapes[1:3] != [m, m] or shapes[3:] != [m[:-1], m[:-1]]:
+        raise HavmjError(
+            "system: M, C, K must share one shape (..., n, n) and kb, cb the shape (..., n), got "
+            + ", ".join(f"{k} {sh}" for k, sh in zip(("M", "C", "K", "kb", "cb"), shapes, strict=True))
+        )
+    return system
 
 
 def assemble(
@@ -377,9 +403,18 @@ class Mechanism:
     source: str = field(default="", compare=False)
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "bodies", tuple(self.bodies))
-        object.__setattr__(self, "links", tuple(self.links))
-        object.__setattr__(self, "forces", tuple(self.forces))
+        for key, kind in (("bodies", Body), ("links", Link), ("forces", StaticForce)):
+            value = getattr(self, key)
+            if not isinstance(value, (list, tuple)):
+                raise HavmjError(
+                    f"mechanism {self.name!r}: {key} must be a list of {kind.__name__}, got {value!r:.60}"
+                )
+            for i, item in enumerate(value):
+                if not isinstance(item, kind):
+                    raise HavmjError(
+                        f"mechanism {self.name!r}: {key}[{i}]: expected a {kind.__name__}, got {item!r:.60}"
+                    )
+            object.__setattr__(self, key, tuple(value))
         self._validate()
 
     # --- validation -------------------------------------------------------------------------
@@ -416,8 +451,13 @@ class Mechanism:
                 roles[body.role] = body.name
             if body.position is not None:
                 p = body.position
-                if len(p) != 3 or not all(
-                    isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) for v in p
+                if (
+                    not isinstance(p, (tuple, list))
+                    or len(p) != 3
+                    or not all(
+                        isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+                        for v in p
+                    )
                 ):
                     raise HavmjError(
                         f"{where}: body {body.name!r}: position must be [x, y, z] in m, got {p!r}"
@@ -689,7 +729,7 @@ class Mechanism:
 
 def read_toml(path: str | Path) -> dict[str, Any]:
     """Parse a TOML file, turning I/O and syntax errors into one-line ``HavmjError``."""
-    p = Path(path)
+    p = check_path(path, "path")
     try:
         data = p.read_bytes()
     except OSError as exc:

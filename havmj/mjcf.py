@@ -68,9 +68,9 @@ import numpy as np
 from analytics.modes import state_matrix
 from analytics.static import equilibrium
 from havmj import outputs
-from havmj.errors import HavmjError, check_number
+from havmj.errors import HavmjError, check_number, check_path
 from havmj.hand_arm import BUILTIN, DOF_ROLES, GLOVED, model, provenance
-from havmj.mechanism import BASE, GROUND, Body, Mechanism
+from havmj.mechanism import BASE, GROUND, Body, Mechanism, check_mechanism
 
 #: Highest frequency (Hz) the generated files' time step is chosen for: the paper's band.
 F_MAX_HZ = 500.0
@@ -542,6 +542,11 @@ def build(mech: Mechanism, *, timestep: float | None = None, provenance: str | N
     timestep : RK4 time step in s (default ``default_timestep(mech)``, for excitation to 500 Hz).
     provenance : where the numbers come from, for the header comment.
     """
+    check_mechanism(mech)
+    if provenance is not None and not isinstance(provenance, str):
+        raise HavmjError(
+            f"provenance: expected text saying where the numbers come from, got {provenance!r:.60}"
+        )
     dt = default_timestep(mech) if timestep is None else check_number(timestep, "timestep", "s")
     spec = mujoco.MjSpec()
     spec.modelname = mech.name
@@ -747,7 +752,7 @@ def builtin(stem: str) -> tuple[Mechanism, str]:
 def write_all(directory: str | Path) -> list[Path]:
     """Write every built-in model file and its scene into ``directory``, all or none
     (``havmj.outputs.output_dir``); returns the paths."""
-    out = Path(directory)
+    out = check_path(directory, "directory")
     names = []
     with outputs.output_dir(out, "directory") as tmp:
         for stem in BUILTIN:

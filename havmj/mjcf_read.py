@@ -54,7 +54,7 @@ from pathlib import Path
 import mujoco
 import numpy as np
 
-from havmj.errors import HavmjError
+from havmj.errors import HavmjError, check_path
 from havmj.mechanism import BASE, GROUND, MAX_INPUT_BYTES, ROLES, Body, Link, Mechanism, StaticForce
 from havmj.mjcf import (
     HISTORY_DELAY_STEPS,
@@ -161,7 +161,7 @@ def set_havmj_history(act: mujoco.MjsActuator, timestep: float) -> None:
 
 def load_spec(source: str | Path) -> mujoco.MjSpec:
     """Parse an MJCF file into an ``MjSpec``; a missing, binary or malformed file is one line."""
-    p = Path(source)
+    p = check_path(source, "MJCF source")
     try:
         head = p.read_bytes()
     except OSError as exc:

@@ -29,7 +29,7 @@ from typing import Any
 
 import numpy as np
 
-from havmj.errors import HavmjError
+from havmj.errors import HavmjError, check_path
 
 _TMP_PREFIX = ".havmj-tmp-"
 
@@ -118,6 +118,7 @@ def check_folder(path: str | Path, what: str = "out") -> Path:
 
 def _nonempty(path: str | Path, what: str) -> Path:
     """``path`` as a ``Path``; an empty one (``Path("")`` is the current folder) is refused."""
+    check_path(path, what)
     if not str(path).strip():
         raise HavmjError(f"{what} {str(path)!r}: empty path; give a file or folder name")
     return Path(path)

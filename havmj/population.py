@@ -45,10 +45,10 @@ from typing import Any
 
 import numpy as np
 
-from analytics.hbm import check_frequencies
+from analytics.hbm import check_frequencies, check_grid
 from analytics.optimize import DEFAULTS
 from havmj import outputs
-from havmj.errors import HavmjError, check_integer, check_number
+from havmj.errors import HavmjError, check_integer, check_number, check_path
 from havmj.hand_arm import (
     GLOVE_PARAMETERS,
     GLOVED,
@@ -136,7 +136,10 @@ class Hands:
     source: str = ""
 
     def __post_init__(self) -> None:
-        v = np.asarray(self.values, dtype=float)
+        v = np.asarray(self.values)
+        if v.dtype.kind not in "iuf":
+            raise HavmjError(f"hands: expected real numbers in SI units, got {self.values!r:.60}")
+        v = v.astype(float)
         if v.ndim != 2 or v.shape[1] != len(PERSON_PARAMETERS):
             raise HavmjError(f"hands: expected shape (N, {len(PERSON_PARAMETERS)}), got {v.shape}")
         check_parameter_arrays({**TABLE1, **_columns(v)}, "hands")
@@ -154,7 +157,7 @@ class Hands:
         ``(14,)``) the glove's values; without a glove, Table 1's glove."""
         out: dict[str, Any] = {**TABLE1, **self.mapping()}
         if glove is not None:
-            out.update(zip(GLOVE_PARAMETERS, np.asarray(glove, float).tolist(), strict=True))
+            out.update(zip(GLOVE_PARAMETERS, check_glove(glove).tolist(), strict=True))
         return out
 
     def take(self, index: np.ndarray | slice) -> Hands:
@@ -173,6 +176,7 @@ def nominal_hand() -> np.ndarray:
 def _rng(seed: int, stream: int) -> np.random.Generator:
     """Independent, reproducible streams of one seed (``SeedSequence`` spawn keys)."""
     check_integer(seed, "seed", 0)
+    check_integer(stream, "stream", 0)
     return np.random.default_rng(np.random.SeedSequence(int(seed), spawn_key=(int(stream),)))
 
 
@@ -208,6 +212,7 @@ class LognormalPopulation:
     def sample(self, n: int, seed: int, stream: int = 0) -> Hands:
         """``n`` hands from stream ``stream`` of ``seed`` (the same arguments give the same hands)."""
         n = check_integer(n, "n", 1)
+        check_cost(n, 1)
         rng = _rng(seed, stream)
         values = np.tile(self.nominal, (n, 1))
         idx = self.varied
@@ -246,6 +251,8 @@ class LognormalPopulation:
 def population_from_dict(data: Mapping[str, Any], where: str = "population") -> LognormalPopulation:
     """A lognormal population from the TOML structure of ``POPULATION_HELP``; any problem is a
     one-line ``HavmjError`` naming the field and the value."""
+    if not isinstance(data, Mapping):
+        raise HavmjError(f"{where}: expected a table of population fields, got {data!r:.60}")
     cv = np.zeros(len(PERSON_PARAMETERS))
     own = np.zeros(len(PERSON_PARAMETERS), bool)
     description = ""
@@ -383,7 +390,7 @@ def read_subjects(path: str | Path) -> SubjectPopulation:
     """Read a CSV of explicit subjects (one header row of parameter names, ``m0`` or ``m0_kg``;
     one row per person, SI units; a ``subjects.csv`` written by ``havmj population`` reads back,
     its metric columns skipped). Any problem is a one-line ``HavmjError``."""
-    p = Path(path)
+    p = check_path(path, "population file")
     where = f"population file {str(p)!r}"
     try:
         size = p.stat().st_size
@@ -447,6 +454,7 @@ def load_population(spec: str | Path | None = None) -> Population:
     """A built-in population by name (default ``DEFAULT_POPULATION``), a TOML file (lognormal) or a
     CSV file (explicit subjects)."""
     spec = DEFAULT_POPULATION if spec is None else spec
+    check_path(spec, "population")
     known = builtin_populations()
     if str(spec) in known:
         path = known[str(spec)]
@@ -472,11 +480,9 @@ def glove_design(
     population, so a file or mapping that sets a person's or the fixture's parameter is an error.
     ``label`` names a mapping or a vector (default ``custom``)."""
     if isinstance(spec, np.ndarray):
-        x = np.asarray(spec, float)
-        if x.shape != (len(GLOVE_PARAMETERS),):
-            raise HavmjError(f"glove: expected 14 glove parameters, got shape {x.shape}")
-        p = parameters(dict(zip(GLOVE_PARAMETERS, x.tolist(), strict=True)))
-        return label or "custom", np.array([p[k] for k in GLOVE_PARAMETERS])
+        return label or "custom", check_glove(spec)
+    if spec is not None and not isinstance(spec, Mapping):
+        check_path(spec, "glove")
     if spec is None or (isinstance(spec, (str, Path)) and str(spec) in PARAMETER_SETS):
         name = "table1" if spec is None else str(spec)
         return name, np.array([PARAMETER_SETS[name][k] for k in GLOVE_PARAMETERS])
@@ -496,6 +502,31 @@ def glove_design(
     p = parameters(data) if isinstance(spec, Mapping) else parameters(spec)
     name = (label or "custom") if isinstance(spec, Mapping) else str(spec)
     return name, np.array([p[k] for k in GLOVE_PARAMETERS])
+
+
+def check_glove(glove: object) -> np.ndarray:
+    """One glove design as a float array ``(14,)`` in ``GLOVE_PARAMETERS`` order (SI units), every
+    value checked like a parameter set's; else a one-line ``HavmjError`` naming the parameter."""
+    x = np.asarray(glove)
+    if x.dtype.kind not in "iuf" or x.shape != (len(GLOVE_PARAMETERS),):
+        raise HavmjError(
+            f"glove: expected {len(GLOVE_PARAMETERS)} real numbers in GLOVE_PARAMETERS order, "
+            f"got {glove!r:.60}"
+        )
+    p = parameters(dict(zip(GLOVE_PARAMETERS, x.astype(float).tolist(), strict=True)))
+    return np.array([p[k] for k in GLOVE_PARAMETERS])
+
+
+def _check_hands(hands: object) -> None:
+    if not isinstance(hands, Hands):
+        raise HavmjError(
+            f"hands: expected a Hands (e.g. load_population(...).sample(n, seed)), got {hands!r:.60}"
+        )
+
+
+def _check_progress(progress: object) -> None:
+    if progress is not None and not callable(progress):
+        raise HavmjError(f"progress: expected a function progress(done, total), got {progress!r:.60}")
 
 
 # --- metrics --------------------------------------------------------------------------------------
@@ -575,8 +606,9 @@ def hand_metrics(hands: Hands, glove: np.ndarray, freq_hz: np.ndarray | None = N
     from analytics.hands import glove_on_hands
     from analytics.iso import CRITERIA, FastIso
 
-    f = DEFAULTS.grid() if freq_hz is None else freq_hz
-    glove = np.asarray(glove, float)
+    _check_hands(hands)
+    f = DEFAULTS.grid() if freq_hz is None else check_grid(freq_hz, "freq_hz")
+    glove = check_glove(glove)
     g = glove_on_hands(hands.mapping(), glove, f)
     iso = FastIso()
     tr, n_iso = iso.band_tr(GLOVED.matrices(hands.parameters(glove)))
@@ -762,8 +794,10 @@ def evaluate(
     or an estimate under ``LOCAL_CLUSTER_ABOVE_S``) or on a local cluster of ``workers`` processes
     (default: one per core). ``progress(done, total)`` counts hands.
     """
-    f = DEFAULTS.grid() if freq_hz is None else check_frequencies(freq_hz)
-    glove = np.asarray(glove, float)
+    _check_hands(hands)
+    _check_progress(progress)
+    f = DEFAULTS.grid() if freq_hz is None else check_grid(freq_hz, "freq_hz")
+    glove = check_glove(glove)
     n = len(hands)
     check_cost(n, f.size)
     if scheduler is not None:  # a named cluster is connected to first: a wrong address fails at once
@@ -867,7 +901,7 @@ def plan(
     from havmj.engine import Engine
 
     Engine(scheduler, workers)  # checks the address and the number of workers; starts nothing
-    f = DEFAULTS.grid() if freq_hz is None else check_frequencies(freq_hz)
+    f = DEFAULTS.grid() if freq_hz is None else check_grid(freq_hz, "freq_hz")
     if isinstance(population, (LognormalPopulation, SubjectPopulation)):
         pop = population
     else:
@@ -913,6 +947,7 @@ def run(
     label: str | None = None,
 ) -> PopulationRun:
     """The population job, :func:`plan` then :func:`execute`."""
+    _check_progress(progress)
     job = plan(glove, population, n, seed, scheduler=scheduler, workers=workers, freq_hz=freq_hz, label=label)
     return execute(job, progress)
 
@@ -923,9 +958,11 @@ FILES = ("subjects.csv", "summary.json", "population.png")
 
 def write_outputs(run: PopulationRun, out: str | Path) -> list[Path]:
     """Write ``FILES`` into ``out``, all or none (``havmj.outputs.output_dir``); returns the paths."""
+    if not isinstance(run, PopulationRun):
+        raise HavmjError(f"run: expected a PopulationRun (population.run(...)), got {run!r:.60}")
     from havmj.figures import plot_population, population_data
 
-    out = Path(out)
+    out = outputs.check_folder(out)
     with outputs.output_dir(out) as tmp:
         (tmp / "subjects.csv").write_text(run.subjects_csv())
         (tmp / "summary.json").write_text(outputs.to_json(run.summary()))

@@ -22,7 +22,7 @@ from analytics.hbm import check_frequencies, frequency_grid, frequency_response
 from analytics.time_domain import steady_state as ivp_steady_state
 from havmj.errors import HavmjError, check_integer, check_number
 from havmj.limits import AMPLITUDE_MAX_M, AMPLITUDE_MIN_M, MAX_HARMONICS
-from havmj.mechanism import Mechanism
+from havmj.mechanism import Mechanism, check_mechanism
 from havmj.simulate import AMPLITUDE_FLOOR, steady_state, steady_states
 
 #: Default largest relative error of the complex amplitude, for every DOF and frequency.
@@ -151,7 +151,10 @@ def validate(
     ``method`` and ``timestep`` are passed to ``havmj.simulate.steady_state``; ``progress`` is
     called as ``progress(stage, done, total)`` with stage ``"mujoco"`` or ``"solve_ivp"``.
     """
+    check_mechanism(mech)
     check_number(tolerance, "tolerance", "(relative)")
+    if progress is not None and not callable(progress):
+        raise HavmjError(f"progress: expected a function progress(stage, done, total), got {progress!r:.60}")
 
     def tick(stage):
         return None if progress is None else (lambda done, total: progress(stage, done, total))
@@ -247,6 +250,15 @@ def validate_many(
     from havmj.engine import run
 
     check_integer(workers, "workers", 1)
+    if not isinstance(mechs, (list, tuple)):
+        raise HavmjError(f"mechs: expected a list of Mechanisms or MJCF paths, got {mechs!r:.60}")
+    for i, m in enumerate(mechs):
+        if not isinstance(m, Mechanism) and as_is is None:  # checked before any work starts
+            raise HavmjError(f"mechs[{i}]: expected a Mechanism, got {m!r:.60} (files need as_is)")
+    if as_is is not None and not callable(as_is):
+        raise HavmjError(f"as_is: expected a function as_is(item, freq_hz, **kwargs), got {as_is!r:.60}")
+    if progress is not None and not callable(progress):
+        raise HavmjError(f"progress: expected a function progress(done, total), got {progress!r:.60}")
     items = list(mechs)
     job = functools.partial(_validate_item, freq_hz=freq_hz, method=method, as_is=as_is, **kwargs)
     if scheduler is not None:

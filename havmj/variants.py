@@ -37,11 +37,13 @@ from functools import cached_property
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 from havmj import outputs
-from havmj.errors import HavmjError, check_number
+from havmj.errors import HavmjError, check_number, check_path
 from havmj.hand_arm import GLOVE_PARAMETERS, MODELS, TABLE1, model, parameters, unit
 from havmj.limits import MAX_FAMILY_SECONDS, MAX_MEMBERS, MEMBER_SECONDS, check_time
-from havmj.mechanism import Body, Link, Mechanism, read_toml
+from havmj.mechanism import Body, Link, Mechanism, check_mechanism, read_toml
 
 BODY_FIELDS = {"mass": "kg"}
 LINK_FIELDS = {"stiffness": "N/m", "damping": "N s/m"}
@@ -89,6 +91,7 @@ def replace(mech: Mechanism, element: str, **fields: Any) -> Mechanism:
     """``mech`` with body or link ``element``'s ``fields`` replaced: a body's ``mass`` (kg),
     ``position`` (m) or ``role``; a link's ``stiffness`` (N/m), ``damping`` (N s/m), ``a``, ``b``."""
     allowed = {"body": ("mass", "position", "role"), "link": ("stiffness", "damping", "a", "b")}
+    check_mechanism(mech)
     kind = "body" if element in mech.dofs else "link"
     if kind == "link":
         mech.link(element)
@@ -104,12 +107,15 @@ def replace(mech: Mechanism, element: str, **fields: Any) -> Mechanism:
 
 def add_body(mech: Mechanism, body: Body, links: Sequence[Link] = ()) -> Mechanism:
     """``mech`` with ``body`` appended (last DOF) and ``links`` (which should connect it)."""
+    check_mechanism(mech)
+    if not isinstance(links, (list, tuple)):
+        raise HavmjError(f"links: expected a list of Link, got {links!r:.60}")
     return _rebuild(mech, bodies=[*mech.bodies, body], links=[*mech.links, *links])
 
 
 def remove_body(mech: Mechanism, name: str) -> Mechanism:
     """``mech`` without body ``name`` and every link that touches it."""
-    mech.index(name)
+    check_mechanism(mech).index(name)
     bodies = [b for b in mech.bodies if b.name != name]
     links = [x for x in mech.links if name not in (x.a, x.b)]
     return _rebuild(mech, bodies=bodies, links=links)
@@ -117,17 +123,20 @@ def remove_body(mech: Mechanism, name: str) -> Mechanism:
 
 def add_link(mech: Mechanism, link: Link) -> Mechanism:
     """``mech`` with ``link`` appended."""
+    check_mechanism(mech)
     return _rebuild(mech, links=[*mech.links, link])
 
 
 def remove_link(mech: Mechanism, name: str) -> Mechanism:
     """``mech`` without link ``name``."""
-    mech.link(name)
+    check_mechanism(mech).link(name)
     return _rebuild(mech, links=[x for x in mech.links if x.name != name])
 
 
 def _target(mech: Mechanism, key: str) -> tuple[str, str]:
     """``(element, field)`` of an ``element.field`` key, checked against ``mech``."""
+    if not isinstance(key, str):
+        raise HavmjError(f"override {key!r}: expected a key '<element>.<field>', e.g. 'k1.stiffness'")
     element, _, fld = key.rpartition(".")
     if element in mech.dofs:
         if fld not in BODY_FIELDS:
@@ -147,6 +156,9 @@ def _target(mech: Mechanism, key: str) -> tuple[str, str]:
 
 def set_values(mech: Mechanism, values: Mapping[str, float]) -> Mechanism:
     """``mech`` with ``element.field`` values set (kg, N/m, N s/m), e.g. ``{"k1.stiffness": 8442}``."""
+    check_mechanism(mech)
+    if not isinstance(values, Mapping):
+        raise HavmjError(f"values: expected a mapping of '<element>.<field>' -> value, got {values!r:.60}")
     for key, value in values.items():
         element, fld = _target(mech, key)
         units = BODY_FIELDS if element in mech.dofs else LINK_FIELDS
@@ -159,7 +171,12 @@ def set_values(mech: Mechanism, values: Mapping[str, float]) -> Mechanism:
 def scale(mech: Mechanism, factor: float, group: str | Sequence[str]) -> Mechanism:
     """``mech`` with a group of numbers multiplied by ``factor`` (> 0): ``"masses"`` (every body),
     ``"stiffness"`` or ``"damping"`` (every link), or a list of ``element.field`` keys."""
+    check_mechanism(mech)
     f = check_number(factor, f"scale {group!r}: factor", "(dimensionless)")
+    if not isinstance(group, (str, list, tuple)):
+        raise HavmjError(
+            f"scale: group must be masses, stiffness, damping or a list of element.field, got {group!r:.60}"
+        )
     if isinstance(group, str):
         if group == "masses":
             keys = [f"{b}.mass" for b in mech.dofs]
@@ -193,13 +210,14 @@ class Base:
     @classmethod
     def builtin(cls, name: str, params: str | Path | Mapping[str, float] | None = None) -> Base:
         """A built-in model (``bare``, ``gloved``) on a parameter set (name, TOML file or mapping)."""
-        if name not in MODELS:
+        if not isinstance(name, str) or name not in MODELS:
             raise HavmjError(f"model: unknown built-in model {name!r} (built-in: {', '.join(MODELS)})")
         label = f"{name} ({params or 'table1'})" if not isinstance(params, Mapping) else name
         return cls(label, model=name, params=parameters(params))
 
     @classmethod
     def of(cls, mech: Mechanism) -> Base:
+        check_mechanism(mech)
         return cls(f"mechanism {mech.name!r}", mechanism=mech)
 
     @cached_property
@@ -209,6 +227,10 @@ class Base:
 
     def check(self, key: str, value: Any) -> None:
         """A one-line error unless ``key = value`` is an override this base understands."""
+        if not isinstance(key, str):
+            raise HavmjError(
+                f"override {key!r}: expected a key such as 'k6', 'k1.stiffness' or 'scale.masses'"
+            )
         if key.startswith("scale."):
             group = key[len("scale.") :]
             known = ELEMENT_GROUPS + (tuple(PARAMETER_GROUPS) if self.model else ())
@@ -298,6 +320,10 @@ def members(base: Base, overrides: Sequence[Mapping[str, Any]], name: str = "fam
     """A family from a list of override tables, each with an optional ``name`` (else
     ``<name>-<index>``); every member is built and validated here."""
     _check_name(name)
+    if not isinstance(base, Base):
+        raise HavmjError(f"base: expected a Base (Base.builtin(...) or Base.of(mech)), got {base!r:.60}")
+    if not isinstance(overrides, (list, tuple)) or not all(isinstance(t, Mapping) for t in overrides):
+        raise HavmjError(f"overrides: expected a list of override tables (mappings), got {overrides!r:.60}")
     _check_size(name, len(overrides))
     out = []
     seen: set[str] = set()
@@ -312,6 +338,13 @@ def members(base: Base, overrides: Sequence[Mapping[str, Any]], name: str = "fam
 
 
 def _grid_tables(axes: Mapping[str, Sequence[float]], name: str) -> list[dict[str, Any]]:
+    if not isinstance(axes, Mapping):
+        raise HavmjError(f"family {name!r}: axes must map override keys to lists of values, got {axes!r:.60}")
+    for key, values in axes.items():
+        if not isinstance(values, (list, tuple, np.ndarray)) or np.ndim(values) != 1:
+            raise HavmjError(
+                f"family {name!r}: grid key {key!r}: expected a list of values, got {values!r:.60}"
+            )
     sizes = [len(v) for v in axes.values()]
     if not axes or any(n == 0 for n in sizes):
         raise HavmjError(f"family {name!r}: the grid needs at least one key with at least one value")
@@ -327,7 +360,7 @@ def grid(base: Base, axes: Mapping[str, Sequence[float]], name: str = "family") 
 
 def load_family(path: str | Path) -> Family:
     """Read a family TOML file (``FAMILY_FORMAT``); any problem is a one-line ``HavmjError``."""
-    p = Path(path)
+    p = check_path(path, "family file")
     data = read_toml(p)
     where = f"family file {str(p)!r}"
     known = {"name", "model", "params", "mechanism", "mjcf", "grid", "member"}
@@ -396,6 +429,8 @@ def write_family(family: Family, directory: str | Path, *, timestep: float | Non
     from analytics.modes import natural_frequencies
     from havmj.mjcf import to_xml
 
+    if not isinstance(family, Family):
+        raise HavmjError(f"family: expected a Family (grid, members or load_family), got {family!r:.60}")
     target = outputs.check_folder(directory, "output")
     freqs = [tuple(float(x) for x in natural_frequencies(m.mechanism)) for m in family]
     texts = {
@@ -446,7 +481,7 @@ def read_manifest(directory: str | Path) -> list[ManifestRow]:
     """The rows of ``directory/manifest.csv``; a missing or malformed manifest is one line."""
     import csv
 
-    d = Path(directory)
+    d = check_path(directory, "family folder")
     path = d / MANIFEST
     where = f"family folder {str(d)!r}"
     try:
