@@ -32,10 +32,10 @@ import signal
 import socket
 import threading
 import time
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from typing import Any
 
-from havmj.errors import HavmjError, check_integer
+from havmj.errors import HavmjError, check_integer, check_number
 from havmj.limits import MAX_WORKERS
 
 #: Round trip of one trivial task on a 2-worker ``LocalCluster`` (s), as ``task_overhead``
@@ -80,6 +80,22 @@ def _check_scheduler(scheduler) -> None:
         return
     if not isinstance(scheduler, str) or "://" not in scheduler or not scheduler.split("://", 1)[1]:
         raise HavmjError(f"scheduler: expected an address like tcp://host:8786, got {scheduler!r}")
+
+
+def _check_work(fn: object, items: object, item_seconds: object, chunk: object, progress: object) -> list:
+    """``items`` as a list, after one-line errors for a ``fn`` or ``progress`` that cannot be called,
+    ``items`` that are not a sequence, or an impossible ``item_seconds`` (s) or ``chunk``."""
+    if not callable(fn):
+        raise HavmjError(f"fn: expected a function of one item, got {fn!r:.60}")
+    if progress is not None and not callable(progress):
+        raise HavmjError(f"progress: expected a function progress(done, total), got {progress!r:.60}")
+    if isinstance(items, (str, bytes, Mapping)) or not isinstance(items, Iterable):
+        raise HavmjError(f"items: expected a list of items, got {items!r:.60}")
+    if item_seconds is not None:
+        check_number(item_seconds, "item_seconds", "s")
+    if chunk is not None:
+        check_integer(chunk, "chunk", 1)
+    return list(items)
 
 
 def check_reachable(scheduler, timeout: float = 10.0) -> None:
@@ -144,7 +160,7 @@ class Engine:
         self.cluster = None
         self._pids: set[tuple[int, float]] = set()
         self._own_client = not _is_client(scheduler)
-        self.connect_timeout = float(connect_timeout)
+        self.connect_timeout = check_number(connect_timeout, "connect_timeout", "s")
         self.start_seconds = 0.0
 
     # --- lifetime ---------------------------------------------------------------------------------
@@ -240,7 +256,7 @@ class Engine:
         ``item_seconds``: the cost of one item, if known; else the first item is timed here.
         ``chunk``: items per task, overriding the rule.
         """
-        items = list(items)
+        items = _check_work(fn, items, item_seconds, chunk, progress)
         total = len(items)
         if total == 0:
             return []
@@ -348,7 +364,7 @@ def run(
     :meth:`Engine.map`); results in input order."""
     _check_scheduler(scheduler)
     _check_workers(workers)
-    items = list(items)
+    items = _check_work(fn, items, item_seconds, chunk, progress)
     if scheduler is None and (workers == 1 or len(items) < 2):
         out = []
         for i, x in enumerate(items):

@@ -667,7 +667,7 @@ class Mechanism:
     def to_dict(self) -> dict[str, Any]:
         out: dict[str, Any] = {"name": self.name, "body": [], "link": []}
         for b in self.bodies:
-            entry: dict[str, Any] = {"name": b.name, "mass": b.mass}
+            entry: dict[str, Any] = {"name": b.name, "mass": float(b.mass)}
             if b.position is not None:
                 entry["position"] = [float(v) for v in b.position]
             if b.role is not None:
@@ -678,14 +678,14 @@ class Mechanism:
                 "name": link.name,
                 "from": link.a,
                 "to": link.b,
-                "stiffness": link.stiffness,
-                "damping": link.damping,
+                "stiffness": float(link.stiffness),
+                "damping": float(link.damping),
             }
             if link.stiffening:
                 entry["stiffening"] = [[float(x), float(k)] for x, k in link.stiffening]
             out["link"].append(entry)
         if self.forces:
-            out["force"] = [{"name": f.name, "body": f.body, "force": f.force} for f in self.forces]
+            out["force"] = [{"name": f.name, "body": f.body, "force": float(f.force)} for f in self.forces]
         return out
 
     def to_toml(self) -> str:

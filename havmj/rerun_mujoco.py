@@ -29,7 +29,8 @@ import mujoco
 import numpy as np
 import rerun as rr
 
-from havmj.errors import HavmjError
+from havmj.errors import HavmjError, check_number
+from havmj.limits import MAX_SCALE
 
 #: The duration timeline that ``t`` is sent on, in s.
 TIMELINE = "time"
@@ -70,6 +71,30 @@ class LoggedModel:
 
 def _name(model: mujoco.MjModel, kind: mujoco.mjtObj, i: int, fallback: str) -> str:
     return mujoco.mj_id2name(model, kind, i) or f"{fallback}{i}"
+
+
+def _check_model(model: object) -> None:
+    if not isinstance(model, mujoco.MjModel):
+        raise HavmjError(
+            f"model: expected a compiled mujoco.MjModel (e.g. mjcf.build(mech).spec.compile()), "
+            f"got {model!r:.60}"
+        )
+
+
+def _check_recording(rec: object) -> None:
+    if not isinstance(rec, rr.RecordingStream):
+        raise HavmjError(f"rec: expected a rerun.RecordingStream, got {rec!r:.60}")
+
+
+def _real_array(value: object, where: str, unit: str) -> np.ndarray:
+    """``value`` as a float array of finite real numbers, else one line naming ``where``."""
+    try:
+        a = np.asarray(value)
+    except ValueError:  # ragged
+        a = np.asarray(None)
+    if a.dtype.kind not in "iuf" or not np.all(np.isfinite(a)):
+        raise HavmjError(f"{where}: expected finite real numbers in {unit}, got {value!r:.60}")
+    return a.astype(float)
 
 
 def body_path(model: mujoco.MjModel, body: int, root: str = "mujoco") -> str:
@@ -142,7 +167,20 @@ def log_model(
 ) -> LoggedModel:
     """Log the visual geoms of ``model`` (geom groups ``groups``, alpha > 0) as static rerun
     primitives, one entity per geom below its body's entity (see the module docstring)."""
-    keep_groups = set(int(g) for g in groups)
+    _check_recording(rec)
+    _check_model(model)
+    if not isinstance(root, str):
+        raise HavmjError(f"root: expected an entity path, got {root!r:.60}")
+    keep_groups = set(
+        _real_array(
+            list(groups) if isinstance(groups, (list, tuple, range)) else groups,
+            "groups",
+            "geom group numbers",
+        )
+        .astype(int)
+        .ravel()
+        .tolist()
+    )
     bodies = {b: body_path(model, b, root) for b in range(model.nbody)}
     logged, skipped = [], []
     for g in range(model.ngeom):
@@ -169,10 +207,13 @@ def qpos_of(model: mujoco.MjModel, states) -> np.ndarray:
     """Joint positions ``(T, nq)`` from a trajectory: an array ``(T, nq)`` of qpos, an array
     ``(T, n_state)`` of ``mjSTATE_FULLPHYSICS`` states (what ``mujoco.rollout`` returns), or a
     sequence of ``MjData``."""
-    if isinstance(states, np.ndarray) or (
-        isinstance(states, Sequence) and states and not isinstance(states[0], mujoco.MjData)
-    ):
-        x = np.atleast_2d(np.asarray(states, float))
+    _check_model(model)
+    if isinstance(states, (list, tuple)) and states and all(isinstance(d, mujoco.MjData) for d in states):
+        return np.array([np.asarray(d.qpos, float) for d in states]).reshape(-1, model.nq)
+    if isinstance(states, np.ndarray) or isinstance(states, (list, tuple)):
+        x = np.atleast_2d(_real_array(states, "qpos", "joint positions (m, rad)"))
+        if x.ndim != 2 or not x.size:
+            raise HavmjError(f"qpos: expected a trajectory of shape (T, nq) with T >= 1, got shape {x.shape}")
         full = mujoco.mj_stateSize(model, mujoco.mjtState.mjSTATE_FULLPHYSICS)
         if x.shape[1] == model.nq:
             return x
@@ -187,7 +228,7 @@ def qpos_of(model: mujoco.MjModel, states) -> np.ndarray:
             f"qpos_of: rows of {x.shape[1]} numbers are neither qpos (nq = {model.nq}) "
             f"nor full-physics states ({full})"
         )
-    return np.array([np.asarray(d.qpos, float) for d in states]).reshape(-1, model.nq)
+    raise HavmjError(f"qpos: expected an array (T, nq) or a list of MjData, got {states!r:.60}")
 
 
 def _scaled(model: mujoco.MjModel, qpos: np.ndarray, slide_scale: float) -> np.ndarray:
@@ -210,9 +251,11 @@ def body_poses(
     every body for joint positions ``qpos`` of shape ``(T, nq)``, with slide displacements
     multiplied by ``slide_scale``. Forward kinematics by ``mj_kinematics``; for a model whose joints
     are all slides the poses are linear in ``qpos`` and computed in one matrix product."""
-    q = _scaled(model, np.atleast_2d(np.asarray(qpos, float)), slide_scale)
-    if q.shape[1] != model.nq:
-        raise HavmjError(f"body_poses: qpos has {q.shape[1]} columns, the model nq = {model.nq}")
+    _check_model(model)
+    q = np.atleast_2d(_real_array(qpos, "qpos", "joint positions (m, rad)"))
+    if q.ndim != 2 or q.shape[1] != model.nq:
+        raise HavmjError(f"body_poses: qpos must have shape (T, nq = {model.nq}), got {q.shape}")
+    q = _scaled(model, q, check_number(slide_scale, "slide_scale", "(-)", high=MAX_SCALE))
     data = mujoco.MjData(model)
     data.qpos[:] = model.qpos0
     mujoco.mj_kinematics(model, data)
@@ -264,10 +307,16 @@ def log_motion(
 
     Returns the poses logged, as ``body_poses``.
     """
+    _check_recording(rec)
     q = qpos_of(model, qpos)
+    if not isinstance(indexes, (list, tuple)) or not all(isinstance(c, rr.TimeColumn) for c in indexes):
+        raise HavmjError(f"indexes: expected a list of rerun.TimeColumn, got {indexes!r:.60}")
     cols = list(indexes)
     if t is not None:
-        cols.insert(0, rr.TimeColumn(TIMELINE, duration=np.asarray(t, float)))
+        t = _real_array(t, "t", "s")
+        if t.shape != (len(q),):
+            raise HavmjError(f"t: expected one time per qpos row, shape ({len(q)},), got shape {t.shape}")
+        cols.insert(0, rr.TimeColumn(TIMELINE, duration=t))
     if not cols:
         raise HavmjError("log_motion: give the times t or at least one index column")
     pos, quat = body_poses(model, q, slide_scale=slide_scale)
