@@ -51,10 +51,12 @@ def check_frequencies(
     """Frequencies as a 1-D float array in Hz; each finite and >= 0 (> 0 with ``positive``, as time
     simulations need). Errors name ``where``."""
     try:
-        kind = np.asarray(freq_hz).dtype.kind
-        if kind not in "iufO":  # not text, bytes, bools or complex numbers (which would be cast)
+        a = np.asarray(freq_hz)
+        if a.dtype.kind not in "iufO":  # not text, bytes, bools or complex numbers (which would be cast)
             raise TypeError
-        f = np.array(freq_hz, dtype=float, ndmin=1)
+        if a.dtype.kind == "O":  # each element must be a number itself (None would become NaN)
+            a = np.array([float(v) for v in a.ravel()]).reshape(a.shape)
+        f = np.array(a, dtype=float, ndmin=1)
     except (TypeError, ValueError):
         raise HavmjError(f"{where}: expected numbers of Hz, got {freq_hz!r:.80}") from None
     if f.ndim != 1 or f.size == 0:
