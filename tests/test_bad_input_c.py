@@ -12,7 +12,7 @@ import pytest
 import rerun as rr
 
 import analytics
-from analytics import iso, optimize, static
+from analytics import bounds, iso, optimize, static
 from analytics.mhb import multi_harmonic_balance
 from analytics.modes import modes
 from havmj import (
@@ -188,18 +188,18 @@ CASES = [
     ("optimize-bounds-text", lambda: optimize.optimize(SMALL, bounds="x"), "bounds: expected a Bounds"),
     ("optimize-hand-text", lambda: optimize.optimize(SMALL, hand="x"), "hand: expected a mapping"),
     ("optimize-progress-int", lambda: optimize.optimize(SMALL, progress=3), "progress: expected a function"),
-    ("bounds-shape", lambda: optimize.Bounds(np.zeros(3), np.ones(3)), "lower must be 14 real numbers"),
+    ("bounds-shape", lambda: bounds.Bounds(np.zeros(3), np.ones(3)), "lower must be 14 real numbers"),
     (
         "bounds-inverted",
-        lambda: optimize.Bounds(np.ones(14), np.zeros(14)),
+        lambda: bounds.Bounds(np.ones(14), np.zeros(14)),
         "mg1 lower 1.0 kg > upper 0.0 kg",
     ),
     (
         "bounds-nan",
-        lambda: optimize.Bounds(np.full(14, np.nan), np.ones(14)),
+        lambda: bounds.Bounds(np.full(14, np.nan), np.ones(14)),
         "mg1 lower: must be a finite number",
     ),
-    ("bounds-dict-none", lambda: optimize.bounds_from_dict(None), "bounds: expected a mapping"),
+    ("bounds-dict-none", lambda: bounds.bounds_from_dict(None), "bounds: expected a mapping"),
     (
         "front-1d",
         lambda: optimize.knee_index(np.zeros(3)),
@@ -213,7 +213,7 @@ CASES = [
     ),
     (
         "bounds-file-none",
-        lambda: optimize.load_bounds(None),
+        lambda: bounds.load_bounds(None),
         "path: expected a file or folder path, got None",
     ),
     # populations
@@ -330,7 +330,7 @@ CASES = [
     (
         "validate-many-item",
         lambda: validate_many([GLOVED_M, 3], F),
-        "mechs[1]: expected a file or folder path",
+        "mechs[1]: expected a Mechanism, got 3",
     ),
     (
         "validate-many-progress",
