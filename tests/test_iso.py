@@ -461,10 +461,10 @@ def test_tr_h_over_the_fitted_bands_only():
 
 
 # --- the optimiser's ISO objectives -----------------------------------------------------------------
+from analytics.bounds import bounds_from_dict  # noqa: E402
 from analytics.optimize import (  # noqa: E402
     GloveProblem,
     OptimizeSettings,
-    bounds_from_dict,
     parse_objectives,
     plain_objectives,
 )
