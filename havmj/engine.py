@@ -180,7 +180,7 @@ class Engine:
                             # a free port of its own: the default 8787 may be taken (then
                             # distributed warns and moves); bokeh is absent, so no dashboard
                             dashboard_address="127.0.0.1:0",
-                            silence_logs=logging.ERROR,
+                            silence_logs=logging.CRITICAL,  # task errors reach the caller as exceptions
                         )
                     break
                 except Exception as exc:
@@ -208,17 +208,18 @@ class Engine:
     def __enter__(self) -> Engine:
         return self.start() if self.client is None else self
 
-    def __exit__(self, *exc: object) -> None:
-        self.close()
+    def __exit__(self, exc_type: object, *exc: object) -> None:
+        self.close(quiet=exc_type is not None)
 
-    def close(self) -> None:
-        """Close the client and (if local) the cluster; end any worker process still alive."""
+    def close(self, quiet: bool = False) -> None:
+        """Close the client and (if local) the cluster; end any worker process still alive. ``quiet``
+        (closing after an error or Ctrl-C): dask's own logging is off meanwhile, since a cluster shut
+        down under a running job logs heartbeat and reconnection tracebacks that are not for users."""
         client, cluster = self.client, self.cluster
         self.client = self.cluster = None
         if not self._own_client:
             client = None
-        # After a lost scheduler the client's cancelled reconnection logs a traceback: not for users.
-        if getattr(self, "_lost", False):
+        if quiet or getattr(self, "_lost", False):
             logging.disable(logging.CRITICAL)
         try:
             for obj in (client, cluster):

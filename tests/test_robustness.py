@@ -14,6 +14,7 @@ import json
 import math
 import subprocess
 import sys
+import time
 import tomllib
 from pathlib import Path
 
@@ -296,6 +297,26 @@ def test_a_defect_is_one_line_with_exit_3(monkeypatch, capsys):
     assert main(["modes", "bare"]) == 3
     err = capsys.readouterr().err
     assert err.count("\n") == 1 and "internal error: ZeroDivisionError: simulated defect" in err
+
+
+def test_ctrl_c_that_a_binding_turns_into_another_error_is_still_an_interrupt(monkeypatch, capsys):
+    """A SIGINT landing inside a MuJoCo (pybind11) call can surface as a TypeError; it is exit 130
+    and "interrupted", not an internal error."""
+    import os
+    import signal
+
+    import havmj.cli.analytic
+
+    def binding(system):
+        try:
+            os.kill(os.getpid(), signal.SIGINT)
+            time.sleep(1)
+        except KeyboardInterrupt:
+            raise TypeError("incompatible function arguments") from None
+
+    monkeypatch.setattr(havmj.cli.analytic, "modes", binding)
+    assert main(["modes", "bare"]) == 130
+    assert capsys.readouterr().err == "havmj: interrupted\n"
 
 
 def test_a_body_no_excitation_reaches_has_zero_error_not_nan(tmp_path, cli):

@@ -10,7 +10,9 @@ import argparse
 import importlib
 import os
 import re
+import signal
 import sys
+import threading
 import traceback
 from pathlib import Path
 
@@ -104,39 +106,71 @@ def main(argv: list[str] | None = None) -> int:
     if extra:  # named by the command that did not take them, with its own --help
         sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))
         sub.choices[args.command].error(f"unrecognized arguments: {' '.join(extra)}")
+    interrupted = _Interrupts()
     try:
-        with allow_long(bool(getattr(args, "allow_long", False))):
+        with allow_long(bool(getattr(args, "allow_long", False))), interrupted:
             code = args.run(args)
-    except HavmjError as exc:
-        flags = flag_names(parser, args.command) | getattr(args, "flag_aliases", {})
-        message = as_flags(str(exc), flags, getattr(exc, "params", ()))
-        print(f"havmj {args.command}: error: {message}", file=sys.stderr)
-        return 2
+    except Exception as exc:
+        if not interrupted.seen:
+            return _failed(parser, args, exc)
+        print("havmj: interrupted", file=sys.stderr)  # Ctrl-C surfaced as another error (pybind11)
+        return 130
     except KeyboardInterrupt:
         print("havmj: interrupted", file=sys.stderr)
         return 130
-    except BrokenPipeError:
-        # The reader of stdout went away (``havmj models | head -1``): stop quietly, like other
-        # Unix tools, with the status of a process ended by SIGPIPE.
-        _detach_stdout()
-        return 141
-    except Exception as exc:  # a defect in havmj, not bad input: one line, the traceback on request
-        if os.environ.get("HAVMJ_DEBUG"):
-            raise
-        where = traceback.extract_tb(exc.__traceback__)[-1]
-        print(
-            f"havmj {args.command}: internal error: {type(exc).__name__}: {' '.join(str(exc).split())} "
-            f"(at {Path(where.filename).name}:{where.lineno}; HAVMJ_DEBUG=1 shows the traceback; "
-            "please report it)",
-            file=sys.stderr,
-        )
-        return 3
     try:
         sys.stdout.flush()
     except BrokenPipeError:
         _detach_stdout()
         return 141
     return int(code or 0)
+
+
+class _Interrupts:
+    """Within the block, SIGINT raises KeyboardInterrupt as usual and is remembered (``seen``): a
+    Ctrl-C that lands inside a MuJoCo binding call can come out as a TypeError, and is still an
+    interrupt (exit 130), not a defect. Outside the main thread it does nothing."""
+
+    def __init__(self) -> None:
+        self.seen = False
+        self.previous = None
+
+    def _handler(self, signum, frame) -> None:
+        self.seen = True
+        raise KeyboardInterrupt
+
+    def __enter__(self) -> _Interrupts:
+        if threading.current_thread() is threading.main_thread():
+            self.previous = signal.signal(signal.SIGINT, self._handler)
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        if self.previous is not None:
+            signal.signal(signal.SIGINT, self.previous)
+
+
+def _failed(parser, args, exc: Exception) -> int:
+    """The exit code and one stderr line of a command that raised ``exc``."""
+    if isinstance(exc, HavmjError):
+        flags = flag_names(parser, args.command) | getattr(args, "flag_aliases", {})
+        message = as_flags(str(exc), flags, getattr(exc, "params", ()))
+        print(f"havmj {args.command}: error: {message}", file=sys.stderr)
+        return 2
+    if isinstance(exc, BrokenPipeError):
+        # The reader of stdout went away (``havmj models | head -1``): stop quietly, like other
+        # Unix tools, with the status of a process ended by SIGPIPE.
+        _detach_stdout()
+        return 141
+    if os.environ.get("HAVMJ_DEBUG"):  # a defect in havmj, not bad input: the traceback on request
+        raise exc
+    where = traceback.extract_tb(exc.__traceback__)[-1]
+    print(
+        f"havmj {args.command}: internal error: {type(exc).__name__}: {' '.join(str(exc).split())} "
+        f"(at {Path(where.filename).name}:{where.lineno}; HAVMJ_DEBUG=1 shows the traceback; "
+        "please report it)",
+        file=sys.stderr,
+    )
+    return 3
 
 
 def _detach_stdout() -> None:
