@@ -341,7 +341,7 @@ def demo_lines(result: JobResult) -> list[str]:
     hands = a.population
     lines.append(
         f"  population/     the knee glove on {hands.n} illustrative hands: ISO 10819 met for "
-        f"{100 * hands.metrics.pass_fraction:.1f}% (subjects.csv, summary.json, population.png)"
+        f"{outputs.percent(hands.metrics.pass_fraction)} (subjects.csv, summary.json, population.png)"
     )
     if a.robust is not None and a.robust.robust is not None:
         lines.append(f"  robust/         robust design: {a.robust.robust.verdict()}")

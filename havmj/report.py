@@ -18,7 +18,7 @@ import numpy as np
 
 from analytics.grip import GripStudy
 from analytics.modes import modes
-from havmj import __version__
+from havmj import __version__, outputs
 from havmj.design import DesignRun
 from havmj.errata import ERRATA
 from havmj.figures import EXPOSURE_CAVEAT, ExposureTable, IsoBands
@@ -294,7 +294,7 @@ def population_section(run: PopulationRun) -> str:
         "population: lognormal about Table 1's hand, whose numbers are <b>illustrative, not "
         "measured</b>. Model-based estimates.</p>"
         + table(["metric", "mean", "p5", "p50", "p95", "nominal hand"], rows)
-        + f"<p>ISO 10819 is met for <b>{100 * m.pass_fraction:.1f}%</b> of the hands.</p>"
+        + f"<p>ISO 10819 is met for <b>{outputs.percent(m.pass_fraction)}</b> of the hands.</p>"
     )
 
 
