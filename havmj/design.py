@@ -37,9 +37,9 @@ from analytics.optimize import (
 from havmj import outputs
 from havmj.errors import HavmjError, check_integer
 from havmj.hand_arm import GLOVE_PARAMETERS, GLOVED, PAPER_OPTIMUM, column, parameters, unit
-from havmj.limits import MAX_WORKERS
+from havmj.limits import MAX_WORKERS, available_memory
 from havmj.mechanism import Mechanism
-from havmj.population import RobustComparison, available_memory, compare_on_holdout, load_population
+from havmj.population import RobustComparison, compare_on_holdout, load_population
 from havmj.validate import DEFAULT_FREQS_HZ, TOLERANCE, Validation, validate, validate_many
 
 #: Held-out hands on which every design of both fronts is compared (robust design).

@@ -35,7 +35,6 @@ from __future__ import annotations
 import csv
 import io
 import math
-import os
 import time
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
@@ -61,7 +60,14 @@ from havmj.hand_arm import (
     parameters,
     unit,
 )
-from havmj.limits import MAX_CV, MAX_INPUT_BYTES, MAX_POPULATION_SECONDS, check_time
+from havmj.limits import (
+    MAX_CV,
+    MAX_INPUT_BYTES,
+    MAX_POPULATION_SECONDS,
+    available_memory,
+    check_time,
+    gigabytes,
+)
 from havmj.mechanism import BASE, read_toml
 
 
@@ -642,19 +648,6 @@ _BYTES_PER_HAND = 8 * (len(PERSON_PARAMETERS) + len(METRIC_COLUMNS)) + 24 * (
 _BYTES_PER_HAND_FREQ = 8 * 24
 
 
-def available_memory() -> int:
-    """Bytes of memory available to a new job (``MemAvailable`` of ``/proc/meminfo``, else the
-    free physical pages)."""
-    try:
-        with open("/proc/meminfo") as fh:
-            for line in fh:
-                if line.startswith("MemAvailable:"):
-                    return int(line.split()[1]) * 1024
-    except OSError:
-        pass
-    return os.sysconf("SC_AVPHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
-
-
 def memory_estimate(n: int, n_freq: int, chunk: int = CHUNK_HANDS) -> int:
     """Bytes a population job of ``n`` hands on ``n_freq`` frequencies needs at most: every hand's
     parameters, metrics and CSV row, plus one chunk's working arrays."""
@@ -671,14 +664,10 @@ def check_cost(n: int, n_freq: int, available: int | None = None) -> int:
             1, int((have // 2 - min(n, CHUNK_HANDS) * n_freq * _BYTES_PER_HAND_FREQ) // _BYTES_PER_HAND)
         )
         raise HavmjError(
-            f"n: {n} hands need about {_gb(need)} of memory and only {_gb(have)} is available; use at "
-            f"most about {fit} hands, or split the population into several runs"
+            f"n: {n} hands need about {gigabytes(need)} of memory and only {gigabytes(have)} is "
+            f"available; use at most about {fit} hands, or split the population into several runs"
         )
     return need
-
-
-def _gb(b: float) -> str:
-    return f"{b / 1e9:.2g} GB" if b >= 1e8 else f"{b / 1e6:.2g} MB"
 
 
 # --- the job --------------------------------------------------------------------------------------
