@@ -52,7 +52,7 @@ from havmj import outputs
 from havmj.errors import HavmjError, check_integer, check_number, check_path
 from havmj.hand_arm import BARE, GLOVED, parameters
 from havmj.limits import MAX_TOOL_ACCEL_M_S2, TOOL_A_HW_MIN_M_S2
-from havmj.mechanism import MAX_INPUT_BYTES, Mechanism, SystemMatrices, as_system, role_dof
+from havmj.mechanism import Mechanism, SystemMatrices, as_system, read_csv_text, role_dof
 
 MODEL_CAVEAT = (
     "Model-based estimate from the paper's lumped hand-arm model, not a laboratory measurement "
@@ -528,19 +528,7 @@ def read_tool_spectrum(path: str | Path, name: str | None = None, illustrative: 
     one-line ``HavmjError`` naming the file, the line and the value."""
     p = check_path(path, "tool file")
     where = f"tool file {str(p)!r}"
-    try:
-        size = p.stat().st_size
-        if size > MAX_INPUT_BYTES:
-            raise HavmjError(f"{where}: {size} bytes; input files may have at most {MAX_INPUT_BYTES}")
-        data = p.read_bytes()
-    except OSError as exc:
-        raise HavmjError(f"{where}: cannot read: {exc.strerror or exc}") from None
-    try:
-        if b"\x00" in data:
-            raise UnicodeDecodeError("utf-8", data, 0, 1, "NUL byte")
-        text = data.decode("utf-8-sig")
-    except UnicodeDecodeError:
-        raise HavmjError(f"{where}: not a text CSV file (binary data)") from None
+    text = read_csv_text(p, where)
     reader = csv.reader(io.StringIO(text))
     rows: list[tuple[int, list[str]]] = []
     try:

@@ -727,6 +727,30 @@ class Mechanism:
             raise HavmjError(f"{path}: {exc}", exc.params) from None
 
 
+def read_input(path: Path, where: str) -> bytes:
+    """The bytes of an input file, at most ``MAX_INPUT_BYTES`` (the size checked before reading);
+    an I/O error or a larger file is a one-line ``HavmjError`` starting with ``where``."""
+    try:
+        size = path.stat().st_size
+        if size > MAX_INPUT_BYTES:
+            raise HavmjError(f"{where}: {size} bytes; input files may have at most {MAX_INPUT_BYTES}")
+        return path.read_bytes()
+    except OSError as exc:
+        raise HavmjError(f"{where}: cannot read: {exc.strerror or exc}") from None
+
+
+def read_csv_text(path: Path, where: str) -> str:
+    """The text of a CSV input file (UTF-8, a BOM allowed; ``read_input``'s limits); binary data is a
+    one-line ``HavmjError``."""
+    data = read_input(path, where)
+    try:
+        if b"\x00" in data:
+            raise UnicodeDecodeError("utf-8", data, 0, 1, "NUL byte")
+        return data.decode("utf-8-sig")
+    except UnicodeDecodeError:
+        raise HavmjError(f"{where}: not a text CSV file (binary data)") from None
+
+
 def read_toml(path: str | Path) -> dict[str, Any]:
     """Parse a TOML file, turning I/O and syntax errors into one-line ``HavmjError``."""
     p = check_path(path, "path")

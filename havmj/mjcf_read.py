@@ -55,7 +55,7 @@ import mujoco
 import numpy as np
 
 from havmj.errors import HavmjError, check_path
-from havmj.mechanism import BASE, GROUND, MAX_INPUT_BYTES, ROLES, Body, Link, Mechanism, StaticForce
+from havmj.mechanism import BASE, GROUND, ROLES, Body, Link, Mechanism, StaticForce, read_input
 from havmj.mjcf import (
     HISTORY_DELAY_STEPS,
     HISTORY_SAMPLES,
@@ -162,14 +162,7 @@ def set_havmj_history(act: mujoco.MjsActuator, timestep: float) -> None:
 def load_spec(source: str | Path) -> mujoco.MjSpec:
     """Parse an MJCF file into an ``MjSpec``; a missing, binary or malformed file is one line."""
     p = check_path(source, "MJCF source")
-    try:
-        head = p.read_bytes()
-    except OSError as exc:
-        raise HavmjError(f"MJCF {str(p)!r}: cannot read: {exc.strerror or exc}") from None
-    if len(head) > MAX_INPUT_BYTES:
-        raise HavmjError(
-            f"MJCF {str(p)!r}: {len(head)} bytes; input files may have at most {MAX_INPUT_BYTES}"
-        )
+    head = read_input(p, f"MJCF {str(p)!r}")
     if b"\0" in head[:4096] or p.suffix.lower() == ".mjb":
         raise HavmjError(f"MJCF {str(p)!r}: a binary file (e.g. a compiled .mjb), expected MJCF XML text")
     try:

@@ -62,13 +62,12 @@ from havmj.hand_arm import (
 )
 from havmj.limits import (
     MAX_CV,
-    MAX_INPUT_BYTES,
     MAX_POPULATION_SECONDS,
     available_memory,
     check_time,
     gigabytes,
 )
-from havmj.mechanism import BASE, read_toml
+from havmj.mechanism import BASE, read_csv_text, read_toml
 
 
 def _fixture_parameters() -> tuple[str, ...]:
@@ -398,17 +397,7 @@ def read_subjects(path: str | Path) -> SubjectPopulation:
     its metric columns skipped). Any problem is a one-line ``HavmjError``."""
     p = check_path(path, "population file")
     where = f"population file {str(p)!r}"
-    try:
-        size = p.stat().st_size
-        if size > MAX_INPUT_BYTES:
-            raise HavmjError(f"{where}: {size} bytes; input files may have at most {MAX_INPUT_BYTES}")
-        text = p.read_bytes().decode("utf-8-sig")
-    except OSError as exc:
-        raise HavmjError(f"{where}: cannot read: {exc.strerror or exc}") from None
-    except UnicodeDecodeError:
-        raise HavmjError(f"{where}: not a text CSV file") from None
-    if "\x00" in text:
-        raise HavmjError(f"{where}: not a text CSV file (binary data)")
+    text = read_csv_text(p, where)
     reader = csv.reader(io.StringIO(text))
     try:
         rows = [(reader.line_num, [c.strip() for c in row]) for row in reader if any(c.strip() for c in row)]

@@ -312,7 +312,9 @@ def test_bad_tool_files(tmp_path, content, needle):
 
 
 def test_oversized_tool_file(tmp_path, monkeypatch):
-    monkeypatch.setattr(iso, "MAX_INPUT_BYTES", 30)
+    import havmj.mechanism
+
+    monkeypatch.setattr(havmj.mechanism, "MAX_INPUT_BYTES", 30)  # read_input's limit
     path = tmp_path / "big.csv"
     path.write_text("band_hz,accel_m_s2\n" + "100,1\n" * 10)
     with pytest.raises(HavmjError, match="at most 30"):
