@@ -47,6 +47,12 @@ def register(sub) -> None:
         help="the whole period-1 response curve from the lowest to the highest frequency by arclength "
         "continuation, unstable parts included (stable, floquet_max, bifurcation per point)",
     )  # fmt: skip
+    g.add_argument(
+        "--rrd", default=None, metavar="FILE",
+        help="with --branches: also a rerun recording of the curve (stable and unstable parts) with the "
+        "slow up and down sweeps over the frequencies (jumps, period-2 orbits), first harmonic in m/m "
+        "on the drive-frequency timeline (mHz)",
+    )  # fmt: skip
     common.add_output(p)
     g = p.add_argument_group("biodynamic quantity (ISO 10068 driving point; see docs/biodynamics.md)")
     g.add_argument(
@@ -240,6 +246,8 @@ def _run_mhb(args: argparse.Namespace, mech, f) -> int:
     zero_left_out = bool(f[0] == 0 and args.freqs is None)
     if zero_left_out:
         f = f[1:]
+    if args.rrd is not None and not args.branches:
+        raise HavmjError("--rrd: only with --branches (the recording is of the response curve)")
     if args.branches:
         if f.size < 2 or f.min() == f.max():
             raise HavmjError("--branches: give a frequency span (two or more frequencies)")
@@ -249,6 +257,13 @@ def _run_mhb(args: argparse.Namespace, mech, f) -> int:
             f"({r.freq_hz.size} points, {int(np.count_nonzero(~r.stable))} unstable, "
             f"{int(r.jumps.sum())} folds)"
         )
+        if args.rrd is not None:
+            from havmj.record import record_response_curve, write_recording
+
+            H = common.harmonics(args)
+            sweeps = {d: stable_steady_state(mech, f, args.amplitude, H, sweep=d) for d in ("up", "down")}
+            done = write_recording(args.rrd, lambda rec: record_response_curve(rec, r, sweeps), what="--rrd")
+            what += f"; {done.summary()} in {args.rrd}"
     else:
         r = stable_steady_state(mech, f, args.amplitude, common.harmonics(args), sweep=args.sweep)
         start = f"{0.5 * f.min():g} Hz" if args.sweep == "up" else f"{1.5 * f.max():g} Hz"

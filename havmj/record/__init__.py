@@ -12,6 +12,10 @@ Three recordings, each drawing the mechanism's MJCF model (``havmj.mujoco``):
 - ``record_sweep`` (``sweep_view``): the MuJoCo motion under a slow logarithmic sweep of the base
   (``havmj.record.sweep``), its envelope per drive cycle against the exact HBM magnitude.
 
+and, with no MuJoCo model, ``record_response_curve`` (``curve``): a nonlinear response curve
+(``analytics.solvers.branches``) with its stable and unstable parts and the slow sweeps' steady
+states, jumps and period-2 orbits on it.
+
 ``write_recording`` and ``spawn_recording`` (``files``) run one of them into an ``.rrd`` file
 (renamed into place only when complete) or into a new rerun viewer.
 
@@ -33,6 +37,7 @@ Modules, in import order (each imports only those above it, and only lower wings
 - ``views``: 3D views, cameras and panels the blueprints share;
 - ``sweep``: a slow logarithmic base sweep in MuJoCo against the exact steady state;
 - ``drive``, ``modes``, ``sweep_view``: one recording and its blueprint each;
+- ``curve``: the nonlinear response-curve recording and its blueprint;
 - ``files``: file and viewer sinks.
 
 Entities (``P`` is ``""`` for the recorded model and ``"bare/"`` for the ``compare`` model):
@@ -53,6 +58,9 @@ Entities (``P`` is ``""`` for the recorded model and ``"bare/"`` for the ``compa
 - ``sweep/<dof>/{mujoco,hbm}`` (m/m) and ``sweep_db/<dof>/{mujoco,hbm}`` (dB) (``record_sweep``):
   the envelope per drive cycle and the exact magnitude there; ``sweep/drive``: the drive frequency
   (Hz);
+- ``response_curve/<dof>/{stable,unstable}/<k>`` (``record_response_curve``): the pieces of the
+  curve's first harmonic ``|Z_1|/Z0`` (m/m) on ``freq``, ``response_curve/<dof>/sweep_<up|down>``
+  the sweeps' steady states, with ``/jumps`` and ``/period_2``;
 - ``info``: a markdown text with the model, the excitation and the displacement scale.
 
 Timelines: ``time`` (``TIMELINE``, a duration in s of simulated time) carries everything that
@@ -63,6 +71,14 @@ Time-varying data is sent in bulk with ``send_columns``.
 """
 
 from havmj.record.checks import MAX_SAMPLES, check_inputs, check_positive, check_samples, sample_rate
+from havmj.record.curve import (
+    CURVE_ROOT,
+    RecordedCurve,
+    curve_blueprint,
+    curve_pieces,
+    describe_curve,
+    record_response_curve,
+)
 from havmj.record.drive import (
     FRF_MAX_HZ,
     Recorded,
@@ -123,6 +139,7 @@ __all__ = [
     "ANCHOR_DROP",
     "APPLICATION_ID",
     "COMPARE_OFFSET",
+    "CURVE_ROOT",
     "DISPLAY_SAMPLES_PER_CYCLE",
     "FREQ_TIMELINE",
     "FRF_MAX_HZ",
@@ -133,6 +150,7 @@ __all__ = [
     "TIMELINE",
     "VIEWS",
     "Recorded",
+    "RecordedCurve",
     "RecordedModes",
     "RecordedSweep",
     "blueprint",
@@ -143,8 +161,11 @@ __all__ = [
     "check_view",
     "color",
     "colour_key",
+    "curve_blueprint",
+    "curve_pieces",
     "damper",
     "describe",
+    "describe_curve",
     "describe_modes",
     "describe_sweep",
     "display_samples",
@@ -169,6 +190,7 @@ __all__ = [
     "record",
     "record_file",
     "record_modes",
+    "record_response_curve",
     "record_sweep",
     "sample_rate",
     "series_color",

@@ -53,6 +53,11 @@ _EXPORTS = {
         "Biodynamics",
         "biodynamics_data",
         "plot_biodynamics",
+        "ResponseCurve",
+        "response_curve_data",
+        "response_curve_runs",
+        "response_curve_example",
+        "plot_response_curve",
     ],
     "html": [
         "table",
@@ -67,6 +72,7 @@ _EXPORTS = {
         "population_section",
         "robust_section",
         "biodynamics_section",
+        "response_curve_section",
         "render",
     ],
     "pipeline": [

@@ -37,7 +37,7 @@ from havmj.hand_arm import (
 from havmj.mechanism import Mechanism
 from havmj.mujoco.validation import Validation
 from havmj.report.errata import ERRATA
-from havmj.report.plots import EXPOSURE_CAVEAT, Biodynamics, ExposureTable, IsoBands
+from havmj.report.plots import EXPOSURE_CAVEAT, Biodynamics, ExposureTable, IsoBands, ResponseCurve
 
 TITLE = "havmj report: anti-vibration glove models, validation and optimisation"
 PAPER = "On the modeling and optimization of anti-vibration gloves for hand-arm vibration control"
@@ -365,6 +365,33 @@ def biodynamics_section(data: Biodynamics) -> str:
     )
 
 
+def response_curve_section(data: ResponseCurve, figure: tuple[Path, str] | None = None) -> str:
+    """The nonlinear response curve: what it is, a table of its folds, the unstable parts and the
+    sweeps' jumps (Hz, m/m), and ``figure`` (``(png path, caption)``) if given."""
+    rows = [[f"fold {k + 1}", _num(f, ".4g"), "", "", ""] for k, f in enumerate(data.fold_hz)]
+    rows += [["unstable part", f"{_num(lo, '.4g')} to {_num(hi, '.4g')}", "", "", ""]
+             for lo, hi in data.unstable_ranges()]  # fmt: skip
+    rows += [
+        [f"sweep {_e(name)}: jump", f"{_num(f0, '.4g')} to {_num(f1, '.4g')}", _num(a0, ".4g"),
+         _num(a1, ".4g"), _num(a1 - a0, "+.4g")]
+        for name, f0, f1, a0, a1 in data.jumps()
+    ]  # fmt: skip
+    period2 = {name: int(np.count_nonzero(v[3] == 2)) for name, v in data.sweeps.items()}
+    parts = [
+        f"<p>{_e(data.title)}, DOF {_e(data.dof)}: the period-1 response curve by pseudo-arclength "
+        "continuation in frequency through its folds, each point's stability by its Floquet multipliers "
+        "(Hill's method), and the stable steady state that slow upward and downward sweeps reach "
+        "(<code>havmj frf --branches</code>, <code>--sweep up|down</code>). The oscillator is "
+        "<b>illustrative, not measured</b>. Period-2 orbits reached by the sweeps: "
+        + ", ".join(f"{_e(k)} {v}" for k, v in period2.items())
+        + ".</p>",
+        table(["what", "frequency (Hz)", "|Z_1|/Z0 before (m/m)", "after (m/m)", "jump (m/m)"], rows),
+    ]
+    if figure is not None:
+        parts.append(figure_html(*figure))
+    return "".join(parts)
+
+
 def render(
     *,
     figures: Mapping[str, tuple[Path, str]] | None = None,
@@ -377,6 +404,7 @@ def render(
     robust: DesignRun | None = None,
     grip: GripStudy | None = None,
     biodynamics: Biodynamics | None = None,
+    response_curve: ResponseCurve | None = None,
 ) -> str:
     """The report as one HTML document.
 
@@ -385,7 +413,9 @@ def render(
     knee design) to the tables; ``iso`` and ``exposure`` (``havmj.report.plots``) add the ISO 10819 and
     ISO 5349 section; ``population`` (``havmj.design.population``) and ``robust`` (a robust design run)
     the population section; ``grip`` (``analytics.glove.grip.GripStudy``) the grip-force section;
-    ``biodynamics`` (``havmj.report.plots.Biodynamics``) the driving-point section.
+    ``biodynamics`` (``havmj.report.plots.Biodynamics``) the driving-point section;
+    ``response_curve`` (``havmj.report.plots.ResponseCurve``) the nonlinear response-curve section,
+    which shows the ``response_curve`` figure (not repeated under Figures).
     """
     models = {f"{name} ({params})": model(m, params) for name, (m, params) in BUILTIN.items()}
     models.update(extra_models or {})
@@ -432,6 +462,12 @@ def render(
         ]
     if biodynamics is not None:
         sections += ["<h2>Biodynamics at the driving point</h2>", biodynamics_section(biodynamics)]
+    figures = dict(figures or {})
+    if response_curve is not None:
+        sections += [
+            "<h2>Nonlinear response curve: folds, jumps and stability</h2>",
+            response_curve_section(response_curve, figures.pop("response_curve", None)),
+        ]
     if figures:
         sections.append("<h2>Figures</h2>")
         sections += [figure_html(p, c) for p, c in figures.values()]

@@ -59,7 +59,8 @@ class Analysis:
     grip study (``analytics.glove.grip``), and the driving-point impedance and apparent mass of the
     bare and gloved hands with their MuJoCo rig check (``biodynamics``). The ISO, population, robust,
     grip and driving-point numbers are model-based estimates; the population and the glove's
-    stiffening law are illustrative."""
+    stiffening law are illustrative. ``response_curve`` is the nonlinear response curve of an
+    ILLUSTRATIVE hardening oscillator with the slow sweeps' jumps (``plots.response_curve_example``)."""
 
     dense: tuple[Validation, ...]
     sparse: tuple[Validation, ...]
@@ -70,6 +71,7 @@ class Analysis:
     robust: design.DesignRun | None = None
     grip: GripStudy | None = None
     biodynamics: fig.Biodynamics | None = None
+    response_curve: fig.ResponseCurve | None = None
 
     @property
     def validations(self) -> tuple[Validation, ...]:
@@ -124,7 +126,9 @@ def analyse(
         study = fig.grip_study_data(**grip)
     step("driving-point impedance and apparent mass, and the MuJoCo virtual rig check")
     biodynamics = fig.biodynamics_data()
-    return Analysis(dense, sparse, run, iso, exposure, hands, robust_run, study, biodynamics)
+    step("the nonlinear response curve of the illustrative hardening oscillator, with slow sweeps")
+    curve = fig.response_curve_example()
+    return Analysis(dense, sparse, run, iso, exposure, hands, robust_run, study, biodynamics, curve)
 
 
 def render_figures(
@@ -203,6 +207,9 @@ def render_figures(
     if analysis.biodynamics is not None:
         step("figure: driving-point impedance and apparent mass")
         put("biodynamics", fig.plot_biodynamics(analysis.biodynamics), fig.BIODYNAMICS_CAPTION)
+    if analysis.response_curve is not None:
+        step("figure: the nonlinear response curve, its stability and the sweeps' jumps")
+        put("response_curve", fig.plot_response_curve(analysis.response_curve), fig.RESPONSE_CURVE_CAPTION)
     step("figure: the Pareto front")
     put(
         "pareto_front",
@@ -235,6 +242,7 @@ def write_report(path: Path, analysis: Analysis, figures: dict[str, tuple[Path, 
         robust=analysis.robust,
         grip=analysis.grip,
         biodynamics=analysis.biodynamics,
+        response_curve=analysis.response_curve,
     )
     return outputs.write_text(path, html)
 

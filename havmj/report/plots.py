@@ -49,6 +49,7 @@ from havmj.hand_arm import (
 if TYPE_CHECKING:  # the data types the plots take (imported for the annotations only)
     from analytics.glove.grip import GripStudy
     from analytics.glove.optimization import OptimizeResult
+    from analytics.solvers.mhb import HarmonicResponse
     from havmj.design.population import PopulationRun
     from havmj.design.robust import RobustComparison
     from havmj.mujoco.validation import Validation
@@ -1027,6 +1028,26 @@ def plot_fit(data: FitFigure) -> Figure:
 
 
 # --- a nonlinear response curve: stable and unstable parts, sweeps and their jumps --------------
+#: The response-curve example of ``havmj figures`` and the report: an ILLUSTRATIVE hardening
+#: oscillator with a fold (not measured; the file says so), and how it is driven.
+RESPONSE_CURVE_FILE = Path(__file__).resolve().parents[1] / "data" / "hardening_example.toml"
+#: Base amplitude (m), span (Hz), harmonics and sweep step (Hz) of the example.
+RESPONSE_CURVE_CASE: dict[str, float] = {
+    "amplitude": 2e-3,
+    "fmin": 5.0,
+    "fmax": 12.0,
+    "harmonics": 5,
+    "step_hz": 0.1,
+}
+RESPONSE_CURVE_CAPTION = (
+    "Nonlinear response curve of an ILLUSTRATIVE hardening oscillator (havmj/data/hardening_example.toml, "
+    "not measured): the period-1 curve by arclength continuation through its folds, stable parts "
+    "solid and unstable parts dashed (Floquet multipliers by Hill's method), and what slow upward "
+    "and downward sweeps reach (markers; period-2 orbits would be hollow), with arrows at their "
+    "jumps at the folds."
+)
+
+
 @dataclass(frozen=True)
 class ResponseCurve:
     """A period-1 response curve and what slow sweeps show on it, for one DOF ``dof``.
@@ -1034,7 +1055,8 @@ class ResponseCurve:
     ``freq_hz`` ``(P,)`` Hz and ``amplitude`` ``(P,)`` m/m (``|Z_1| / Z0``) along the curve in
     arclength order, ``stable`` ``(P,)`` bool; ``sweeps`` maps ``"up"``/``"down"`` to
     ``(freq_hz (F,), amplitude (F,), jumps (F,) bool, period (F,) int)`` of the steady state the
-    sweep reaches; ``title`` says the model and the base amplitude."""
+    sweep reaches; ``title`` says the model and the base amplitude; ``fold`` ``(P,)`` bool marks
+    the curve's folds (and restarts: ``trace_branch``'s ``jumps``)."""
 
     freq_hz: np.ndarray
     amplitude: np.ndarray
@@ -1042,9 +1064,38 @@ class ResponseCurve:
     sweeps: dict[str, tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]]
     dof: str
     title: str
+    fold: np.ndarray | None = None
+
+    @property
+    def fold_hz(self) -> np.ndarray:
+        """Frequencies (Hz) of the folds, in arclength order, ``(k,)``."""
+        return self.freq_hz[self.fold] if self.fold is not None else np.zeros(0)
+
+    def unstable_ranges(self) -> list[tuple[float, float]]:
+        """``(lowest, highest)`` frequency (Hz) of each run of unstable points along the curve."""
+        bad = ~np.asarray(self.stable, bool)
+        edges = np.flatnonzero(np.diff(np.r_[0, bad.astype(int), 0]))
+        return [
+            (float(self.freq_hz[a:b].min()), float(self.freq_hz[a:b].max()))
+            for a, b in zip(edges[::2], edges[1::2], strict=True)
+        ]
+
+    def jumps(self) -> list[tuple[str, float, float, float, float]]:
+        """Each jump of a sweep as ``(sweep, from Hz, to Hz, from m/m, to m/m)``: from the last
+        frequency before the marked one to the marked one, in the sweep's own order (a mark on a
+        sweep's first frequency, a jump before the listed frequencies, is left out)."""
+        out = []
+        for name, (f, a, j, _) in self.sweeps.items():
+            order = np.argsort(-f if name == "down" else f, kind="stable")
+            fo, ao, jo = f[order], a[order], j[order]
+            out += [(name, float(fo[k - 1]), float(fo[k]), float(ao[k - 1]), float(ao[k]))
+                    for k in np.flatnonzero(jo[1:]) + 1]  # fmt: skip
+        return out
 
 
-def response_curve_data(branch, sweeps: Mapping[str, object], dof: str) -> ResponseCurve:
+def response_curve_data(
+    branch: HarmonicResponse, sweeps: Mapping[str, HarmonicResponse], dof: str
+) -> ResponseCurve:
     """``ResponseCurve`` of DOF ``dof`` from ``analytics.solvers.branches.trace_branch``'s result
     and the ``stable_steady_state`` results of the sweeps (``{"up": .., "down": ..}``)."""
     i = branch.dofs.index(dof)
@@ -1059,8 +1110,34 @@ def response_curve_data(branch, sweeps: Mapping[str, object], dof: str) -> Respo
     }
     title = f"{branch.mechanism.name}: Z0 = {branch.base_amplitude[0]:g} m, H = {branch.harmonics}"
     return ResponseCurve(
-        branch.freq_hz, np.abs(branch.first_harmonic[:, i]), np.asarray(branch.stable, bool), out, dof, title
-    )
+        branch.freq_hz, np.abs(branch.first_harmonic[:, i]), np.asarray(branch.stable, bool), out, dof, title,
+        np.asarray(branch.jumps, bool),
+    )  # fmt: skip
+
+
+def response_curve_runs(
+    path: str | Path = RESPONSE_CURVE_FILE, **case: float
+) -> tuple[HarmonicResponse, dict[str, HarmonicResponse]]:
+    """The example's branch (``trace_branch``) and up/down sweeps (``stable_steady_state`` on a
+    ``step_hz`` grid from ``fmin`` to ``fmax``) for the mechanism file ``path`` and ``case``
+    (``RESPONSE_CURVE_CASE`` by default, any of its keys overridden)."""
+    from analytics.solvers.branches import stable_steady_state, trace_branch
+    from havmj.mechanism import Mechanism
+
+    c = {**RESPONSE_CURVE_CASE, **case}
+    mech = Mechanism.load(path)
+    H, z0 = int(c["harmonics"]), float(c["amplitude"])
+    branch = trace_branch(mech, c["fmin"], c["fmax"], z0, H)
+    n = round((c["fmax"] - c["fmin"]) / c["step_hz"])
+    f = np.round(np.linspace(c["fmin"], c["fmax"], n + 1), 10)
+    sweeps = {d: stable_steady_state(mech, f, z0, H, sweep=d) for d in ("up", "down")}
+    return branch, sweeps
+
+
+def response_curve_example(path: str | Path = RESPONSE_CURVE_FILE, **case: float) -> ResponseCurve:
+    """The ``ResponseCurve`` of the example (``response_curve_runs``) for its first DOF."""
+    branch, sweeps = response_curve_runs(path, **case)
+    return response_curve_data(branch, sweeps, branch.dofs[0])
 
 
 def plot_response_curve(data: ResponseCurve) -> Figure:
