@@ -31,6 +31,7 @@ FIGURES = (
     "robust_comparison",
     "grip_study",
     "biodynamics",
+    "response_curve",
 )
 
 
@@ -159,6 +160,9 @@ def test_report_is_complete_and_self_contained(demo):
         "Stiffening glove: grip force and vibration level",
         "Biodynamics at the driving point",
         "MuJoCo rig vs exact",
+        "Nonlinear response curve: folds, jumps and stability",
+        "illustrative, not measured",
+        "unstable part",
     ):
         assert needle in text, needle
     assert "FAIL" not in text and text.count("pass") >= 6

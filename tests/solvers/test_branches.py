@@ -12,14 +12,19 @@ from scipy.integrate import solve_ivp
 from analytics.solvers.branches import stable_steady_state, trace_branch, turning_points
 from havmj.errors import HavmjError
 from havmj.mechanism import Body, Link, Mechanism
+from havmj.report.plots import RESPONSE_CURVE_FILE
 
 m, k, kb, c, x1, k1, Z0 = 1.0, 1000.0, 200.0, 4.0, 1e-3, 3000.0, 2e-3
 
 
 def hardening() -> Mechanism:
-    """A light-damped hardening oscillator with a fold (upper branch up to 8.5 Hz, lower from 6.5 Hz)."""
+    """A light-damped hardening oscillator with a fold (upper branch up to 8.5 Hz, lower from 6.5 Hz):
+    the shipped illustrative example that ``havmj figures`` draws (``havmj/data/hardening_example.toml``),
+    checked here to be the oscillator that ``slow_sweep`` integrates by hand."""
+    mech = Mechanism.load(RESPONSE_CURVE_FILE)
     links = (Link("s", "a", "ground", k, 0.0, ((x1, k1),)), Link("b", "a", "base", kb, c))
-    return Mechanism("hardening", (Body("a", m),), links)
+    assert mech.bodies == (Body("a", m),) and mech.links == links and not mech.forces
+    return mech
 
 
 def slow_sweep(freqs: np.ndarray, seconds: float = 1.5) -> np.ndarray:
