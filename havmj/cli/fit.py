@@ -111,7 +111,7 @@ def run_fit(args: argparse.Namespace) -> int:
         written += write_fit(run, args.out)
     if args.output is not None:
         written.append(outputs.write_text(args.output, run.fitted_toml(0), what="-o"))
-    sys.stdout.write(common.to_json(run.summary()) if args.format == "json" else run.table())
+    sys.stdout.write(common.to_json(run.to_dict()) if args.format == "json" else run.table())
     if written and not args.quiet:
         print(f"wrote {', '.join(str(p) for p in written)}", file=sys.stderr)
     return 0

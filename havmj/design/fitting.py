@@ -178,6 +178,10 @@ class FitRun:
             "subjects": [_subject_summary(s) for s in self.fits],
         }
 
+    def to_dict(self) -> dict[str, Any]:
+        """The JSON form (``havmj fit --format json``, ``fit.json``): ``summary()``."""
+        return self.summary()
+
     def table(self) -> str:
         """Plain text: per subject, each parameter's value, standard error and 95 % interval (or
         "not determined by these data"), the residual per curve and the strong correlations."""
@@ -271,9 +275,9 @@ class FitRun:
             + tomli_w.dumps({p: float(values[p]) for p in GLOVE_PARAMETERS})
         )
 
-    def subjects_csv(self) -> str:
-        """One row per subject: ``subject`` and the person parameters (``PERSON_PARAMETERS``, SI unit
-        in each column name), as ``havmj population --population`` reads them. Built-in models only."""
+    def columns(self) -> tuple[list[str], list]:
+        """CSV columns, one row per subject: ``subject`` and the fitted person parameters
+        (``PERSON_PARAMETERS``, SI unit in each column name, e.g. ``m0_kg``). Built-in models only."""
         if self.job.par.model is None:
             raise HavmjError(
                 "subjects.csv: only for the built-in models (a mechanism has no person parameters)"
@@ -283,7 +287,11 @@ class FitRun:
         cols = [[s.subject for s in self.fits]] + [
             np.array([row[p] for row in rows]) for p in PERSON_PARAMETERS
         ]
-        return outputs.to_csv(header, cols)
+        return header, cols
+
+    def subjects_csv(self) -> str:
+        """``subjects.csv``, as ``havmj population --population`` reads it: ``columns()`` as CSV text."""
+        return outputs.to_csv(*self.columns())
 
     def toml_names(self) -> list[str]:
         """File names of the fitted TOML files: ``fitted.toml`` for one subject, else one per subject."""
@@ -447,7 +455,7 @@ def write_outputs(run: FitRun, out: str | Path, figures: Mapping[str, Any] | Non
     out = outputs.check_folder(out)
     stale = [n for n in FILES if n != "fit.json"]
     with outputs.output_dir(out, stale=stale) as tmp:
-        (tmp / "fit.json").write_text(outputs.to_json(run.summary()))
+        (tmp / "fit.json").write_text(outputs.to_json(run.to_dict()))
         for i, name in enumerate(run.toml_names()):
             (tmp / name).write_text(run.fitted_toml(i))
         if len(run.fits) > 1 and run.job.par.model is not None:

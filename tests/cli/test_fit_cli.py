@@ -173,3 +173,26 @@ def test_a_fitted_glove_feeds_population(tmp_path, capsys):
         ["population", "--glove", str(out / "glove.toml"), "--n", "50", "--out", str(tmp_path / "p"), "-q"]
     )
     assert status == 0
+
+
+def test_fit_run_is_a_typed_result_the_cli_prints(tmp_path, capsys):
+    """``FitRun`` has the jobs' interface: ``to_dict()`` (what ``--format json`` prints and fit.json
+    holds), ``columns()`` (subjects.csv's) and ``table()``; the CLI prints them unchanged."""
+    from havmj import outputs
+    from havmj.design import fitting
+
+    data = tmp_path / "dpmi.csv"
+    _data(data, k2=2.3e5, c2=140.0)
+    run = fitting.execute(fitting.plan("bare", [data], ["k2", "c2"]))
+    assert run.to_dict() == run.summary()
+    header, cols = run.columns()
+    assert header[0] == "subject" and len(header) == 1 + len(PERSON_PARAMETERS)
+    assert len(cols) == len(header) and all(len(c) == 1 for c in cols)
+    assert run.subjects_csv() == outputs.to_csv(header, cols)
+    assert main(["fit", "bare", "--data", str(data), "--free", "k2,c2", "-q", "--format", "json"]) == 0
+    printed = json.loads(capsys.readouterr().out)
+    want = json.loads(outputs.to_json(run.to_dict()))
+    printed.pop("seconds"), want.pop("seconds")
+    assert printed == want
+    assert main(["fit", "bare", "--data", str(data), "--free", "k2,c2", "-q"]) == 0
+    assert capsys.readouterr().out == run.table()
