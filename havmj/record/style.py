@@ -35,6 +35,10 @@ DRIVE_COLOR = (220, 30, 30)
 BASE_SERIES_COLOR = (200, 200, 200)
 #: The exact HBM magnitude under a sweep's envelope.
 EXACT_COLOR = (200, 200, 200)
+#: A response curve's stable and unstable parts, and the upward and downward sweeps on it.
+CURVE_STABLE_COLOR = (60, 60, 60)
+CURVE_UNSTABLE_COLOR = (214, 39, 40)
+SWEEP_COLORS = {"up": (31, 119, 180), "down": (255, 127, 14)}
 
 
 def label(body: Body) -> str:
@@ -67,7 +71,3 @@ def nice_scale(max_displacement: float, target: float = TARGET_DISPLAY) -> float
     raw = target / max_displacement
     decade = 10.0 ** math.floor(math.log10(raw))
     return max(m * decade for m in (1.0, 2.0, 5.0) if m * decade <= raw * (1 + 1e-12))
-#: A response curve's stable and unstable parts, and the upward and downward sweeps on it.
-CURVE_STABLE_COLOR = (60, 60, 60)
-CURVE_UNSTABLE_COLOR = (214, 39, 40)
-SWEEP_COLORS = {"up": (31, 119, 180), "down": (255, 127, 14)}

@@ -380,7 +380,8 @@ def response_curve_section(data: ResponseCurve, figure: tuple[Path, str] | None 
     parts = [
         f"<p>{_e(data.title)}, DOF {_e(data.dof)}: the period-1 response curve by pseudo-arclength "
         "continuation in frequency through its folds, each point's stability by its Floquet multipliers "
-        "(Hill's method), and the stable steady state that slow upward and downward sweeps reach "
+        "(Hill's method, or the orbit's monodromy where Hill is not credible), and the stable steady "
+        "state that slow upward and downward sweeps reach "
         "(<code>havmj frf --branches</code>, <code>--sweep up|down</code>). The oscillator is "
         "<b>illustrative, not measured</b>. Period-2 orbits reached by the sweeps: "
         + ", ".join(f"{_e(k)} {v}" for k, v in period2.items())

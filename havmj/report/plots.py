@@ -1042,7 +1042,7 @@ RESPONSE_CURVE_CASE: dict[str, float] = {
 RESPONSE_CURVE_CAPTION = (
     "Nonlinear response curve of an ILLUSTRATIVE hardening oscillator (havmj/data/hardening_example.toml, "
     "not measured): the period-1 curve by arclength continuation through its folds, stable parts "
-    "solid and unstable parts dashed (Floquet multipliers by Hill's method), and what slow upward "
+    "solid and unstable parts dashed (Floquet multipliers), and what slow upward "
     "and downward sweeps reach (markers; period-2 orbits would be hollow), with arrows at their "
     "jumps at the folds."
 )
