@@ -35,6 +35,10 @@ DRIVE_COLOR = (220, 30, 30)
 BASE_SERIES_COLOR = (200, 200, 200)
 #: The exact HBM magnitude under a sweep's envelope.
 EXACT_COLOR = (200, 200, 200)
+#: A response curve's stable and unstable parts, and the upward and downward sweeps on it.
+CURVE_STABLE_COLOR = (60, 60, 60)
+CURVE_UNSTABLE_COLOR = (214, 39, 40)
+SWEEP_COLORS = {"up": (31, 119, 180), "down": (255, 127, 14)}
 
 
 def label(body: Body) -> str:
