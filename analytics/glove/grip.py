@@ -43,11 +43,17 @@ from analytics.glove.iso_10819_2013 import (
     converged_band_rms,
     iso10819,
 )
-from analytics.solvers.branches import orbit_stability
-from analytics.solvers.contact import Separation, separation
+from analytics.solvers.branches import (
+    orbit_stability,
+    period_two,
+    period_two_coefficients,
+    stable_steady_state,
+)
+from analytics.solvers.contact import SAMPLES, Separation, separation, separation_from_samples
 from analytics.solvers.hbm import frequency_response
 from analytics.solvers.mhb import HarmonicResponse, Target, multi_harmonic_balance
 from analytics.solvers.static import ISO_GRIP, ISO_PUSH, contact_links, operating_point, preload
+from havmj import outputs
 from havmj.errors import HavmjError, check_integer, check_number
 from havmj.hand_arm import glove_stiffening, load_glove_law, model
 from havmj.limits import (
@@ -89,10 +95,36 @@ def handle_amplitude(freq_hz: np.ndarray, level: float) -> np.ndarray:
     return level / (2 * np.pi * np.asarray(freq_hz, float)) ** 2
 
 
+def orbit_samples(response: HarmonicResponse, samples: int = SAMPLES):
+    """The motion over one whole period of each orbit (two excitation periods for a period-2
+    orbit, ``response.period``), at ``samples`` equal steps: ``z, v`` ``(F, N, n)`` m and m/s and the
+    base motion ``zb, vb`` ``(F, N)`` m and m/s."""
+    F, n = response.freq_hz.size, len(response.dofs)
+    period = np.ones(F, int) if response.period is None else np.asarray(response.period, int)
+    z, v = np.empty((F, samples, n)), np.empty((F, samples, n))
+    zb, vb = np.empty((F, samples)), np.empty((F, samples))
+    theta = 2 * np.pi * np.arange(samples) / samples  # phase of w / p over the orbit's period
+    for j in range(F):
+        p, w, z0 = int(period[j]), 2 * np.pi * float(response.freq_hz[j]), float(response.base_amplitude[j])
+        C = response.coefficients[j] if p == 1 else period_two_coefficients(response, j)
+        h = np.arange(C.shape[0])
+        E = np.exp(1j * np.multiply.outer(theta, h))
+        z[j] = (E @ C).real
+        v[j] = ((1j * h * E) @ C).real * (w / p)
+        zb[j] = z0 * np.cos(p * theta)
+        vb[j] = -z0 * w * np.sin(p * theta)
+    return z, v, zb, vb
+
+
 def contact_separation(response: HarmonicResponse) -> Separation:
     """Open fraction and margin of the contact links of a harmonic solution of a mechanism with
-    contacts that let go (``analytics.solvers.contact.separation``)."""
-    return separation(response.mechanism, response.freq_hz, response.coefficients, response.base_amplitude)
+    contacts that let go (``analytics.solvers.contact.separation``), over each orbit's whole period
+    (two excitation periods for a period-2 orbit)."""
+    if response.period is None or not np.any(np.asarray(response.period) == 2):
+        r = response
+        return separation(r.mechanism, r.freq_hz, r.coefficients, r.base_amplitude)
+    z, v, zb, vb = orbit_samples(response, 2 * SAMPLES)
+    return separation_from_samples(response.mechanism, response.freq_hz, z, v, zb, vb)
 
 
 def contact_margin(response: HarmonicResponse) -> tuple[np.ndarray, tuple[str, ...]]:
@@ -105,7 +137,10 @@ def contact_margin(response: HarmonicResponse) -> tuple[np.ndarray, tuple[str, .
         sep = contact_separation(response)
         cols = [sep.contacts.index(c.link) for c in contacts]
         return sep.margin[:, cols], tuple(c.link for c in contacts)
-    _, z, v = response.waveform()
+    if response.period is not None and np.any(np.asarray(response.period) == 2):
+        z, v, _, _ = orbit_samples(response, 2 * SAMPLES)
+    else:
+        _, z, v = response.waveform()
     G, _ = mech.incidence()
     names = [link.name for link in mech.links]
     out = np.empty((response.freq_hz.size, len(contacts)))
@@ -223,11 +258,62 @@ class NonlinearIso10819:
             )
         return f"contact kept: smallest compressive force {np.min(self.margin):.3g} N over the bands"
 
+    def band_orbits(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The orbits the band values were read from, per ISO band ``(18,)``: the longest period
+        (1 or 2 excitation periods) over the band's nodes, whether every one is stable, and their
+        largest Floquet multiplier modulus. The tangent model (no response): period 1, stable, 0."""
+        b = self.iso.bands
+        period, stable, fmax = np.ones(len(b), int), np.ones(len(b), bool), np.zeros(len(b))
+        r = self.response
+        if r is None:
+            return period, stable, fmax
+        p = np.ones(r.freq_hz.size, int) if r.period is None else np.asarray(r.period, int)
+        for i, (lo, hi) in enumerate(zip(b.lower_hz, b.upper_hz, strict=True)):
+            sel = (r.freq_hz >= lo) & (r.freq_hz <= hi)
+            if sel.any():
+                period[i] = int(p[sel].max())
+                stable[i] = bool(np.all(r.stable[sel])) if r.stable is not None else True
+                fmax[i] = float(np.max(r.floquet_max[sel])) if r.floquet_max is not None else 0.0
+        return period, stable, fmax
+
+    def orbit_line(self) -> str:
+        """One line: which orbit every value is read from."""
+        if self.response is None:
+            return "orbit: the tangent model (small amplitude; no orbit to choose)"
+        p = np.ones(self.freq_hz.size, int) if self.response.period is None else self.response.period
+        two = self.freq_hz[p == 2]
+        where = (
+            f"; period 2 (period doubling) at {two.size} band nodes {two.min():.4g}-{two.max():.4g} Hz, "
+            "its first harmonic of w read"
+            if two.size
+            else "; period 1 at every band node"
+        )
+        return (
+            f"orbit: {ORBIT_READ} at each band node, largest Floquet multiplier {self.floquet_max:.4g}{where}"
+        )
+
+    def orbit_dict(self) -> dict[str, Any]:
+        """The orbits read: ``read`` (in words), per band node ``freq_hz``, ``period``, ``stable``,
+        ``floquet_max``; None for the tangent model."""
+        r = self.response
+        if r is None:
+            return {"read": "the tangent model (small amplitude)", "freq_hz": None}
+        F = r.freq_hz.size
+        return {
+            "read": ORBIT_READ,
+            "freq_hz": r.freq_hz,
+            "period": np.ones(F, int) if r.period is None else r.period,
+            "stable": np.ones(F, bool) if r.stable is None else r.stable,
+            "floquet_max": r.floquet_max,
+            "floquet_max_overall": self.floquet_max,
+        }
+
     def to_dict(self) -> dict[str, Any]:
         out = self.iso.to_dict()
         out.update(
             {
                 "conditions": self.conditions(),
+                "orbit": self.orbit_dict(),
                 "grip_N": self.grip,
                 "push_N": self.push,
                 "handle_level_m_s2": self.level,
@@ -242,15 +328,26 @@ class NonlinearIso10819:
         return out
 
     def to_table(self) -> str:
-        return self.conditions() + "\n" + self.iso.to_table() + self.contact_line() + "\n"
+        return (
+            self.conditions()
+            + "\n"
+            + self.iso.to_table()
+            + self.contact_line()
+            + "\n"
+            + self.orbit_line()
+            + "\n"
+        )
 
     def to_csv(self) -> str:
-        """The linearised ISO 10819 result's band table (``Iso10819.to_csv``)."""
-        return self.iso.to_csv()
+        """The band table (``columns``) as CSV text."""
+        return outputs.to_csv(*self.columns())
 
     def columns(self) -> tuple[list[str], list[np.ndarray]]:
-        """The linearised ISO 10819 result's CSV columns (``Iso10819.columns``), one row per band."""
-        return self.iso.columns()
+        """The ISO 10819 result's CSV columns (``Iso10819.columns``), one row per band, and the
+        orbits read (``band_orbits``): ``orbit_period``, ``orbit_stable``, ``floquet_max``."""
+        header, cols = self.iso.columns()
+        period, stable, fmax = self.band_orbits()
+        return [*header, "orbit_period", "orbit_stable", "floquet_max"], [*cols, period, stable, fmax]
 
 
 #: Fractions of the level (or amplitude) a continuation in level passes through when Newton does
@@ -332,8 +429,9 @@ def iso_at_level(
         prev = cache.get(f.size)
         if prev is not None and (prev.freq_hz.shape != f.shape or np.any(prev.freq_hz != f)):
             prev = None
-        r = _solve_ramped(mech, f, level, amplitude, harmonics, prev)
-        cache[f.size] = r
+        raw = _solve_ramped(mech, f, level, amplitude, harmonics, prev)
+        cache[f.size] = raw
+        r = stable_orbits(raw, level, amplitude)
         last[:] = [r]
         B = frequency_response(bare, f)
         h = r.role("handle")[:, 1]
@@ -343,7 +441,7 @@ def iso_at_level(
 
     values, n, change = _band_rms(curves, nodes_per_band)
     iso = Iso10819(ISO10819_BANDS, *values, nodes_per_band=n, quadrature_change=change, label=label)
-    r = _checked_stable(last[0], level, amplitude)
+    r = last[0]
     frac = None
     if mech.contact_links:
         sep = contact_separation(r)
@@ -357,22 +455,30 @@ def iso_at_level(
     )
 
 
-def _checked_stable(r: HarmonicResponse, level: float | None, amplitude: float | None) -> HarmonicResponse:
-    """``r`` with its Hill stability filled in; the orbits are those continued from the tangent
-    model's response at each band node (below any fold, what a slow upward sweep reaches). An
-    unstable one is not a steady state: a one-line error."""
+#: The orbit every ISO 10819 and exposure value is read from, in words (tables, JSON, CLI).
+ORBIT_READ = "the stable orbit of a slow upward sweep"
+#: A period-2 orbit at a handle level: the base amplitude is corrected until the handle's
+#: first harmonic meets the level to this (relative), in at most this many secant steps.
+LEVEL_RTOL = 1e-10
+LEVEL_ITER = 30
+
+
+def stable_orbits(r: HarmonicResponse, level: float | None, amplitude: float | None) -> HarmonicResponse:
+    """``r`` (the orbits continued from the tangent model at each band node) with every orbit
+    replaced by the stable one a slow upward sweep reaches, and the stability fields filled.
+
+    Where the continued orbit is stable (Hill's method, ``analytics.solvers.branches.orbit_stability``)
+    it is kept as it is. Where it is not, the node is solved by
+    ``analytics.solvers.branches.stable_steady_state`` (an upward sweep in frequency from half the
+    node's frequency at the node's base amplitude: folds jump, a period-doubling loss gives the
+    period-2 orbit on ``w / 2``); at a handle ``level`` the base amplitude is then corrected (secant,
+    the same orbit continued by ``period_two`` or a targeted ``multi_harmonic_balance``) until the
+    handle's first harmonic (of ``w``; for period 2 harmonic 2 of ``w / 2``) meets the level, and the
+    sweep is checked to reach that orbit there. Where no stable periodic orbit is found: a
+    one-line "no periodic attractor at F Hz" error."""
     st = orbit_stability(r)
-    bad = [j for j, s in enumerate(st) if not s.stable]
-    if bad:
-        j = bad[0]
-        at = f"level {level:g} m/s^2" if level is not None else f"amplitude {amplitude:g} m"
-        raise HavmjError(
-            f"ISO 10819 at {at}: the steady state at {r.freq_hz[j]:.4g} Hz is unstable (largest "
-            f"Floquet multiplier {st[j].floquet_max:.3g}, {st[j].bifurcation}); no stable orbit to read "
-            "the bands from"
-        )
     F = r.freq_hz.size
-    return replace(
+    out = replace(
         r,
         stable=np.ones(F, bool),
         floquet_max=np.array([s.floquet_max for s in st]),
@@ -381,6 +487,73 @@ def _checked_stable(r: HarmonicResponse, level: float | None, amplitude: float |
         branch=np.zeros(F, int),
         subharmonics=np.zeros((F, r.harmonics, r.coefficients.shape[2]), complex),
     )
+    bad = [j for j, s in enumerate(st) if not s.stable]
+    if not bad:
+        return out
+    C, z0, res = out.coefficients.copy(), out.base_amplitude.copy(), out.residual.copy()
+    fmax, period, branch = out.floquet_max.copy(), out.period.copy(), out.branch.copy()
+    sub, bif = out.subharmonics.copy(), list(out.bifurcation)
+    for j in bad:
+        s = _stable_node(r, j, level, amplitude)
+        C[j], z0[j], res[j], fmax[j] = s.coefficients[0], s.base_amplitude[0], s.residual[0], s.floquet_max[0]
+        period[j], branch[j], sub[j], bif[j] = s.period[0], s.branch[0], s.subharmonics[0], s.bifurcation[0]
+    return replace(
+        out, coefficients=C, base_amplitude=z0, residual=res, floquet_max=fmax, period=period,
+        branch=branch, subharmonics=sub, bifurcation=tuple(bif), method=f"{r.method}; {ORBIT_READ}",
+    )  # fmt: skip
+
+
+def _stable_node(
+    r: HarmonicResponse, j: int, level: float | None, amplitude: float | None
+) -> HarmonicResponse:
+    """The stable orbit a slow upward sweep reaches at band node ``j`` of ``r`` (``stable_orbits``)."""
+    mech, H, f = r.mechanism, r.harmonics, float(r.freq_hz[j])
+    at = f"level {level:g} m/s^2" if level is not None else f"amplitude {amplitude:g} m"
+
+    def sweep(z0: float) -> HarmonicResponse:
+        try:
+            return stable_steady_state(mech, [f], z0, H)
+        except HavmjError as exc:
+            raise HavmjError(
+                f"ISO 10819 at {at}: no periodic attractor at {f:.6g} Hz (the orbit continued from the "
+                f"tangent model is unstable, and a slow upward sweep finds no stable one: {exc})"
+            ) from None
+
+    s = sweep(float(r.base_amplitude[j]))
+    if level is None:
+        return s
+    handle = mech.dof_of("handle")
+    k = mech.index(handle)
+    A = float(handle_amplitude(np.array([f]), level)[0])
+    if s.period[0] == 1:
+        t = multi_harmonic_balance(mech, [f], 1e-3, H, method="batched", target=Target(handle, A), start=s)
+        z = float(t.base_amplitude[0])
+    else:
+        C2 = period_two_coefficients(s, 0)
+        z_prev, a_prev, z = None, None, float(s.base_amplitude[0])
+        for _ in range(LEVEL_ITER):
+            a = abs(C2[2, k])
+            if abs(a / A - 1) <= LEVEL_RTOL:
+                break
+            if a_prev is None or a == a_prev:
+                z_new = z * A / a
+            else:
+                z_new = z + (A - a) * (z - z_prev) / (a - a_prev)
+            z_prev, a_prev, z = z, a, z_new
+            C2, _ = period_two(mech, f, z, H, start=C2)
+        else:
+            raise HavmjError(
+                f"ISO 10819 at {at}: the period-2 orbit at {f:.6g} Hz does not meet the handle level "
+                f"(base amplitude not found in {LEVEL_ITER} secant steps)"
+            )
+    s = sweep(z)
+    a = abs(s.coefficients[0, 1, k])
+    if not abs(a / A - 1) <= 1e3 * LEVEL_RTOL:
+        raise HavmjError(
+            f"ISO 10819 at {at}: at {f:.6g} Hz the slow upward sweep at the base amplitude {z:.6g} m "
+            f"reaches another orbit (handle amplitude {a:.6g} m, not {A:.6g} m)"
+        )
+    return s
 
 
 def iso10819_preloaded(

@@ -1,0 +1,115 @@
+"""The orbit the ISO 10819 path reads at each band node (analytics.glove.grip.stable_orbits): the
+stable one a slow upward sweep reaches, period 2 where the orbit continued from the tangent model
+loses stability by period doubling."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from scipy.integrate import solve_ivp
+
+from analytics.glove import grip
+from analytics.glove.grip import ORBIT_READ, _band_rms, _solve_ramped, iso_at_level, stable_orbits
+from analytics.solvers.branches import orbit_stability, stable_steady_state
+from analytics.solvers.static import equilibrium, preload
+from analytics.solvers.time_domain import _Piecewise
+from havmj.hand_arm import glove_stiffening, model
+from havmj.mechanism import Body, Link, Mechanism, StaticForce
+
+
+def gloved_chain() -> Mechanism:
+    """The issue's 2-DOF chain (period doubling at 25 Hz under Z0 = 2e-4 m) with the gloved
+    roles the ISO path reads: ``a`` the handle, ``b`` the palm tissue on a stiffening link."""
+    law = ((1e-4, 1.2e4), (3e-4, 3e4))
+    links = (Link("ka", "a", "base", 2e4, 12.0), Link("kb", "b", "a", 6e3, 4.0, law))
+    bodies = (Body("a", 1.0, role="handle"), Body("b", 0.4, role="palm_tissue"))
+    return Mechanism("gloved_chain", bodies, links, (StaticForce("p", "b", 1.5),))
+
+
+def long_run(mech: Mechanism, freq: float, z0: float, periods: int = 150, window: int = 2) -> np.ndarray:
+    """solve_ivp (DOP853) of time_domain's equations of motion from the static equilibrium at rest
+    for ``periods`` excitation periods, then the DFT of the next ``window``: harmonics of
+    ``w / window`` per DOF, complex m, ``(256, n)``."""
+    eq = equilibrium(mech)
+    flow = _Piecewise(mech, freq, z0, 1e-10, eq.z)
+    n = mech.n_dof
+
+    def rhs(t, y):
+        return np.concatenate([y[n:], flow.acceleration(t, y[:n], y[n:])])
+
+    T, N = 1.0 / freq, 512
+    ts = periods * T + window * T * np.arange(N) / N
+    sol = solve_ivp(rhs, (0, ts[-1]), np.zeros(2 * n), method="DOP853", rtol=1e-10, atol=1e-14,
+                    t_eval=ts, max_step=T / 64)  # fmt: skip
+    Y = np.fft.rfft(sol.y[:n].T, axis=0) / N
+    Y[1:] *= 2
+    return Y
+
+
+def test_an_unstable_band_node_gets_the_period_two_orbit_of_an_upward_sweep():
+    """The handle held at the level the period-2 orbit of the chain at 25 Hz has: the orbit continued
+    from the tangent model is unstable there (multiplier about -1.6, period doubling), and the orbit
+    read is the period-2 one, stable, with the handle at the level; its first harmonic (and the
+    transmissibility) is within 1e-3 of a long solve_ivp run at its base amplitude. The stable node
+    at 24 Hz is kept bit for bit."""
+    mech, f = gloved_chain(), np.array([24.0, 25.0])
+    ref = stable_steady_state(mech, [25.0], 2e-4, 5)
+    level = float(abs(ref.coefficients[0, 1, 0]) * (2 * np.pi * 25.0) ** 2)
+    raw = _solve_ramped(mech, f, level, None, 5, None)
+    st = orbit_stability(raw)
+    assert st[0].stable and not st[1].stable and st[1].bifurcation == "period_doubling"
+    assert st[1].floquet_max == pytest.approx(1.6, abs=0.15)
+    r = stable_orbits(raw, level, None)
+    assert list(r.period) == [1, 2] and r.stable.all() and np.all(r.floquet_max < 1)
+    assert r.bifurcation == (None, "period_doubling") and ORBIT_READ in r.method
+    np.testing.assert_array_equal(r.coefficients[0], raw.coefficients[0])
+    assert r.base_amplitude[0] == raw.base_amplitude[0]
+    np.testing.assert_allclose(np.abs(r.coefficients[:, 1, 0]), level / (2 * np.pi * f) ** 2, rtol=1e-9)
+    assert r.base_amplitude[1] == pytest.approx(2e-4, rel=1e-6)  # the sweep's own orbit at 2e-4 m
+    Y = long_run(mech, 25.0, float(r.base_amplitude[1]))
+    Z1 = Y[2]  # harmonic 2 of w / 2: the excitation frequency
+    assert np.max(np.abs(r.coefficients[1, 1] - Z1) / np.abs(Z1)) < 1e-3
+    assert np.max(np.abs(Y[1])) > 1e-2 * np.max(np.abs(Z1))  # the motion has a clear w/2 component
+    T_mhb = abs(r.coefficients[1, 1, 1] / r.coefficients[1, 1, 0])
+    assert T_mhb == pytest.approx(abs(Z1[1] / Z1[0]), rel=1e-3)
+    T_p1 = abs(raw.coefficients[1, 1, 1] / raw.coefficients[1, 1, 0])
+    assert abs(T_p1 / T_mhb - 1) > 0.03  # the unstable period-1 orbit would read another value
+    # separation and margins are measured over the period-2 orbit's two excitation periods
+    z, _, zb, _ = grip.orbit_samples(r, 1024)
+    assert z.shape == (2, 1024, 2)
+    np.testing.assert_allclose(zb[1], r.base_amplitude[1] * np.cos(2 * 2 * np.pi * np.arange(1024) / 1024))
+
+
+def test_where_every_orbit_is_stable_nothing_changes():
+    """The preloaded gloved model at 10 m/s^2: every band node's continued orbit is stable, and the
+    band values are bit for bit those read from the continued orbits themselves (the path before
+    the stable-orbit choice); the orbit is reported in the JSON, table and CSV."""
+    mech = preload(glove_stiffening(model("gloved", "paper-optimum")), 30.0, 50.0).mechanism
+    bare = model("bare", "paper-optimum")
+    res = iso_at_level(mech, bare, 10.0)
+
+    def old_curves(f):
+        r = _solve_ramped(mech, f, 10.0, None, 5, None)
+        h = r.role("handle")[:, 1]
+        from analytics.solvers.hbm import frequency_response
+
+        B = frequency_response(bare, f)
+        out = [np.abs(r.role("palm_tissue")[:, 1] / h), np.abs(r.role("finger_tissue")[:, 1] / h)]
+        out += [np.abs(r.role(x)[:, 1]) / r.base_amplitude / np.abs(B.role(x)) for x in ("palm", "fingers")]
+        return np.stack(out)
+
+    values, n, _ = _band_rms(old_curves, grip.NODES_PER_BAND)
+    assert n == res.iso.nodes_per_band
+    np.testing.assert_array_equal(res.iso.tr, values[0])
+    np.testing.assert_array_equal(res.iso.relative_palm, values[2])
+    np.testing.assert_array_equal(
+        res.response.coefficients, _solve_ramped(mech, res.freq_hz, 10.0, None, 5, None).coefficients
+    )
+    assert np.all(res.response.period == 1) and res.response.stable.all()
+    d = res.to_dict()["orbit"]
+    assert d["read"] == ORBIT_READ and np.all(d["period"] == 1) and d["floquet_max_overall"] < 1
+    assert ORBIT_READ in res.to_table()
+    header, cols = res.columns()
+    assert header[-3:] == ["orbit_period", "orbit_stable", "floquet_max"]
+    assert np.all(cols[-3] == 1) and np.all(cols[-2]) and np.all(cols[-1] < 1)
+    assert res.to_csv().splitlines()[0].endswith("orbit_period,orbit_stable,floquet_max")
