@@ -12,7 +12,8 @@ Modules, in import order (each imports only those above it, and only lower wings
 - ``hands``: one or many gloves on many hands;
 - ``robust``: the robust glove design problem;
 - ``optimization``: the bi-objective Pareto optimisation of the 14 glove parameters;
-- ``grip``: how grip force and vibration level change a stiffening glove's ISO 10819 values.
+- ``grip``: how grip force and vibration level change a stiffening glove's ISO 10819 values and
+  its ISO 5349-1 exposure (the stable orbit of a slow upward sweep, contacts that let go).
 """
 
 from havmj._imports import lazy_exports
@@ -99,6 +100,14 @@ _EXPORTS = {
         "loss_of_contact",
         "GripStudy",
         "grip_study",
+        "ORBIT_READ",
+        "stable_orbits",
+        "orbit_samples",
+        "EXPOSURE_APPROXIMATION",
+        "NonlinearBands",
+        "band_transmissibility_at_levels",
+        "NonlinearExposure",
+        "tool_exposure_preloaded",
     ],
 }
 __all__, __getattr__, __dir__ = lazy_exports(__name__, _EXPORTS)

@@ -32,6 +32,13 @@ from typing import Any
 
 import numpy as np
 
+from analytics.glove.iec_61260_1_2014 import Bands
+from analytics.glove.iso_5349_1_2001 import (
+    Exposure,
+    check_hours,
+    tool_spectrum,
+    weighted_exposure,
+)
 from analytics.glove.iso_10819_2013 import (
     CRITERIA,
     EXTRAPOLATION_CAVEAT,
@@ -463,7 +470,9 @@ LEVEL_RTOL = 1e-10
 LEVEL_ITER = 30
 
 
-def stable_orbits(r: HarmonicResponse, level: float | None, amplitude: float | None) -> HarmonicResponse:
+def stable_orbits(
+    r: HarmonicResponse, level: float | np.ndarray | None, amplitude: float | None
+) -> HarmonicResponse:
     """``r`` (the orbits continued from the tangent model at each band node) with every orbit
     replaced by the stable one a slow upward sweep reaches, and the stability fields filled.
 
@@ -474,8 +483,9 @@ def stable_orbits(r: HarmonicResponse, level: float | None, amplitude: float | N
     period-2 orbit on ``w / 2``); at a handle ``level`` the base amplitude is then corrected (secant,
     the same orbit continued by ``period_two`` or a targeted ``multi_harmonic_balance``) until the
     handle's first harmonic (of ``w``; for period 2 harmonic 2 of ``w / 2``) meets the level, and the
-    sweep is checked to reach that orbit there. Where no stable periodic orbit is found: a
-    one-line "no periodic attractor at F Hz" error."""
+    sweep is checked to reach that orbit there. ``level`` (m/s^2) is a scalar or one per node
+    ``(F,)``. Where no stable periodic orbit is found: a one-line "no periodic attractor at F Hz"
+    error."""
     st = orbit_stability(r)
     F = r.freq_hz.size
     out = replace(
@@ -493,8 +503,9 @@ def stable_orbits(r: HarmonicResponse, level: float | None, amplitude: float | N
     C, z0, res = out.coefficients.copy(), out.base_amplitude.copy(), out.residual.copy()
     fmax, period, branch = out.floquet_max.copy(), out.period.copy(), out.branch.copy()
     sub, bif = out.subharmonics.copy(), list(out.bifurcation)
+    lv = None if level is None else np.broadcast_to(np.asarray(level, float), r.freq_hz.shape)
     for j in bad:
-        s = _stable_node(r, j, level, amplitude)
+        s = _stable_node(r, j, None if lv is None else float(lv[j]), amplitude)
         C[j], z0[j], res[j], fmax[j] = s.coefficients[0], s.base_amplitude[0], s.residual[0], s.floquet_max[0]
         period[j], branch[j], sub[j], bif[j] = s.period[0], s.branch[0], s.subharmonics[0], s.bifurcation[0]
     return replace(
@@ -807,8 +818,206 @@ def grip_study(
         "Levels are the handle's first-harmonic acceleration amplitude of a stepped sine at each "
         "frequency; beyond the loss of contact the hand leaves the handle for part of each period, "
         "which the model simulates (contacts that let go): * marks those values.",
+        f"Every value is read from {ORBIT_READ} at each band node (period 2 where the orbit continued "
+        "from the tangent model loses stability by period doubling).",
     )
     return GripStudy(
         tuple(gloves), gr, float(push), lv, tr_m, tr_h, rp, rf, lost, bands, lin_m, lin_h, tuple(losses),
         Path(glove_law.source).name, int(harmonics), notes,
+    )  # fmt: skip
+
+
+# --- exposure through the nonlinear, preloaded glove --------------------------------------------
+
+#: How the nonlinear exposure is computed, in words (docstrings, tables, JSON, CLI).
+EXPOSURE_APPROXIMATION = (
+    "model-based estimate through the stiffening, preloaded glove with contacts that let go: each "
+    "one-third-octave band solved on its own, as a stepped sine with the handle at that band's "
+    "amplitude (peak sqrt(2) x the band's rms acceleration) at every frequency in the band, and the "
+    "bands combined as for a linear glove; superposition is NOT valid for a nonlinear system (the "
+    "bands together load the glove more than each alone), so this is an approximation"
+)
+
+
+@dataclass(frozen=True)
+class NonlinearBands:
+    """Band transmissibility of a nonlinear gloved model with each band at its own handle level:
+    ``tr`` ``(B,)`` the band rms of ``|Z_tp / Z_H|`` (first harmonics of the orbits read,
+    ``stable_orbits``), ``levels`` ``(B,)`` the handle's first-harmonic acceleration amplitude in
+    m/s^2 each band was solved at; at the converged nodes ``freq_hz`` ``(F,)``, ``response`` and,
+    with contacts that let go, ``open_fraction`` ``(F, C)`` (``contacts`` their names)."""
+
+    bands: Bands
+    tr: np.ndarray
+    levels: np.ndarray
+    freq_hz: np.ndarray
+    response: HarmonicResponse
+    nodes_per_band: int
+    contacts: tuple[str, ...] = ()
+    open_fraction: np.ndarray | None = None
+
+    def band_open_fraction(self) -> np.ndarray:
+        """Largest open fraction of any contact over each band's nodes, ``(B,)`` (0: closed)."""
+        out = np.zeros(len(self.bands))
+        if self.open_fraction is None:
+            return out
+        node = np.repeat(np.arange(len(self.bands)), self.nodes_per_band)
+        for i in range(out.size):
+            out[i] = float(np.max(self.open_fraction[node == i], initial=0.0))
+        return out
+
+
+def band_transmissibility_at_levels(
+    mech: Mechanism,
+    b: Bands,
+    levels: np.ndarray,
+    *,
+    harmonics: int = 5,
+    nodes_per_band: int = NODES_PER_BAND,
+) -> NonlinearBands:
+    """Converged band transmissibility ``TR_b`` of the (preloaded, stiffening) gloved ``mech`` in
+    the bands ``b``, each band solved with the handle held at its own first-harmonic acceleration
+    amplitude ``levels[b]`` m/s^2 (``(B,)``; below ``LEVEL_MIN_M_S2`` at that floor, the tangent
+    model) at every node of the band, on the stable orbit of a slow upward sweep
+    (``stable_orbits``). Costs are checked before starting (``havmj.limits``)."""
+    lv = np.asarray(levels, float)
+    if lv.shape != (len(b),):
+        raise HavmjError(f"levels: expected one per band ({len(b)}), got shape {lv.shape}")
+    for x in lv:
+        check_number(float(x), "band level", "m/s^2", positive=False, high=MAX_LEVEL_M_S2)
+    lv = np.maximum(lv, LEVEL_MIN_M_S2)
+    check_integer(harmonics, "harmonics", 1, high=MAX_HARMONICS)
+    worst = len(b) * (2 * MAX_NODES_PER_BAND - max(nodes_per_band, 2) // 2)
+    check_harmonic_balance(f"tool bands of {mech.name!r} (adaptive, up to)", worst, harmonics, mech.n_dof)
+    last: list[HarmonicResponse] = []
+
+    def curves(f: np.ndarray) -> np.ndarray:
+        node_level = np.repeat(lv, f.size // len(b))
+        raw = _solve_ramped(mech, f, node_level, None, harmonics, None)
+        r = stable_orbits(raw, node_level, None)
+        last[:] = [r]
+        return np.abs(r.role("palm_tissue")[:, 1] / r.role("handle")[:, 1])
+
+    tr, n, _ = converged_band_rms(curves, b, nodes_per_band, rtol=BAND_RTOL, max_nodes=MAX_NODES_PER_BAND)
+    r = last[0]
+    names, frac = (), None
+    if mech.contact_links:
+        sep = contact_separation(r)
+        names = tuple(c.link for c in contact_links(mech))
+        frac = sep.open_fraction[:, [sep.contacts.index(c) for c in names]]
+    return NonlinearBands(b, tr, lv, r.freq_hz, r, n, names, frac)
+
+
+@dataclass(frozen=True)
+class NonlinearExposure:
+    """``Exposure`` (``analytics.glove.iso_5349_1_2001``) through the nonlinear, preloaded glove with
+    separation (``EXPOSURE_APPROXIMATION``): ``exposure`` the weighted exposure with the band
+    transmissibility of ``bands`` (``NonlinearBands``), ``grip``, ``push`` N, ``scale`` the factor
+    the tool spectrum was scaled by (``level``: its target W_h-weighted a_hw in m/s^2 rms, or None),
+    ``law`` the glove law."""
+
+    exposure: Exposure
+    bands: NonlinearBands
+    grip: float
+    push: float
+    level: float | None
+    scale: float
+    law: str
+    harmonics: int
+
+    def conditions(self) -> str:
+        """One line: preload, spectrum level, glove law, harmonics and the approximation."""
+        lv = (
+            f"tool spectrum scaled by {self.scale:.4g} to a_hw {self.level:g} m/s^2"
+            if self.level is not None
+            else "tool spectrum as given"
+        )
+        return (
+            f"grip {self.grip:g} N, push {self.push:g} N; {lv}; glove law {self.law}; harmonics "
+            f"0-{self.harmonics}; {EXPOSURE_APPROXIMATION}; orbit: {ORBIT_READ} at each band node"
+        )
+
+    def separation_line(self) -> str:
+        """Where the hand leaves the handle (band by band), or that it does not."""
+        frac = self.bands.band_open_fraction()
+        if not np.any(frac > 0):
+            return "contact kept in every band (no separation)"
+        parts = [
+            f"{nom:g} Hz ({100 * x:.1f}%)"
+            for nom, x in zip(self.bands.bands.nominal_hz, frac, strict=True)
+            if x > 0
+        ]
+        return "SEPARATION (simulated): the hand leaves the handle for part of each period in the bands " + (
+            ", ".join(parts)
+        )
+
+    def to_dict(self) -> dict[str, Any]:
+        """``Exposure.to_dict`` and ``model``: the conditions, per band the handle level, the largest
+        open fraction, the orbit period and largest Floquet multiplier."""
+        out = self.exposure.to_dict()
+        r = self.bands.response
+        node = np.repeat(np.arange(len(self.bands.bands)), self.bands.nodes_per_band)
+        period = np.array([int(np.max(r.period[node == i])) for i in range(len(self.bands.bands))])
+        fmax = np.array([float(np.max(r.floquet_max[node == i])) for i in range(len(self.bands.bands))])
+        out["model"] = {
+            "estimate": EXPOSURE_APPROXIMATION,
+            "orbit": ORBIT_READ,
+            "grip_N": self.grip,
+            "push_N": self.push,
+            "a_hw_target_m_s2": self.level,
+            "spectrum_scale": self.scale,
+            "glove_law": self.law,
+            "harmonics": self.harmonics,
+            "band_hz": self.bands.bands.nominal_hz,
+            "handle_level_m_s2": self.bands.levels,
+            "tr": self.bands.tr,
+            "open_fraction": self.bands.band_open_fraction(),
+            "orbit_period": period,
+            "floquet_max": fmax,
+        }
+        return out
+
+    def to_table(self) -> str:
+        """``Exposure.to_table`` with the conditions, the approximation and the separation."""
+        return f"{self.conditions()}\n{self.exposure.to_table()}{self.separation_line()}\n"
+
+
+def tool_exposure_preloaded(
+    tool: str | Path,
+    hours: float | str,
+    params: str | None = None,
+    *,
+    grip: float = ISO_GRIP,
+    push: float = ISO_PUSH,
+    level: float | None = None,
+    glove_law: str = "illustrative",
+    harmonics: int = 5,
+) -> NonlinearExposure:
+    """Exposure to a tool (built-in name or CSV) for ``hours`` per day through the built-in gloved
+    model on ``params`` with a glove law (default the illustrative one, NOT measured) under
+    ``grip`` and ``push`` (N), with contacts that let go. The tool spectrum (scaled so that its
+    W_h-weighted a_hw is ``level`` m/s^2 rms, if given) sets each band's handle level: a band of rms
+    acceleration ``a_i`` is a stepped sine of peak ``sqrt(2) a_i`` at every frequency in the band
+    (``EXPOSURE_APPROXIMATION``: each band on its own, superposition NOT valid for a nonlinear
+    system; a model-based estimate)."""
+    h = check_hours(hours)
+    spectrum = tool_spectrum(tool)
+    w = weighted_exposure(spectrum, np.ones(len(spectrum.bands)), h)
+    scale = 1.0
+    if level is not None:
+        target = check_number(level, "level (the tool's a_hw)", "m/s^2", high=MAX_LEVEL_M_S2)
+        scale = target / w.a_hw_without
+    scaled = replace(spectrum, accel_m_s2=spectrum.accel_m_s2 * scale)
+    peak = np.sqrt(2.0) * scaled.accel_m_s2
+    if np.max(peak) > MAX_LEVEL_M_S2:
+        raise HavmjError(
+            f"level: the scaled tool spectrum's largest band is {np.max(peak):.3g} m/s^2 peak, above "
+            f"havmj's limit of {MAX_LEVEL_M_S2:g} m/s^2"
+        )
+    gloved = operating_point(model("gloved", params), glove_law=glove_law, grip=grip, push=push)
+    nb = band_transmissibility_at_levels(gloved, scaled.bands, peak, harmonics=harmonics)
+    law = "the illustrative one (NOT measured)" if glove_law == "illustrative" else str(glove_law)
+    return NonlinearExposure(
+        weighted_exposure(scaled, nb.tr, h), nb, float(grip), float(push),
+        None if level is None else float(level), float(scale), law, int(harmonics),
     )  # fmt: skip

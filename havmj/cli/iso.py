@@ -47,6 +47,13 @@ centres 6.3-1250 Hz (any subset, each once), rms acceleration in m/s^2 on the mo
 {EXTRAPOLATION_CAVEAT}
 JSON: {{"tool", "hours", "tr_w", "a_hw", "a8", "hours_to_eav", "hours_to_elv"}}, the last four
 as {{"without_glove", "with_glove"}}.
+With --glove-law, --grip, --push or --level: the glove is the stiffening, preloaded model with
+contacts that let go (the hand may leave the handle), read on the stable orbit of a slow upward
+sweep. Each one-third-octave band is solved on its own as a stepped sine, the handle at that
+band's amplitude (peak sqrt(2) x its rms acceleration) at every frequency in the band, and the
+bands are combined as for a linear glove. Superposition is NOT valid for a nonlinear system: a
+model-based estimate. JSON then adds "model": the conditions and, per band, the handle level
+(m/s^2), TR, the largest open fraction, the orbit period and the largest Floquet multiplier.
 """
 
 
@@ -68,12 +75,14 @@ def register(sub) -> None:
     p.set_defaults(run=run_exposure)
 
 
-def _iso10819_options(p: argparse.ArgumentParser) -> None:
-    p.description = _iso10819_description()
-    common.add_params(p)
+def add_glove_options(p: argparse.ArgumentParser, *, level_help: str, amplitude: bool) -> None:
+    """The stiffening-glove group of ``iso10819`` and ``exposure``: ``--glove-law``, ``--grip``,
+    ``--push``, ``--level`` (meaning ``level_help``), ``--amplitude`` (if ``amplitude``) and
+    ``--harmonics``."""
     g = p.add_argument_group(
         "stiffening glove, grip and push (any of these: the glove gets --glove-law, default the "
-        "illustrative law, NOT measured; grip and push default to ISO 10819's 30 N and 50 N)"
+        "illustrative law, NOT measured; grip and push default to ISO 10819's 30 N and 50 N; the "
+        "values are read from the stable orbit of a slow upward sweep)"
     )
     g.add_argument(
         "--glove-law", metavar="illustrative|FILE", default=None,
@@ -82,23 +91,33 @@ def _iso10819_options(p: argparse.ArgumentParser) -> None:
     g.add_argument("--grip", type=float, default=None, metavar="N", help="grip force at the handle, N (30)")
     g.add_argument("--push", type=float, default=None, metavar="N", help="push force at the handle, N (50)")
     level = g.add_mutually_exclusive_group()
-    level.add_argument(
-        "--level", type=float, default=None, metavar="A",
-        help="handle acceleration amplitude in m/s^2 (first harmonic, a stepped sine at every frequency)",
-    )  # fmt: skip
-    level.add_argument(
-        "--amplitude",
-        type=float,
-        default=None,
-        metavar="Z0",
-        help="base amplitude Z0 in m instead of --level",
-    )
+    level.add_argument("--level", type=float, default=None, metavar="A", help=level_help)
+    if amplitude:
+        level.add_argument(
+            "--amplitude",
+            type=float,
+            default=None,
+            metavar="Z0",
+            help="base amplitude Z0 in m instead of --level",
+        )
+    needs = "--level or --amplitude" if amplitude else "any of these options"
     g.add_argument(
         "--harmonics",
         type=int,
         default=None,
         metavar="H",
-        help=f"harmonics 0..H (with --level or --amplitude; {common.HARMONICS})",
+        help=f"harmonics 0..H (with {needs}; {common.HARMONICS})",
+    )
+
+
+def _iso10819_options(p: argparse.ArgumentParser) -> None:
+    p.description = _iso10819_description()
+    common.add_params(p)
+    add_glove_options(
+        p,
+        level_help="handle acceleration amplitude in m/s^2 (first harmonic, a stepped sine at every "
+        "frequency)",
+        amplitude=True,
     )
     common.add_output(p, ("table", "json", "csv"))
 
@@ -110,6 +129,12 @@ def _exposure_options(p: argparse.ArgumentParser) -> None:
     )
     p.add_argument("--hours", required=True, metavar="H", help="daily exposure time in hours (> 0, <= 24)")
     common.add_params(p)
+    add_glove_options(
+        p,
+        level_help="scale the tool spectrum so that its W_h-weighted a_hw (without glove) is A m/s^2 rms "
+        "(default: the spectrum as given); each band's handle level is its own peak, sqrt(2) x its rms",
+        amplitude=False,
+    )
     common.add_output(p, ("table", "json"))
 
 
@@ -151,6 +176,28 @@ def run_exposure(args: argparse.Namespace) -> int:
     from analytics.glove.iso_10819_2013 import MODEL_CAVEAT
 
     common.check_output(args)
+    nonlinear = (args.glove_law, args.grip, args.push, args.level)
+    if any(x is not None for x in nonlinear):
+        from analytics.glove.grip import EXPOSURE_APPROXIMATION, tool_exposure_preloaded
+        from analytics.solvers.static import ISO_GRIP, ISO_PUSH
+
+        result = tool_exposure_preloaded(
+            args.tool,
+            args.hours,
+            args.params,
+            grip=ISO_GRIP if args.grip is None else args.grip,
+            push=ISO_PUSH if args.push is None else args.push,
+            level=args.level,
+            glove_law="illustrative" if args.glove_law is None else args.glove_law,
+            harmonics=common.harmonics(args, needs=("glove_law", "grip", "push", "level")),
+        )
+        if args.format == "table":
+            common.emit(result.to_table(), args.output)
+            return 0
+        common.emit(common.to_json(result.to_dict()), args.output)
+        print(f"{MODEL_CAVEAT} {EXPOSURE_APPROXIMATION}; {result.separation_line()}", file=sys.stderr)
+        return 0
+    common.harmonics(args, needs=("glove_law", "grip", "push", "level"))
     result = tool_exposure(args.tool, args.hours, args.params)
     if args.format == "table":
         common.emit(result.to_table(), args.output)
