@@ -21,6 +21,16 @@ while open). ``contact_margin`` is the smallest force over a period a contact wo
 could pull (negative: it opens), ``NonlinearIso10819.open_fraction`` the fraction of each period it
 is open (``analytics.solvers.contact``), and ``loss_of_contact`` the lowest level at which it first
 opens (the margin reaches 0). The ISO values at a level are those of the model with separation.
+
+**Orbit.** Every value is read from the stable orbit a slow upward sweep reaches at each band node
+(``stable_orbits``): the orbit continued from the tangent model where it is stable, else the one
+``analytics.solvers.branches.stable_steady_state`` finds (period 2 on ``w / 2`` where period 1 is
+lost by period doubling), or a one-line "no periodic attractor" error.
+
+**Exposure** (``tool_exposure_preloaded``): ISO 5349-1's weighted exposure through this glove, each
+one-third-octave band of the tool spectrum solved on its own with the handle at that band's peak
+``sqrt(2) a_rms`` (``EXPOSURE_APPROXIMATION``: superposition is NOT valid for a nonlinear system;
+a model-based estimate).
 """
 
 from __future__ import annotations
@@ -51,6 +61,7 @@ from analytics.glove.iso_10819_2013 import (
     iso10819,
 )
 from analytics.solvers.branches import (
+    BRANCH_POINTS,
     orbit_stability,
     period_two,
     period_two_coefficients,
@@ -500,6 +511,12 @@ def stable_orbits(
     bad = [j for j, s in enumerate(st) if not s.stable]
     if not bad:
         return out
+    # each unstable node traces a response curve (twice, at a handle level): refuse beforehand what
+    # would take too long (havmj.limits)
+    check_harmonic_balance(
+        f"stable orbits of {len(bad)} unstable band nodes of {r.mechanism.name!r} (upward sweeps)",
+        2 * len(bad) * BRANCH_POINTS, r.harmonics, r.coefficients.shape[2],
+    )  # fmt: skip
     C, z0, res = out.coefficients.copy(), out.base_amplitude.copy(), out.residual.copy()
     fmax, period, branch = out.floquet_max.copy(), out.period.copy(), out.branch.copy()
     sub, bif = out.subharmonics.copy(), list(out.bifurcation)

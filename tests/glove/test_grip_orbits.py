@@ -113,3 +113,20 @@ def test_where_every_orbit_is_stable_nothing_changes():
     assert header[-3:] == ["orbit_period", "orbit_stable", "floquet_max"]
     assert np.all(cols[-3] == 1) and np.all(cols[-2]) and np.all(cols[-1] < 1)
     assert res.to_csv().splitlines()[0].endswith("orbit_period,orbit_stable,floquet_max")
+
+
+def test_no_periodic_attractor_is_one_line():
+    """The chain at 56 Hz (handle at the level of its period-1 orbit under Z0 = 2e-4 m): that orbit
+    loses stability by a Neimark-Sacker bifurcation (a complex pair of modulus 1.0028) and the upward
+    sweep finds no stable orbit: a one-line error naming the frequency, not an unstable orbit."""
+    from analytics.solvers.mhb import multi_harmonic_balance
+    from havmj.errors import HavmjError
+
+    mech = gloved_chain()
+    p1 = multi_harmonic_balance(mech, [56.0], 2e-4, 5)
+    level = float(abs(p1.coefficients[0, 1, 0]) * (2 * np.pi * 56.0) ** 2)
+    raw = _solve_ramped(mech, np.array([56.0]), level, None, 5, None)
+    assert orbit_stability(raw)[0].bifurcation == "neimark_sacker"
+    with pytest.raises(HavmjError, match="no periodic attractor at 56 Hz") as exc:
+        stable_orbits(raw, level, None)
+    assert "\n" not in str(exc.value) and "neimark_sacker" in str(exc.value)
