@@ -21,6 +21,16 @@ while open). ``contact_margin`` is the smallest force over a period a contact wo
 could pull (negative: it opens), ``NonlinearIso10819.open_fraction`` the fraction of each period it
 is open (``analytics.solvers.contact``), and ``loss_of_contact`` the lowest level at which it first
 opens (the margin reaches 0). The ISO values at a level are those of the model with separation.
+
+**Orbit.** Every value is read from the stable orbit a slow upward sweep reaches at each band node
+(``stable_orbits``): the orbit continued from the tangent model where it is stable, else the one
+``analytics.solvers.branches.stable_steady_state`` finds (period 2 on ``w / 2`` where period 1 is
+lost by period doubling), or a one-line "no periodic attractor" error.
+
+**Exposure** (``tool_exposure_preloaded``): ISO 5349-1's weighted exposure through this glove, each
+one-third-octave band of the tool spectrum solved on its own with the handle at that band's peak
+``sqrt(2) a_rms`` (``EXPOSURE_APPROXIMATION``: superposition is NOT valid for a nonlinear system;
+a model-based estimate).
 """
 
 from __future__ import annotations
@@ -32,6 +42,13 @@ from typing import Any
 
 import numpy as np
 
+from analytics.glove.iec_61260_1_2014 import Bands
+from analytics.glove.iso_5349_1_2001 import (
+    Exposure,
+    check_hours,
+    tool_spectrum,
+    weighted_exposure,
+)
 from analytics.glove.iso_10819_2013 import (
     CRITERIA,
     EXTRAPOLATION_CAVEAT,
@@ -43,11 +60,18 @@ from analytics.glove.iso_10819_2013 import (
     converged_band_rms,
     iso10819,
 )
-from analytics.solvers.branches import orbit_stability
-from analytics.solvers.contact import Separation, separation
+from analytics.solvers.branches import (
+    BRANCH_POINTS,
+    orbit_stability,
+    period_two,
+    period_two_coefficients,
+    stable_steady_state,
+)
+from analytics.solvers.contact import SAMPLES, Separation, separation, separation_from_samples
 from analytics.solvers.hbm import frequency_response
 from analytics.solvers.mhb import HarmonicResponse, Target, multi_harmonic_balance
 from analytics.solvers.static import ISO_GRIP, ISO_PUSH, contact_links, operating_point, preload
+from havmj import outputs
 from havmj.errors import HavmjError, check_integer, check_number
 from havmj.hand_arm import glove_stiffening, load_glove_law, model
 from havmj.limits import (
@@ -89,10 +113,36 @@ def handle_amplitude(freq_hz: np.ndarray, level: float) -> np.ndarray:
     return level / (2 * np.pi * np.asarray(freq_hz, float)) ** 2
 
 
+def orbit_samples(response: HarmonicResponse, samples: int = SAMPLES):
+    """The motion over one whole period of each orbit (two excitation periods for a period-2
+    orbit, ``response.period``), at ``samples`` equal steps: ``z, v`` ``(F, N, n)`` m and m/s and the
+    base motion ``zb, vb`` ``(F, N)`` m and m/s."""
+    F, n = response.freq_hz.size, len(response.dofs)
+    period = np.ones(F, int) if response.period is None else np.asarray(response.period, int)
+    z, v = np.empty((F, samples, n)), np.empty((F, samples, n))
+    zb, vb = np.empty((F, samples)), np.empty((F, samples))
+    theta = 2 * np.pi * np.arange(samples) / samples  # phase of w / p over the orbit's period
+    for j in range(F):
+        p, w, z0 = int(period[j]), 2 * np.pi * float(response.freq_hz[j]), float(response.base_amplitude[j])
+        C = response.coefficients[j] if p == 1 else period_two_coefficients(response, j)
+        h = np.arange(C.shape[0])
+        E = np.exp(1j * np.multiply.outer(theta, h))
+        z[j] = (E @ C).real
+        v[j] = ((1j * h * E) @ C).real * (w / p)
+        zb[j] = z0 * np.cos(p * theta)
+        vb[j] = -z0 * w * np.sin(p * theta)
+    return z, v, zb, vb
+
+
 def contact_separation(response: HarmonicResponse) -> Separation:
     """Open fraction and margin of the contact links of a harmonic solution of a mechanism with
-    contacts that let go (``analytics.solvers.contact.separation``)."""
-    return separation(response.mechanism, response.freq_hz, response.coefficients, response.base_amplitude)
+    contacts that let go (``analytics.solvers.contact.separation``), over each orbit's whole period
+    (two excitation periods for a period-2 orbit)."""
+    if response.period is None or not np.any(np.asarray(response.period) == 2):
+        r = response
+        return separation(r.mechanism, r.freq_hz, r.coefficients, r.base_amplitude)
+    z, v, zb, vb = orbit_samples(response, 2 * SAMPLES)
+    return separation_from_samples(response.mechanism, response.freq_hz, z, v, zb, vb)
 
 
 def contact_margin(response: HarmonicResponse) -> tuple[np.ndarray, tuple[str, ...]]:
@@ -105,7 +155,10 @@ def contact_margin(response: HarmonicResponse) -> tuple[np.ndarray, tuple[str, .
         sep = contact_separation(response)
         cols = [sep.contacts.index(c.link) for c in contacts]
         return sep.margin[:, cols], tuple(c.link for c in contacts)
-    _, z, v = response.waveform()
+    if response.period is not None and np.any(np.asarray(response.period) == 2):
+        z, v, _, _ = orbit_samples(response, 2 * SAMPLES)
+    else:
+        _, z, v = response.waveform()
     G, _ = mech.incidence()
     names = [link.name for link in mech.links]
     out = np.empty((response.freq_hz.size, len(contacts)))
@@ -223,11 +276,62 @@ class NonlinearIso10819:
             )
         return f"contact kept: smallest compressive force {np.min(self.margin):.3g} N over the bands"
 
+    def band_orbits(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The orbits the band values were read from, per ISO band ``(18,)``: the longest period
+        (1 or 2 excitation periods) over the band's nodes, whether every one is stable, and their
+        largest Floquet multiplier modulus. The tangent model (no response): period 1, stable, 0."""
+        b = self.iso.bands
+        period, stable, fmax = np.ones(len(b), int), np.ones(len(b), bool), np.zeros(len(b))
+        r = self.response
+        if r is None:
+            return period, stable, fmax
+        p = np.ones(r.freq_hz.size, int) if r.period is None else np.asarray(r.period, int)
+        for i, (lo, hi) in enumerate(zip(b.lower_hz, b.upper_hz, strict=True)):
+            sel = (r.freq_hz >= lo) & (r.freq_hz <= hi)
+            if sel.any():
+                period[i] = int(p[sel].max())
+                stable[i] = bool(np.all(r.stable[sel])) if r.stable is not None else True
+                fmax[i] = float(np.max(r.floquet_max[sel])) if r.floquet_max is not None else 0.0
+        return period, stable, fmax
+
+    def orbit_line(self) -> str:
+        """One line: which orbit every value is read from."""
+        if self.response is None:
+            return "orbit: the tangent model (small amplitude; no orbit to choose)"
+        p = np.ones(self.freq_hz.size, int) if self.response.period is None else self.response.period
+        two = self.freq_hz[p == 2]
+        where = (
+            f"; period 2 (period doubling) at {two.size} band nodes {two.min():.4g}-{two.max():.4g} Hz, "
+            "its first harmonic of w read"
+            if two.size
+            else "; period 1 at every band node"
+        )
+        return (
+            f"orbit: {ORBIT_READ} at each band node, largest Floquet multiplier {self.floquet_max:.4g}{where}"
+        )
+
+    def orbit_dict(self) -> dict[str, Any]:
+        """The orbits read: ``read`` (in words), per band node ``freq_hz``, ``period``, ``stable``,
+        ``floquet_max``; None for the tangent model."""
+        r = self.response
+        if r is None:
+            return {"read": "the tangent model (small amplitude)", "freq_hz": None}
+        F = r.freq_hz.size
+        return {
+            "read": ORBIT_READ,
+            "freq_hz": r.freq_hz,
+            "period": np.ones(F, int) if r.period is None else r.period,
+            "stable": np.ones(F, bool) if r.stable is None else r.stable,
+            "floquet_max": r.floquet_max,
+            "floquet_max_overall": self.floquet_max,
+        }
+
     def to_dict(self) -> dict[str, Any]:
         out = self.iso.to_dict()
         out.update(
             {
                 "conditions": self.conditions(),
+                "orbit": self.orbit_dict(),
                 "grip_N": self.grip,
                 "push_N": self.push,
                 "handle_level_m_s2": self.level,
@@ -242,15 +346,26 @@ class NonlinearIso10819:
         return out
 
     def to_table(self) -> str:
-        return self.conditions() + "\n" + self.iso.to_table() + self.contact_line() + "\n"
+        return (
+            self.conditions()
+            + "\n"
+            + self.iso.to_table()
+            + self.contact_line()
+            + "\n"
+            + self.orbit_line()
+            + "\n"
+        )
 
     def to_csv(self) -> str:
-        """The linearised ISO 10819 result's band table (``Iso10819.to_csv``)."""
-        return self.iso.to_csv()
+        """The band table (``columns``) as CSV text."""
+        return outputs.to_csv(*self.columns())
 
     def columns(self) -> tuple[list[str], list[np.ndarray]]:
-        """The linearised ISO 10819 result's CSV columns (``Iso10819.columns``), one row per band."""
-        return self.iso.columns()
+        """The ISO 10819 result's CSV columns (``Iso10819.columns``), one row per band, and the
+        orbits read (``band_orbits``): ``orbit_period``, ``orbit_stable``, ``floquet_max``."""
+        header, cols = self.iso.columns()
+        period, stable, fmax = self.band_orbits()
+        return [*header, "orbit_period", "orbit_stable", "floquet_max"], [*cols, period, stable, fmax]
 
 
 #: Fractions of the level (or amplitude) a continuation in level passes through when Newton does
@@ -332,8 +447,9 @@ def iso_at_level(
         prev = cache.get(f.size)
         if prev is not None and (prev.freq_hz.shape != f.shape or np.any(prev.freq_hz != f)):
             prev = None
-        r = _solve_ramped(mech, f, level, amplitude, harmonics, prev)
-        cache[f.size] = r
+        raw = _solve_ramped(mech, f, level, amplitude, harmonics, prev)
+        cache[f.size] = raw
+        r = stable_orbits(raw, level, amplitude)
         last[:] = [r]
         B = frequency_response(bare, f)
         h = r.role("handle")[:, 1]
@@ -343,7 +459,7 @@ def iso_at_level(
 
     values, n, change = _band_rms(curves, nodes_per_band)
     iso = Iso10819(ISO10819_BANDS, *values, nodes_per_band=n, quadrature_change=change, label=label)
-    r = _checked_stable(last[0], level, amplitude)
+    r = last[0]
     frac = None
     if mech.contact_links:
         sep = contact_separation(r)
@@ -357,22 +473,33 @@ def iso_at_level(
     )
 
 
-def _checked_stable(r: HarmonicResponse, level: float | None, amplitude: float | None) -> HarmonicResponse:
-    """``r`` with its Hill stability filled in; the orbits are those continued from the tangent
-    model's response at each band node (below any fold, what a slow upward sweep reaches). An
-    unstable one is not a steady state: a one-line error."""
+#: The orbit every ISO 10819 and exposure value is read from, in words (tables, JSON, CLI).
+ORBIT_READ = "the stable orbit of a slow upward sweep"
+#: A period-2 orbit at a handle level: the base amplitude is corrected until the handle's
+#: first harmonic meets the level to this (relative), in at most this many secant steps.
+LEVEL_RTOL = 1e-10
+LEVEL_ITER = 30
+
+
+def stable_orbits(
+    r: HarmonicResponse, level: float | np.ndarray | None, amplitude: float | None
+) -> HarmonicResponse:
+    """``r`` (the orbits continued from the tangent model at each band node) with every orbit
+    replaced by the stable one a slow upward sweep reaches, and the stability fields filled.
+
+    Where the continued orbit is stable (Hill's method, ``analytics.solvers.branches.orbit_stability``)
+    it is kept as it is. Where it is not, the node is solved by
+    ``analytics.solvers.branches.stable_steady_state`` (an upward sweep in frequency from half the
+    node's frequency at the node's base amplitude: folds jump, a period-doubling loss gives the
+    period-2 orbit on ``w / 2``); at a handle ``level`` the base amplitude is then corrected (secant,
+    the same orbit continued by ``period_two`` or a targeted ``multi_harmonic_balance``) until the
+    handle's first harmonic (of ``w``; for period 2 harmonic 2 of ``w / 2``) meets the level, and the
+    sweep is checked to reach that orbit there. ``level`` (m/s^2) is a scalar or one per node
+    ``(F,)``. Where no stable periodic orbit is found: a one-line "no periodic attractor at F Hz"
+    error."""
     st = orbit_stability(r)
-    bad = [j for j, s in enumerate(st) if not s.stable]
-    if bad:
-        j = bad[0]
-        at = f"level {level:g} m/s^2" if level is not None else f"amplitude {amplitude:g} m"
-        raise HavmjError(
-            f"ISO 10819 at {at}: the steady state at {r.freq_hz[j]:.4g} Hz is unstable (largest "
-            f"Floquet multiplier {st[j].floquet_max:.3g}, {st[j].bifurcation}); no stable orbit to read "
-            "the bands from"
-        )
     F = r.freq_hz.size
-    return replace(
+    out = replace(
         r,
         stable=np.ones(F, bool),
         floquet_max=np.array([s.floquet_max for s in st]),
@@ -381,6 +508,80 @@ def _checked_stable(r: HarmonicResponse, level: float | None, amplitude: float |
         branch=np.zeros(F, int),
         subharmonics=np.zeros((F, r.harmonics, r.coefficients.shape[2]), complex),
     )
+    bad = [j for j, s in enumerate(st) if not s.stable]
+    if not bad:
+        return out
+    # each unstable node traces a response curve (twice, at a handle level): refuse beforehand what
+    # would take too long (havmj.limits)
+    check_harmonic_balance(
+        f"stable orbits of {len(bad)} unstable band nodes of {r.mechanism.name!r} (upward sweeps)",
+        2 * len(bad) * BRANCH_POINTS, r.harmonics, r.coefficients.shape[2],
+    )  # fmt: skip
+    C, z0, res = out.coefficients.copy(), out.base_amplitude.copy(), out.residual.copy()
+    fmax, period, branch = out.floquet_max.copy(), out.period.copy(), out.branch.copy()
+    sub, bif = out.subharmonics.copy(), list(out.bifurcation)
+    lv = None if level is None else np.broadcast_to(np.asarray(level, float), r.freq_hz.shape)
+    for j in bad:
+        s = _stable_node(r, j, None if lv is None else float(lv[j]), amplitude)
+        C[j], z0[j], res[j], fmax[j] = s.coefficients[0], s.base_amplitude[0], s.residual[0], s.floquet_max[0]
+        period[j], branch[j], sub[j], bif[j] = s.period[0], s.branch[0], s.subharmonics[0], s.bifurcation[0]
+    return replace(
+        out, coefficients=C, base_amplitude=z0, residual=res, floquet_max=fmax, period=period,
+        branch=branch, subharmonics=sub, bifurcation=tuple(bif), method=f"{r.method}; {ORBIT_READ}",
+    )  # fmt: skip
+
+
+def _stable_node(
+    r: HarmonicResponse, j: int, level: float | None, amplitude: float | None
+) -> HarmonicResponse:
+    """The stable orbit a slow upward sweep reaches at band node ``j`` of ``r`` (``stable_orbits``)."""
+    mech, H, f = r.mechanism, r.harmonics, float(r.freq_hz[j])
+    at = f"level {level:g} m/s^2" if level is not None else f"amplitude {amplitude:g} m"
+
+    def sweep(z0: float) -> HarmonicResponse:
+        try:
+            return stable_steady_state(mech, [f], z0, H)
+        except HavmjError as exc:
+            raise HavmjError(
+                f"ISO 10819 at {at}: no periodic attractor at {f:.6g} Hz (the orbit continued from the "
+                f"tangent model is unstable, and a slow upward sweep finds no stable one: {exc})"
+            ) from None
+
+    s = sweep(float(r.base_amplitude[j]))
+    if level is None:
+        return s
+    handle = mech.dof_of("handle")
+    k = mech.index(handle)
+    A = float(handle_amplitude(np.array([f]), level)[0])
+    if s.period[0] == 1:
+        t = multi_harmonic_balance(mech, [f], 1e-3, H, method="batched", target=Target(handle, A), start=s)
+        z = float(t.base_amplitude[0])
+    else:
+        C2 = period_two_coefficients(s, 0)
+        z_prev, a_prev, z = None, None, float(s.base_amplitude[0])
+        for _ in range(LEVEL_ITER):
+            a = abs(C2[2, k])
+            if abs(a / A - 1) <= LEVEL_RTOL:
+                break
+            if a_prev is None or a == a_prev:
+                z_new = z * A / a
+            else:
+                z_new = z + (A - a) * (z - z_prev) / (a - a_prev)
+            z_prev, a_prev, z = z, a, z_new
+            C2, _ = period_two(mech, f, z, H, start=C2)
+        else:
+            raise HavmjError(
+                f"ISO 10819 at {at}: the period-2 orbit at {f:.6g} Hz does not meet the handle level "
+                f"(base amplitude not found in {LEVEL_ITER} secant steps)"
+            )
+    s = sweep(z)
+    a = abs(s.coefficients[0, 1, k])
+    if not abs(a / A - 1) <= 1e3 * LEVEL_RTOL:
+        raise HavmjError(
+            f"ISO 10819 at {at}: at {f:.6g} Hz the slow upward sweep at the base amplitude {z:.6g} m "
+            f"reaches another orbit (handle amplitude {a:.6g} m, not {A:.6g} m)"
+        )
+    return s
 
 
 def iso10819_preloaded(
@@ -634,8 +835,206 @@ def grip_study(
         "Levels are the handle's first-harmonic acceleration amplitude of a stepped sine at each "
         "frequency; beyond the loss of contact the hand leaves the handle for part of each period, "
         "which the model simulates (contacts that let go): * marks those values.",
+        f"Every value is read from {ORBIT_READ} at each band node (period 2 where the orbit continued "
+        "from the tangent model loses stability by period doubling).",
     )
     return GripStudy(
         tuple(gloves), gr, float(push), lv, tr_m, tr_h, rp, rf, lost, bands, lin_m, lin_h, tuple(losses),
         Path(glove_law.source).name, int(harmonics), notes,
+    )  # fmt: skip
+
+
+# --- exposure through the nonlinear, preloaded glove --------------------------------------------
+
+#: How the nonlinear exposure is computed, in words (docstrings, tables, JSON, CLI).
+EXPOSURE_APPROXIMATION = (
+    "model-based estimate through the stiffening, preloaded glove with contacts that let go: each "
+    "one-third-octave band solved on its own, as a stepped sine with the handle at that band's "
+    "amplitude (peak sqrt(2) x the band's rms acceleration) at every frequency in the band, and the "
+    "bands combined as for a linear glove; superposition is NOT valid for a nonlinear system (the "
+    "bands together load the glove more than each alone), so this is an approximation"
+)
+
+
+@dataclass(frozen=True)
+class NonlinearBands:
+    """Band transmissibility of a nonlinear gloved model with each band at its own handle level:
+    ``tr`` ``(B,)`` the band rms of ``|Z_tp / Z_H|`` (first harmonics of the orbits read,
+    ``stable_orbits``), ``levels`` ``(B,)`` the handle's first-harmonic acceleration amplitude in
+    m/s^2 each band was solved at; at the converged nodes ``freq_hz`` ``(F,)``, ``response`` and,
+    with contacts that let go, ``open_fraction`` ``(F, C)`` (``contacts`` their names)."""
+
+    bands: Bands
+    tr: np.ndarray
+    levels: np.ndarray
+    freq_hz: np.ndarray
+    response: HarmonicResponse
+    nodes_per_band: int
+    contacts: tuple[str, ...] = ()
+    open_fraction: np.ndarray | None = None
+
+    def band_open_fraction(self) -> np.ndarray:
+        """Largest open fraction of any contact over each band's nodes, ``(B,)`` (0: closed)."""
+        out = np.zeros(len(self.bands))
+        if self.open_fraction is None:
+            return out
+        node = np.repeat(np.arange(len(self.bands)), self.nodes_per_band)
+        for i in range(out.size):
+            out[i] = float(np.max(self.open_fraction[node == i], initial=0.0))
+        return out
+
+
+def band_transmissibility_at_levels(
+    mech: Mechanism,
+    b: Bands,
+    levels: np.ndarray,
+    *,
+    harmonics: int = 5,
+    nodes_per_band: int = NODES_PER_BAND,
+) -> NonlinearBands:
+    """Converged band transmissibility ``TR_b`` of the (preloaded, stiffening) gloved ``mech`` in
+    the bands ``b``, each band solved with the handle held at its own first-harmonic acceleration
+    amplitude ``levels[b]`` m/s^2 (``(B,)``; below ``LEVEL_MIN_M_S2`` at that floor, the tangent
+    model) at every node of the band, on the stable orbit of a slow upward sweep
+    (``stable_orbits``). Costs are checked before starting (``havmj.limits``)."""
+    lv = np.asarray(levels, float)
+    if lv.shape != (len(b),):
+        raise HavmjError(f"levels: expected one per band ({len(b)}), got shape {lv.shape}")
+    for x in lv:
+        check_number(float(x), "band level", "m/s^2", positive=False, high=MAX_LEVEL_M_S2)
+    lv = np.maximum(lv, LEVEL_MIN_M_S2)
+    check_integer(harmonics, "harmonics", 1, high=MAX_HARMONICS)
+    worst = len(b) * (2 * MAX_NODES_PER_BAND - max(nodes_per_band, 2) // 2)
+    check_harmonic_balance(f"tool bands of {mech.name!r} (adaptive, up to)", worst, harmonics, mech.n_dof)
+    last: list[HarmonicResponse] = []
+
+    def curves(f: np.ndarray) -> np.ndarray:
+        node_level = np.repeat(lv, f.size // len(b))
+        raw = _solve_ramped(mech, f, node_level, None, harmonics, None)
+        r = stable_orbits(raw, node_level, None)
+        last[:] = [r]
+        return np.abs(r.role("palm_tissue")[:, 1] / r.role("handle")[:, 1])
+
+    tr, n, _ = converged_band_rms(curves, b, nodes_per_band, rtol=BAND_RTOL, max_nodes=MAX_NODES_PER_BAND)
+    r = last[0]
+    names, frac = (), None
+    if mech.contact_links:
+        sep = contact_separation(r)
+        names = tuple(c.link for c in contact_links(mech))
+        frac = sep.open_fraction[:, [sep.contacts.index(c) for c in names]]
+    return NonlinearBands(b, tr, lv, r.freq_hz, r, n, names, frac)
+
+
+@dataclass(frozen=True)
+class NonlinearExposure:
+    """``Exposure`` (``analytics.glove.iso_5349_1_2001``) through the nonlinear, preloaded glove with
+    separation (``EXPOSURE_APPROXIMATION``): ``exposure`` the weighted exposure with the band
+    transmissibility of ``bands`` (``NonlinearBands``), ``grip``, ``push`` N, ``scale`` the factor
+    the tool spectrum was scaled by (``level``: its target W_h-weighted a_hw in m/s^2 rms, or None),
+    ``law`` the glove law."""
+
+    exposure: Exposure
+    bands: NonlinearBands
+    grip: float
+    push: float
+    level: float | None
+    scale: float
+    law: str
+    harmonics: int
+
+    def conditions(self) -> str:
+        """One line: preload, spectrum level, glove law, harmonics and the approximation."""
+        lv = (
+            f"tool spectrum scaled by {self.scale:.4g} to a_hw {self.level:g} m/s^2"
+            if self.level is not None
+            else "tool spectrum as given"
+        )
+        return (
+            f"grip {self.grip:g} N, push {self.push:g} N; {lv}; glove law {self.law}; harmonics "
+            f"0-{self.harmonics}; {EXPOSURE_APPROXIMATION}; orbit: {ORBIT_READ} at each band node"
+        )
+
+    def separation_line(self) -> str:
+        """Where the hand leaves the handle (band by band), or that it does not."""
+        frac = self.bands.band_open_fraction()
+        if not np.any(frac > 0):
+            return "contact kept in every band (no separation)"
+        parts = [
+            f"{nom:g} Hz ({100 * x:.1f}%)"
+            for nom, x in zip(self.bands.bands.nominal_hz, frac, strict=True)
+            if x > 0
+        ]
+        return "SEPARATION (simulated): the hand leaves the handle for part of each period in the bands " + (
+            ", ".join(parts)
+        )
+
+    def to_dict(self) -> dict[str, Any]:
+        """``Exposure.to_dict`` and ``model``: the conditions, per band the handle level, the largest
+        open fraction, the orbit period and largest Floquet multiplier."""
+        out = self.exposure.to_dict()
+        r = self.bands.response
+        node = np.repeat(np.arange(len(self.bands.bands)), self.bands.nodes_per_band)
+        period = np.array([int(np.max(r.period[node == i])) for i in range(len(self.bands.bands))])
+        fmax = np.array([float(np.max(r.floquet_max[node == i])) for i in range(len(self.bands.bands))])
+        out["model"] = {
+            "estimate": EXPOSURE_APPROXIMATION,
+            "orbit": ORBIT_READ,
+            "grip_N": self.grip,
+            "push_N": self.push,
+            "a_hw_target_m_s2": self.level,
+            "spectrum_scale": self.scale,
+            "glove_law": self.law,
+            "harmonics": self.harmonics,
+            "band_hz": self.bands.bands.nominal_hz,
+            "handle_level_m_s2": self.bands.levels,
+            "tr": self.bands.tr,
+            "open_fraction": self.bands.band_open_fraction(),
+            "orbit_period": period,
+            "floquet_max": fmax,
+        }
+        return out
+
+    def to_table(self) -> str:
+        """``Exposure.to_table`` with the conditions, the approximation and the separation."""
+        return f"{self.conditions()}\n{self.exposure.to_table()}{self.separation_line()}\n"
+
+
+def tool_exposure_preloaded(
+    tool: str | Path,
+    hours: float | str,
+    params: str | None = None,
+    *,
+    grip: float = ISO_GRIP,
+    push: float = ISO_PUSH,
+    level: float | None = None,
+    glove_law: str = "illustrative",
+    harmonics: int = 5,
+) -> NonlinearExposure:
+    """Exposure to a tool (built-in name or CSV) for ``hours`` per day through the built-in gloved
+    model on ``params`` with a glove law (default the illustrative one, NOT measured) under
+    ``grip`` and ``push`` (N), with contacts that let go. The tool spectrum (scaled so that its
+    W_h-weighted a_hw is ``level`` m/s^2 rms, if given) sets each band's handle level: a band of rms
+    acceleration ``a_i`` is a stepped sine of peak ``sqrt(2) a_i`` at every frequency in the band
+    (``EXPOSURE_APPROXIMATION``: each band on its own, superposition NOT valid for a nonlinear
+    system; a model-based estimate)."""
+    h = check_hours(hours)
+    spectrum = tool_spectrum(tool)
+    w = weighted_exposure(spectrum, np.ones(len(spectrum.bands)), h)
+    scale = 1.0
+    if level is not None:
+        target = check_number(level, "level (the tool's a_hw)", "m/s^2", high=MAX_LEVEL_M_S2)
+        scale = target / w.a_hw_without
+    scaled = replace(spectrum, accel_m_s2=spectrum.accel_m_s2 * scale)
+    peak = np.sqrt(2.0) * scaled.accel_m_s2
+    if np.max(peak) > MAX_LEVEL_M_S2:
+        raise HavmjError(
+            f"level: the scaled tool spectrum's largest band is {np.max(peak):.3g} m/s^2 peak, above "
+            f"havmj's limit of {MAX_LEVEL_M_S2:g} m/s^2"
+        )
+    gloved = operating_point(model("gloved", params), glove_law=glove_law, grip=grip, push=push)
+    nb = band_transmissibility_at_levels(gloved, scaled.bands, peak, harmonics=harmonics)
+    law = "the illustrative one (NOT measured)" if glove_law == "illustrative" else str(glove_law)
+    return NonlinearExposure(
+        weighted_exposure(scaled, nb.tr, h), nb, float(grip), float(push),
+        None if level is None else float(level), float(scale), law, int(harmonics),
     )  # fmt: skip
