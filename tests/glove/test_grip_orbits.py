@@ -6,44 +6,19 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from scipy.integrate import solve_ivp
+from chain_cases import chain, chain_long_run
 
 from analytics.glove import grip
 from analytics.glove.grip import ORBIT_READ, _band_rms, _solve_ramped, iso_at_level, stable_orbits
 from analytics.solvers.branches import orbit_stability, stable_steady_state
-from analytics.solvers.static import equilibrium, preload
-from analytics.solvers.time_domain import _Piecewise
+from analytics.solvers.static import preload
 from havmj.hand_arm import glove_stiffening, model
-from havmj.mechanism import Body, Link, Mechanism, StaticForce
 
 
-def gloved_chain() -> Mechanism:
+def gloved_chain():
     """The issue's 2-DOF chain (period doubling at 25 Hz under Z0 = 2e-4 m) with the gloved
     roles the ISO path reads: ``a`` the handle, ``b`` the palm tissue on a stiffening link."""
-    law = ((1e-4, 1.2e4), (3e-4, 3e4))
-    links = (Link("ka", "a", "base", 2e4, 12.0), Link("kb", "b", "a", 6e3, 4.0, law))
-    bodies = (Body("a", 1.0, role="handle"), Body("b", 0.4, role="palm_tissue"))
-    return Mechanism("gloved_chain", bodies, links, (StaticForce("p", "b", 1.5),))
-
-
-def long_run(mech: Mechanism, freq: float, z0: float, periods: int = 150, window: int = 2) -> np.ndarray:
-    """solve_ivp (DOP853) of time_domain's equations of motion from the static equilibrium at rest
-    for ``periods`` excitation periods, then the DFT of the next ``window``: harmonics of
-    ``w / window`` per DOF, complex m, ``(256, n)``."""
-    eq = equilibrium(mech)
-    flow = _Piecewise(mech, freq, z0, 1e-10, eq.z)
-    n = mech.n_dof
-
-    def rhs(t, y):
-        return np.concatenate([y[n:], flow.acceleration(t, y[:n], y[n:])])
-
-    T, N = 1.0 / freq, 512
-    ts = periods * T + window * T * np.arange(N) / N
-    sol = solve_ivp(rhs, (0, ts[-1]), np.zeros(2 * n), method="DOP853", rtol=1e-10, atol=1e-14,
-                    t_eval=ts, max_step=T / 64)  # fmt: skip
-    Y = np.fft.rfft(sol.y[:n].T, axis=0) / N
-    Y[1:] *= 2
-    return Y
+    return chain(roles=("handle", "palm_tissue"))
 
 
 def test_an_unstable_band_node_gets_the_period_two_orbit_of_an_upward_sweep():
@@ -66,7 +41,7 @@ def test_an_unstable_band_node_gets_the_period_two_orbit_of_an_upward_sweep():
     assert r.base_amplitude[0] == raw.base_amplitude[0]
     np.testing.assert_allclose(np.abs(r.coefficients[:, 1, 0]), level / (2 * np.pi * f) ** 2, rtol=1e-9)
     assert r.base_amplitude[1] == pytest.approx(2e-4, rel=1e-6)  # the sweep's own orbit at 2e-4 m
-    Y = long_run(mech, 25.0, float(r.base_amplitude[1]))
+    Y = chain_long_run(2e-4, 25.0)  # the sweep's amplitude, within 1e-6 of the orbit's (above)
     Z1 = Y[2]  # harmonic 2 of w / 2: the excitation frequency
     assert np.max(np.abs(r.coefficients[1, 1] - Z1) / np.abs(Z1)) < 1e-3
     assert np.max(np.abs(Y[1])) > 1e-2 * np.max(np.abs(Z1))  # the motion has a clear w/2 component

@@ -8,7 +8,7 @@ import math
 
 import numpy as np
 import pytest
-from scipy.integrate import solve_ivp
+from chain_cases import chain, chain_long_run, deadband, long_run
 from scipy.linalg import expm
 
 from analytics.solvers.branches import (
@@ -22,38 +22,14 @@ from analytics.solvers.mhb import _Problem, multi_harmonic_balance
 from analytics.solvers.modal import state_matrix
 from analytics.solvers.shooting import periodic_orbit
 from analytics.solvers.stability import classify, credible_exponents
-from havmj.mechanism import Body, Link, Mechanism, StaticForce
+from analytics.solvers.static import equilibrium
+from havmj.mechanism import Body, Link, Mechanism
 
 
 def one_dof() -> Mechanism:
     """The issue's 1-DOF case: 1 kg to the base through 1e4 N/m and 5 N s/m, stiffening by
     3e4 N/m beyond 0.2 mm."""
     return Mechanism("one", (Body("a", 1.0),), (Link("s", "a", "base", 1e4, 5.0, ((2e-4, 3e4),)),))
-
-
-def chain(law=((1e-4, 1.2e4), (3e-4, 3e4))) -> Mechanism:
-    """The issue's 2-DOF chain: a (1 kg) to the base, b (0.4 kg) to a through a stiffening link,
-    1.5 N static force on b."""
-    links = (Link("ka", "a", "base", 2e4, 12.0), Link("kb", "b", "a", 6e3, 4.0, law))
-    return Mechanism("chain", (Body("a", 1.0), Body("b", 0.4)), links, (StaticForce("p", "b", 1.5),))
-
-
-def deadband(e: float, laws) -> float:
-    """Hand-coded stiffening force of elongation e (N): sum of k_i (|e| - x_i) sign(e) beyond x_i."""
-    return sum(k * (abs(e) - x) * math.copysign(1.0, e) for x, k in laws if abs(e) > x)
-
-
-def long_run(rhs, y0, freq: float, periods: int, window: int, samples: int = 512) -> np.ndarray:
-    """Integrate ``periods`` excitation periods from ``y0`` (DOP853, rtol 1e-10), then return the
-    DFT of the next ``window`` periods: harmonics of ``w / window`` per position, ``(samples//2, n)``."""
-    T = 1.0 / freq
-    ts = periods * T + window * T * np.arange(samples) / samples
-    sol = solve_ivp(rhs, (0.0, ts[-1]), y0, method="DOP853", rtol=1e-10, atol=1e-14, t_eval=ts)
-    assert sol.success
-    n = len(y0) // 2
-    Y = np.fft.rfft(sol.y[:n].T, axis=0) / samples
-    Y[1:] *= 2
-    return Y
 
 
 def test_linear_multipliers_are_the_state_matrix_exponential():
@@ -102,22 +78,6 @@ def test_floquet_and_hill_agree_on_period_doubling():
     np.testing.assert_allclose(np.sort(np.abs(mu)), b, rtol=1e-3)
 
 
-def chain_rhs(Z0: float, freq: float):
-    """The 2-DOF chain written out by hand."""
-    w = 2 * np.pi * freq
-    law = ((1e-4, 1.2e4), (3e-4, 3e4))
-
-    def rhs(t, y):
-        a, b, va, vb = y
-        zb, vzb = Z0 * math.cos(w * t), -Z0 * w * math.sin(w * t)
-        e, ve = b - a, vb - va
-        fk = 6e3 * e + 4.0 * ve + deadband(e, law)  # pulls b toward a
-        fa = -2e4 * (a - zb) - 12.0 * (va - vzb) + fk
-        return [va, vb, fa / 1.0, (1.5 - fk) / 0.4]
-
-    return rhs
-
-
 def test_period_two_steady_state_is_the_long_run():
     """The reported steady state at 25 Hz has period 2 and a w/2 component, and its first harmonic
     is within 1e-3 of a long hand-coded time integration (from the static equilibrium at rest, 150
@@ -126,8 +86,8 @@ def test_period_two_steady_state_is_the_long_run():
     r = stable_steady_state(mech, [f], Z0, 5)
     assert r.period[0] == 2 and r.stable[0] and r.bifurcation[0] == "period_doubling"
     assert np.all(r.floquet_max < 1)
-    static = r.static
-    Y = long_run(chain_rhs(Z0, f), [*static, 0.0, 0.0], f, 150, 2)
+    np.testing.assert_allclose(r.static, equilibrium(mech).z, rtol=1e-12)
+    Y = chain_long_run(Z0, f, 150)
     ref = Y[2] / Z0  # harmonic 2 of w / 2: the excitation frequency
     assert np.max(np.abs(r.first_harmonic[0] - ref) / np.abs(ref)) < 1e-3
     assert np.max(np.abs(Y[1])) > 1e-2 * np.max(np.abs(Y[2]))  # a clear w/2 component
