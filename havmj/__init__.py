@@ -7,22 +7,16 @@ jobs), ``havmj.record`` (rerun), ``havmj.report`` (figures and the HTML report).
 SI: kg, N/m, N·s/m, m, s; frequencies in Hz at the interfaces.
 """
 
-from havmj._imports import install_moved_finder
-from havmj.errors import HavmjError
-from havmj.hand_arm import GLOVE_PARAMETERS, TABLE1, model, parameters
-from havmj.mechanism import Body, Link, Mechanism, SystemMatrices
+from havmj._imports import install_moved_finder, lazy_exports
 
-__all__ = [
-    "GLOVE_PARAMETERS",
-    "TABLE1",
-    "Body",
-    "HavmjError",
-    "Link",
-    "Mechanism",
-    "SystemMatrices",
-    "model",
-    "parameters",
-]
+#: The names ``havmj`` exports, by module; each is imported on first use, so that ``import havmj``
+#: (and ``havmj --help``) loads no numpy.
+_EXPORTS = {
+    "errors": ["HavmjError"],
+    "hand_arm": ["GLOVE_PARAMETERS", "TABLE1", "model", "parameters"],
+    "mechanism": ["Body", "Link", "Mechanism", "SystemMatrices"],
+}
+__all__, __getattr__, __dir__ = lazy_exports(__name__, _EXPORTS)
 __version__ = "0.1.0"
 
 install_moved_finder()

@@ -2,7 +2,9 @@
 
 ``lazy_exports`` gives a wing ``__init__`` an explicit ``__all__`` whose names are imported from
 their modules only when first used, so ``import havmj`` (and ``havmj --help``) does not load
-MuJoCo, numba, dask, matplotlib or rerun. ``MOVED`` maps the module paths of havmj 0.1's flat
+MuJoCo, numba, dask, matplotlib or rerun; ``lazy_module`` gives a flat module its ``np`` (numpy)
+imported on first use, so that ``import havmj``, ``havmj --help`` and ``havmj models`` do not load
+numpy either. ``MOVED`` maps the module paths of havmj 0.1's flat
 layout to their homes; importing one still works for this release and warns (``FutureWarning``).
 """
 
@@ -41,6 +43,30 @@ def lazy_exports(
         return sorted(set(home) | set(vars(sys.modules[package])))
 
     return list(home), __getattr__, __dir__
+
+
+class _LazyModule(types.ModuleType):
+    """Stands for module ``name`` in the globals of ``owner`` under ``alias`` until first used: the
+    first attribute read imports the module and puts it there instead, so later reads are plain
+    global look-ups of the real module."""
+
+    def __init__(self, name: str, owner: str, alias: str) -> None:
+        super().__init__(name, f"{name}, imported on first use by {owner}")
+        self._where = (owner, alias)
+
+    def __getattr__(self, attr: str) -> Any:
+        module = importlib.import_module(self.__name__)
+        owner, alias = self._where
+        if owner in sys.modules and vars(sys.modules[owner]).get(alias) is self:
+            setattr(sys.modules[owner], alias, module)
+        return getattr(module, attr)
+
+
+def lazy_module(name: str, owner: str, alias: str) -> types.ModuleType:
+    """Module ``name`` for the globals of module ``owner`` (its ``__name__``), bound there as
+    ``alias`` and imported on first attribute use: ``np = lazy_module("numpy", __name__, "np")``.
+    Nothing is imported, nor put in ``sys.modules``, until then."""
+    return _LazyModule(name, owner, alias)
 
 
 #: The modules that split ``havmj.simulate`` (later ``havmj.mujoco.simulation``) by job.

@@ -8,10 +8,9 @@ from __future__ import annotations
 
 import math
 import os
+import sys
 from numbers import Real
 from pathlib import Path
-
-import numpy as np
 
 
 class HavmjError(ValueError):
@@ -67,11 +66,18 @@ def parse_float(text: str, where: str, unit: str) -> float:
 def check_integer(value: object, where: str, low: int = 0, high: int | None = None) -> int:
     """``value`` as an int >= ``low`` (and <= ``high`` when given; not a bool, not a float), else a
     one-line ``HavmjError``."""
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < low:
+    if isinstance(value, bool) or not (isinstance(value, int) or _numpy_integer(value)) or value < low:
         raise HavmjError(f"{where}: must be an integer >= {low}, got {value!r}")
     if high is not None and value > high:
         raise HavmjError(f"{where}: {value!r} is above havmj's limit of {high}")
     return int(value)
+
+
+def _numpy_integer(value: object) -> bool:
+    """Whether ``value`` is a numpy integer, without importing numpy (a process that has not
+    imported it has no numpy integer to ask about)."""
+    np = sys.modules.get("numpy")
+    return np is not None and isinstance(value, np.integer)
 
 
 def check_path(value: object, where: str) -> Path:

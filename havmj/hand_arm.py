@@ -20,8 +20,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
-import numpy as np
-
+from havmj._imports import lazy_module
 from havmj.errors import HavmjError, check_number, check_path
 from havmj.limits import DAMPING_MAX_N_S_PER_M, STIFFNESS_MAX_N_PER_M
 from havmj.mechanism import (
@@ -37,6 +36,8 @@ from havmj.mechanism import (
     incidence,
     read_toml,
 )
+
+np = lazy_module("numpy", __name__, "np")  # numpy is imported when first used, not by havmj --help
 
 #: Units of every named parameter, by its first letter.
 UNITS = {"m": "kg", "k": "N/m", "c": "N s/m"}
@@ -64,19 +65,34 @@ GLOVE_PARAMETERS: tuple[str, ...] = (
     "mg1", "mg2", "mg3", "mg4", "mg5", "mg6", "k4", "k5", "k6", "k7", "c4", "c5", "c6", "c7",
 )  # fmt: skip
 
-#: The paper's bounds {lb}, {ub} on the glove parameters (kg, N/m, N s/m), shape (14,) each.
-GLOVE_LOWER = np.array([1e-4, 1e-4, 1e-4, 1e-4, 0, 0, 1e5, 1e5, 1e5, 1e5, 10, 10, 10, 10], float)
-GLOVE_UPPER = np.array([5e-3, 1e-2, 5e-3, 1e-2, 1e-4, 5e-3, 1e6, 1e6, 1e6, 1e6, 50, 50, 50, 50], float)
+#: The paper's bounds {lb}, {ub} on the glove parameters (kg, N/m, N s/m), shape (14,) each, and its
+#: reported optimum {x}_optimum, in GLOVE_PARAMETERS order: numpy arrays ``GLOVE_LOWER``,
+#: ``GLOVE_UPPER`` and ``PAPER_OPTIMUM`` of these values, made on first use (``__getattr__``), so
+#: that reading the tables here needs no numpy.
+_GLOVE_ARRAYS: dict[str, tuple[float, ...]] = {
+    "GLOVE_LOWER": (1e-4, 1e-4, 1e-4, 1e-4, 0, 0, 1e5, 1e5, 1e5, 1e5, 10, 10, 10, 10),
+    "GLOVE_UPPER": (5e-3, 1e-2, 5e-3, 1e-2, 1e-4, 5e-3, 1e6, 1e6, 1e6, 1e6, 50, 50, 50, 50),
+    "PAPER_OPTIMUM": (
+        0.0011, 0.0098, 0.00015, 0.0099, 0, 0.0048, 788764, 323467, 101677, 102020, 27.5, 12.3, 31.5, 10.3,
+    ),
+}  # fmt: skip
 
-#: The paper's reported optimum {x}_optimum, in GLOVE_PARAMETERS order.
-PAPER_OPTIMUM = np.array(
-    [0.0011, 0.0098, 0.00015, 0.0099, 0, 0.0048, 788764, 323467, 101677, 102020, 27.5, 12.3, 31.5, 10.3],
-    float,
-)
+
+def __getattr__(name: str) -> np.ndarray:
+    """``GLOVE_LOWER``, ``GLOVE_UPPER``, ``PAPER_OPTIMUM``: float arrays of ``_GLOVE_ARRAYS``, made
+    once on first use."""
+    if name not in _GLOVE_ARRAYS:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = globals()[name] = np.array(_GLOVE_ARRAYS[name], float)
+    return value
+
 
 PARAMETER_SETS: dict[str, dict[str, float]] = {
     "table1": dict(TABLE1),
-    "paper-optimum": {**TABLE1, **dict(zip(GLOVE_PARAMETERS, PAPER_OPTIMUM.tolist(), strict=True))},
+    "paper-optimum": {
+        **TABLE1,
+        **dict(zip(GLOVE_PARAMETERS, map(float, _GLOVE_ARRAYS["PAPER_OPTIMUM"]), strict=True)),
+    },
 }
 PARAMETER_SOURCES = {
     "table1": f"Table 1 (Dong et al. [26]) with {RULE_TEXT}",
@@ -342,12 +358,21 @@ def check_body_masses(
     low = MASS_LIMITS_KG[0]
     for template in MODELS.values():
         for dof, terms in template.bodies:
-            mass = sum(np.asarray(params[p], dtype=float) for p in terms)
-            bad = ~(np.asarray(mass) >= low)
-            if not bad.any():
-                continue
-            i = int(np.argmax(bad)) if np.ndim(mass) else None
-            picked = [np.broadcast_to(np.asarray(params[p], float), np.shape(mass)) for p in terms]
+            i = None
+            if all(isinstance(params[p], (int, float)) for p in terms):  # one set: no numpy needed
+                picked = [float(params[p]) for p in terms]
+                mass = 0.0
+                for v in picked:  # in order, as numpy adds them (not sum's compensated float sum)
+                    mass += v
+                if mass >= low:
+                    continue
+            else:
+                mass = sum(np.asarray(params[p], dtype=float) for p in terms)
+                bad = ~(np.asarray(mass) >= low)
+                if not bad.any():
+                    continue
+                i = int(np.argmax(bad)) if np.ndim(mass) else None
+                picked = [np.broadcast_to(np.asarray(params[p], float), np.shape(mass)) for p in terms]
             values = ", ".join(
                 f"{p} = {float(v if i is None else v[i])!r} kg" for p, v in zip(terms, picked, strict=True)
             )
@@ -442,6 +467,20 @@ def resolve(model_arg: str, params: str | Path | None = None) -> Mechanism:
     """What the CLI's MODEL argument means: a built-in name or a mechanism TOML path."""
     if model_arg in MODELS:
         return model(model_arg, params)
+    _check_mechanism_file(model_arg, params)
+    return Mechanism.load(model_arg)
+
+
+def check_model_argument(model_arg: str, params: str | Path | None = None) -> None:
+    """The checks of ``resolve`` that build nothing (and load no numpy): a built-in name and a
+    parameter set ``parameters`` reads, or a mechanism file that exists and no parameter set."""
+    if model_arg in MODELS:
+        parameters(params)
+    else:
+        _check_mechanism_file(model_arg, params)
+
+
+def _check_mechanism_file(model_arg: str, params: str | Path | None) -> None:
     if params is not None:
         raise HavmjError(
             f"params {params!r}: a mechanism file ({model_arg}) carries its own numbers; "
@@ -449,7 +488,6 @@ def resolve(model_arg: str, params: str | Path | None = None) -> Mechanism:
         )
     if not Path(model_arg).exists():
         raise HavmjError(f"model: {model_arg!r} is neither a built-in model ({', '.join(MODELS)}) nor a file")
-    return Mechanism.load(model_arg)
 
 
 def glove_parameters(x: np.ndarray, hand: Mapping[str, float] | None = None) -> dict[str, np.ndarray]:

@@ -19,10 +19,10 @@ import contextlib
 import contextvars
 import math
 import os
-from collections.abc import Iterator
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
 
-from havmj.errors import HavmjError
+from havmj.errors import HavmjError, check_number
 
 # --- values --------------------------------------------------------------------------------------
 
@@ -238,6 +238,58 @@ def check_time(
             params=("allow_long", *params),
         )
     return seconds
+
+
+# --- frequencies (checked without numpy, so that the CLI refuses them at once) ---------------------
+
+
+def check_grid_spec(fmin: float, fmax: float, df: float) -> tuple[float, float, float, int]:
+    """The grid ``fmin, fmin+df, ..., fmax`` (Hz) checked: ``(fmin, fmax, df, n)``, ``n`` its number
+    of frequencies; each value finite and >= 0, ``fmax > fmin``, ``fmax <= FREQ_MAX_HZ``, ``df`` in
+    ``(0, fmax - fmin]`` and ``n <= MAX_FREQUENCIES``, else a one-line ``HavmjError`` naming the
+    parameter (``analytics.solvers.hbm.frequency_grid`` makes the array)."""
+    fmin = check_number(fmin, "fmin", "Hz", positive=False)
+    fmax, df = (check_number(v, label, "Hz", positive=False) for label, v in (("fmax", fmax), ("df", df)))
+    if fmax <= fmin:
+        raise HavmjError(f"fmax: must be > fmin ({fmin!r} Hz), got {fmax!r}", params=("fmin",))
+    if fmax > FREQ_MAX_HZ:
+        raise HavmjError(f"fmax: {fmax!r} Hz is above havmj's limit of {FREQ_MAX_HZ:g} Hz")
+    if df <= 0 or df > fmax - fmin:
+        raise HavmjError(
+            f"df: must be in (0, fmax - fmin] = (0, {fmax - fmin!r}] Hz, got {df!r}", params=("fmin", "fmax")
+        )
+    steps = (fmax - fmin) / df + 1e-9  # inf for a subnormal df
+    n = math.floor(steps) + 1 if math.isfinite(steps) else math.inf
+    if n > MAX_FREQUENCIES:
+        raise HavmjError(f"df: {df!r} Hz gives {n} frequencies; at most {MAX_FREQUENCIES:,}")
+    return fmin, fmax, df, int(n)
+
+
+def check_frequency_summary(
+    count: int, first_bad: float | None, highest: float, where: str, positive: bool = False
+) -> None:
+    """The limits of a list of ``count`` frequencies (Hz) whose first element that is not finite and
+    >= 0 (> 0 with ``positive``) is ``first_bad`` (None: none is) and whose largest is ``highest``:
+    a one-line ``HavmjError`` naming ``where`` for the first broken one (the list's own checks,
+    vectorised in ``analytics.solvers.hbm.check_frequencies``, plain in ``check_frequency_list``)."""
+    if count == 0:
+        raise HavmjError(f"{where}: expected a non-empty list of Hz, got shape (0,)")
+    if first_bad is not None:
+        bound = "> 0" if positive else ">= 0"
+        raise HavmjError(f"{where}: each must be a finite number {bound} Hz, got {first_bad!r}")
+    if count > MAX_FREQUENCIES:
+        raise HavmjError(f"{where}: {count} frequencies; at most {MAX_FREQUENCIES:,}")
+    if highest > FREQ_MAX_HZ:
+        raise HavmjError(f"{where}: {highest!r} Hz is above havmj's limit of {FREQ_MAX_HZ:g} Hz")
+
+
+def check_frequency_list(values: Sequence[float], where: str, positive: bool = False) -> list[float]:
+    """``values`` (floats, Hz) checked as ``check_frequency_summary`` says, without numpy."""
+    out = [float(v) for v in values]
+    ok = (lambda v: math.isfinite(v) and v > 0) if positive else (lambda v: math.isfinite(v) and v >= 0)
+    first_bad = next((v for v in out if not ok(v)), None)
+    check_frequency_summary(len(out), first_bad, max(out, default=0.0), where, positive)
+    return out
 
 
 def step_seconds(n_dof: int) -> float:

@@ -77,10 +77,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-import numpy as np
 import tomli_w
 
 from havmj import outputs
+from havmj._imports import lazy_module
 from havmj.errors import HavmjError, check_number, check_path
 from havmj.limits import (
     BREAKPOINT_MAX_M,
@@ -95,6 +95,8 @@ from havmj.limits import (
     STIFFNESS_MAX_N_PER_M,
     STIFFNESS_MIN_N_PER_M,
 )
+
+np = lazy_module("numpy", __name__, "np")  # numpy is imported when first used, not by havmj --help
 
 GROUND = "ground"
 BASE = "base"

@@ -36,9 +36,10 @@ from collections.abc import Iterable, Iterator, Mapping, Sequence
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
+from havmj._imports import lazy_module
 from havmj.errors import HavmjError, check_path
+
+np = lazy_module("numpy", __name__, "np")  # numpy is imported when first used, not by havmj --help
 
 _TMP_PREFIX = ".havmj-tmp-"
 #: A temporary name without a live writer's pid is stale after this many seconds.

@@ -20,8 +20,8 @@ from typing import Any
 
 import numpy as np
 
-from havmj.errors import HavmjError, check_number
-from havmj.limits import FREQ_MAX_HZ, MAX_FREQUENCIES
+from havmj.errors import HavmjError
+from havmj.limits import check_frequency_summary, check_grid_spec
 from havmj.mechanism import Mechanism, SystemMatrices, as_system, role_dof
 
 #: The two roles whose transmissibility the paper studies (``zp`` and ``zf`` in its models).
@@ -30,19 +30,7 @@ PALM, FINGER = "palm", "fingers"
 
 def frequency_grid(fmin: float = 0.0, fmax: float = 500.0, df: float = 1.0) -> np.ndarray:
     """Evenly spaced frequencies ``fmin, fmin+df, ..., fmax`` in Hz, shape ``(F,)``."""
-    fmin = check_number(fmin, "fmin", "Hz", positive=False)
-    fmax, df = (check_number(v, label, "Hz", positive=False) for label, v in (("fmax", fmax), ("df", df)))
-    if fmax <= fmin:
-        raise HavmjError(f"fmax: must be > fmin ({fmin!r} Hz), got {fmax!r}", params=("fmin",))
-    if fmax > FREQ_MAX_HZ:
-        raise HavmjError(f"fmax: {fmax!r} Hz is above havmj's limit of {FREQ_MAX_HZ:g} Hz")
-    if df <= 0 or df > fmax - fmin:
-        raise HavmjError(
-            f"df: must be in (0, fmax - fmin] = (0, {fmax - fmin!r}] Hz, got {df!r}", params=("fmin", "fmax")
-        )
-    n = int(np.floor((fmax - fmin) / df + 1e-9)) + 1
-    if n > MAX_FREQUENCIES:
-        raise HavmjError(f"df: {df!r} Hz gives {n} frequencies; at most {MAX_FREQUENCIES:,}")
+    fmin, fmax, df, n = check_grid_spec(fmin, fmax, df)
     return fmin + df * np.arange(n)
 
 
@@ -63,13 +51,8 @@ def check_frequencies(
     if f.ndim != 1 or f.size == 0:
         raise HavmjError(f"{where}: expected a non-empty list of Hz, got shape {f.shape}")
     bad = ~np.isfinite(f) | ((f <= 0) if positive else (f < 0))
-    if bad.any():
-        bound = "> 0" if positive else ">= 0"
-        raise HavmjError(f"{where}: each must be a finite number {bound} Hz, got {float(f[bad][0])!r}")
-    if f.size > MAX_FREQUENCIES:
-        raise HavmjError(f"{where}: {f.size} frequencies; at most {MAX_FREQUENCIES:,}")
-    if f.max() > FREQ_MAX_HZ:
-        raise HavmjError(f"{where}: {float(f.max())!r} Hz is above havmj's limit of {FREQ_MAX_HZ:g} Hz")
+    first_bad = float(f[bad][0]) if bad.any() else None
+    check_frequency_summary(f.size, first_bad, float(f.max()), where, positive)
     return f
 
 

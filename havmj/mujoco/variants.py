@@ -39,13 +39,14 @@ from functools import cached_property
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-
 from havmj import outputs
+from havmj._imports import lazy_module
 from havmj.errors import HavmjError, check_number, check_path
 from havmj.hand_arm import GLOVE_PARAMETERS, MODELS, TABLE1, model, parameters, unit
 from havmj.limits import MAX_FAMILY_SECONDS, MAX_MEMBERS, MEMBER_SECONDS, check_time
 from havmj.mechanism import Body, Link, Mechanism, check_mechanism, read_csv_text, read_toml
+
+np = lazy_module("numpy", __name__, "np")  # numpy is imported when first used, not by havmj mjcf --help
 
 BODY_FIELDS = {"mass": "kg"}
 LINK_FIELDS = {"stiffness": "N/m", "damping": "N s/m"}
