@@ -1,27 +1,37 @@
-"""Start-up time of the ``havmj`` command line against a bare interpreter.
+"""Start-up time of the ``havmj`` command line against a bare interpreter (issue 21 item 5).
 
-``havmj --help`` and ``havmj models`` import only what they print (argparse, numpy, havmj's flat
-modules): MuJoCo, numba, dask, matplotlib and rerun are imported by the commands that run them
-(``havmj.cli.built`` adds a command's options when it is parsed). Each command is started
-``REPEATS`` times as a fresh process, alternating with the baseline ``python -c pass`` and with
-``python -c "import numpy"`` (the floor havmj's arrays set); the best wall time of each is
-printed, and its ratio to the baseline measured in the same run.
+Target: ``havmj --help``, ``havmj models`` and a refusal of bad input that needs no computation
+answer in under ``TARGET_S`` = 0.3 s on the 2-core project machine. They load no numpy (nor MuJoCo,
+numba, dask, matplotlib, rerun: ``tests/cli/test_startup.py`` checks ``sys.modules``); a command
+imports those when it runs, after its checks. Each command is started ``REPEATS`` times as a fresh
+process, interleaved with the baseline ``python -c pass`` and with ``python -c "import numpy"``
+(what every start paid before, for comparison), so that a change of load hits all alike; the median
+wall time of each is printed, with its ratio to the baseline measured in the same run and the
+margin to the target. The machine may be shared: compare the ratios, and read the absolute times
+with the load average printed beside them.
 """
 
 from __future__ import annotations
 
+import os
+import statistics
 import subprocess
 import sys
 import time
 
-REPEATS = 7
+REPEATS = 11
+TARGET_S = 0.3
+BASELINE = "python -c pass"
 COMMANDS = {
-    "python -c pass": [sys.executable, "-c", "pass"],
+    BASELINE: [sys.executable, "-c", "pass"],
     'python -c "import numpy"': [sys.executable, "-c", "import numpy"],
     "havmj --help": [sys.executable, "-m", "havmj", "--help"],
     "havmj models": [sys.executable, "-m", "havmj", "models"],
     "havmj frf gloved --fmax -1 (refused)": [sys.executable, "-m", "havmj", "frf", "gloved", "--fmax", "-1"],
+    "havmj frf nosuch (refused)": [sys.executable, "-m", "havmj", "frf", "nosuch"],
 }
+#: The commands the target applies to.
+TARGETED = tuple(name for name in COMMANDS if name.startswith("havmj"))
 
 
 def _wall(argv: list[str]) -> float:
@@ -31,14 +41,27 @@ def _wall(argv: list[str]) -> float:
 
 
 def main() -> None:
-    best = dict.fromkeys(COMMANDS, float("inf"))
+    times: dict[str, list[float]] = {name: [] for name in COMMANDS}
+    load_before = os.getloadavg()[0]
     for _ in range(REPEATS):  # interleaved, so that a load change hits every command alike
         for name, argv in COMMANDS.items():
-            best[name] = min(best[name], _wall(argv))
-    base = best["python -c pass"]
-    print(f"CLI start-up, best of {REPEATS} fresh processes (s), ratio to 'python -c pass':")
-    for name, seconds in best.items():
-        print(f"  {name:40s} {seconds:7.3f} s  x{seconds / base:5.1f}")
+            times[name].append(_wall(argv))
+    load_after = os.getloadavg()[0]
+    median = {name: statistics.median(t) for name, t in times.items()}
+    base = median[BASELINE]
+    print(
+        f"CLI start-up, median of {REPEATS} fresh processes (s), ratio to '{BASELINE}' measured in the "
+        f"same run; target {TARGET_S:g} s (load average {load_before:.1f} -> {load_after:.1f} on "
+        f"{os.cpu_count()} cores)"
+    )
+    for name, seconds in median.items():
+        verdict = ""
+        if name in TARGETED:
+            verdict = "  within target" if seconds < TARGET_S else f"  ABOVE the {TARGET_S:g} s target"
+        best = min(times[name])
+        print(f"  {name:40s} {seconds:7.3f} s  x{seconds / base:5.1f}  (best {best:.3f} s){verdict}")
+    above_base = max(median[n] for n in TARGETED) - base
+    print(f"  slowest targeted command: {above_base:.3f} s above '{BASELINE}'")
 
 
 if __name__ == "__main__":

@@ -5,21 +5,8 @@ from __future__ import annotations
 import argparse
 import sys
 
-import numpy as np
-
 from havmj.cli import common
 from havmj.errors import HavmjError
-from havmj.hand_arm import (
-    GLOVE_PARAMETERS,
-    HANDLE_RIDERS,
-    MODELS,
-    PARAMETER_SETS,
-    PARAMETER_SOURCES,
-    TABLE1,
-    model,
-    riding_masses,
-    unit,
-)
 
 
 def register(sub) -> None:
@@ -117,6 +104,8 @@ def _notes(*lines: str) -> None:
 
 
 def run_models(args: argparse.Namespace) -> int:
+    from havmj.hand_arm import GLOVE_PARAMETERS, MODELS, PARAMETER_SETS, PARAMETER_SOURCES, TABLE1, unit
+
     lines = ["Built-in models (MODEL):"]
     for name, t in MODELS.items():
         lines.append(f"  {name:8s} {len(t.dofs)} DOF [{', '.join(t.dofs)}]: {t.description}")
@@ -160,6 +149,8 @@ def _quantity(args: argparse.Namespace) -> str | None:
 
 def _riding(args: argparse.Namespace) -> tuple[dict[str, float], str]:
     """The rider masses (kg) and the note saying where they come from."""
+    from havmj.hand_arm import HANDLE_RIDERS, riding_masses
+
     if args.riding is not None:
         parts = str(args.riding).split(",")
         try:
@@ -201,17 +192,19 @@ def _run_quantity(args: argparse.Namespace, mech, f, quantity: str) -> int:
 
 
 def run_frf(args: argparse.Namespace) -> int:
-    from analytics.solvers.hbm import frequency_response
-
     common.check_output(args)
     quantity = _quantity(args)
     common.harmonics(args)
+    common.check_model(args)
+    common.check_frequencies(args)
     mech = common.mechanism(args)
     f = common.frequencies(args)
     if quantity is not None:
         return _run_quantity(args, mech, f, quantity)
     if args.amplitude is not None:
         return _run_mhb(args, mech, f)
+    from analytics.solvers.hbm import frequency_response
+
     linear, note = _small_amplitude(mech)
     H = frequency_response(linear, f)
     text = common.to_json(H.to_dict(mech.name)) if args.format == "json" else common.to_csv(*H.columns())
@@ -221,9 +214,13 @@ def run_frf(args: argparse.Namespace) -> int:
 
 
 def run_transmissibility(args: argparse.Namespace) -> int:
-    from analytics.solvers.hbm import relative_transmissibility
+    from havmj.hand_arm import model, parameters
 
     common.check_output(args)
+    common.check_frequencies(args)
+    parameters(args.params)
+    from analytics.solvers.hbm import relative_transmissibility
+
     f = common.frequencies(args)
     t = relative_transmissibility(model("gloved", args.params), model("bare", args.params), f)
     note = ""
@@ -241,6 +238,8 @@ def run_transmissibility(args: argparse.Namespace) -> int:
 
 
 def _run_mhb(args: argparse.Namespace, mech, f) -> int:
+    import numpy as np
+
     from analytics.solvers.branches import stable_steady_state, trace_branch
 
     zero_left_out = bool(f[0] == 0 and args.freqs is None)
@@ -287,10 +286,11 @@ def _run_mhb(args: argparse.Namespace, mech, f) -> int:
 
 
 def run_modes(args: argparse.Namespace) -> int:
+    common.check_output(args)
+    common.check_model(args)
+    mech, note = _small_amplitude(common.mechanism(args))
     from analytics.solvers.modal import modes
 
-    common.check_output(args)
-    mech, note = _small_amplitude(common.mechanism(args))
     m = modes(mech)
     if args.format == "json":
         text = common.to_json(m.to_dict(mech.name))

@@ -7,13 +7,16 @@ import os
 import sys
 from collections.abc import Mapping, Sequence
 from pathlib import Path
-
-import numpy as np
+from typing import TYPE_CHECKING
 
 from havmj import outputs
 from havmj.errors import HavmjError, parse_float
-from havmj.hand_arm import resolve
-from havmj.mechanism import Mechanism
+from havmj.limits import check_frequency_list, check_grid_spec
+
+if TYPE_CHECKING:  # the commands import numpy and the models when they run, after their checks
+    import numpy as np
+
+    from havmj.mechanism import Mechanism
 
 FORMATTER = argparse.ArgumentDefaultsHelpFormatter
 
@@ -112,8 +115,18 @@ def harmonics(args: argparse.Namespace, needs: Sequence[str] = ("amplitude",)) -
     return HARMONICS if given is None else given
 
 
+def check_model(args: argparse.Namespace) -> None:
+    """The checks of MODEL and ``--params`` that build nothing (``hand_arm.check_model_argument``):
+    a command makes them before its other cheap checks (``check_frequencies``) and ``mechanism``."""
+    from havmj.hand_arm import check_model_argument
+
+    check_model_argument(args.model, args.params)
+
+
 def mechanism(args: argparse.Namespace) -> Mechanism:
     """The MODEL argument, with the nonlinear options (``add_nonlinear``) applied if present."""
+    from havmj.hand_arm import resolve
+
     mech = resolve(args.model, args.params)
     law, grip, push = (getattr(args, k, None) for k in ("glove_law", "grip", "push"))
     if law is None and grip is None and push is None:
@@ -123,9 +136,9 @@ def mechanism(args: argparse.Namespace) -> Mechanism:
     return operating_point(mech, glove_law=law, grip=grip, push=push)
 
 
-def frequencies(args: argparse.Namespace) -> np.ndarray:
-    from analytics.solvers.hbm import check_frequencies, frequency_grid
-
+def check_frequencies(args: argparse.Namespace) -> list[float] | None:
+    """``--freqs`` (its values in Hz) or the grid ``--fmin``, ``--fmax``, ``--df`` (None) checked
+    without numpy, so that a bad one is refused before a command loads anything."""
     if args.freqs is not None:
         items = str(args.freqs).split(",")
         if items[-1].strip() == "" and len(items) > 1:  # one trailing comma: "10,20,"
@@ -136,8 +149,19 @@ def frequencies(args: argparse.Namespace) -> np.ndarray:
             raise HavmjError(
                 f"--freqs: expected comma-separated numbers of Hz (no empty item), got {args.freqs!r}"
             ) from None
-        return check_frequencies(values, where="--freqs")
-    return frequency_grid(args.fmin, args.fmax, args.df)
+        return check_frequency_list(values, where="--freqs")
+    check_grid_spec(args.fmin, args.fmax, args.df)
+    return None
+
+
+def frequencies(args: argparse.Namespace) -> np.ndarray:
+    """The frequencies (Hz, shape ``(F,)``) of ``--freqs`` or of the grid (``check_frequencies``)."""
+    values = check_frequencies(args)
+    from analytics.solvers import hbm
+
+    if values is not None:
+        return hbm.check_frequencies(values, where="--freqs")
+    return hbm.frequency_grid(args.fmin, args.fmax, args.df)
 
 
 clean, to_json, to_csv = outputs.clean, outputs.to_json, outputs.to_csv

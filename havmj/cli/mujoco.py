@@ -8,7 +8,6 @@ from pathlib import Path
 
 from havmj.cli import common, progress
 from havmj.errors import HavmjError
-from havmj.hand_arm import MODELS, provenance
 
 
 def register(sub) -> None:
@@ -111,8 +110,6 @@ def _validate_options(p: argparse.ArgumentParser) -> None:
 
 
 def run_mjcf(args: argparse.Namespace) -> int:
-    from havmj.mujoco import builder as mjcf
-
     if args.all is not None:
         extra = (args.model, args.output, args.params, args.glove_law, args.grip, args.push)
         if any(x is not None for x in extra):
@@ -120,6 +117,8 @@ def run_mjcf(args: argparse.Namespace) -> int:
                 "--all DIR writes every built-in model; give no MODEL, --params, -o, --glove-law, --grip "
                 "or --push with it"
             )
+        from havmj.mujoco import builder as mjcf
+
         for path in mjcf.write_all(args.all):
             print(f"wrote {path}", file=sys.stderr)
         return 0
@@ -140,7 +139,11 @@ def run_mjcf(args: argparse.Namespace) -> int:
             "MODEL: give a model (bare, gloved or a mechanism TOML file), --all DIR or --family FILE"
         )
     common.check_output(args)
+    common.check_model(args)
     mech = common.mechanism(args)
+    from havmj.hand_arm import MODELS, provenance
+    from havmj.mujoco import builder as mjcf
+
     source = provenance(args.params) if args.model in MODELS else f"mechanism file {Path(args.model).name}"
     if args.glove_law is not None:
         law = "the illustrative one, NOT measured" if args.glove_law == "illustrative" else args.glove_law
@@ -157,8 +160,6 @@ def is_mjcf_path(model: str) -> bool:
 
 
 def run_validate(args: argparse.Namespace) -> int:
-    from havmj.mujoco.validation import validate
-
     common.check_output(args)
     common.harmonics(args)
     if args.family is not None:
@@ -175,6 +176,8 @@ def run_validate(args: argparse.Namespace) -> int:
         )
     if args.format == "csv":
         raise HavmjError("--format csv: applies to --family")
+    common.check_model(args)
+    common.check_frequencies(args)
     mech = common.mechanism(args)
     freqs = common.frequencies(args)
     if args.amplitude is not None:
@@ -185,6 +188,8 @@ def run_validate(args: argparse.Namespace) -> int:
             f"{', '.join(dict.fromkeys(mech.stiffening_links + mech.contact_links))}): "
             "give --amplitude Z0 (m)"
         )
+    from havmj.mujoco.validation import validate
+
     with progress.stages({"mujoco": "MuJoCo runs", "solve_ivp": "solve_ivp frequencies"}) as update:
         result = validate(
             mech,
@@ -222,8 +227,6 @@ def _validate_nonlinear(args: argparse.Namespace, mech, freqs) -> int:
 
 def _validate_file(args: argparse.Namespace) -> int:
     from havmj import outputs
-    from havmj.mujoco.check import check_fixable, fixed_text, validate_file
-    from havmj.mujoco.reader import read
 
     for flag in ("glove_law", "grip", "push"):
         if getattr(args, flag) is not None:
@@ -231,6 +234,10 @@ def _validate_file(args: argparse.Namespace) -> int:
                 f"--{flag.replace('_', '-')}: not for an MJCF file, whose stiffening tendons and static "
                 "forces are in the file"
             )
+    common.check_frequencies(args)
+    from havmj.mujoco.check import check_fixable, fixed_text, validate_file
+    from havmj.mujoco.reader import read
+
     if args.amplitude is not None:
         return _validate_nonlinear(args, read(args.model), common.frequencies(args))
     for flag, given in (
@@ -268,8 +275,6 @@ def _validate_file(args: argparse.Namespace) -> int:
 
 
 def _validate_family(args: argparse.Namespace) -> int:
-    from havmj.mujoco.check import validate_family
-
     for flag, given in (
         ("MODEL", args.model is not None),
         ("--params", args.params is not None),
@@ -281,6 +286,9 @@ def _validate_family(args: argparse.Namespace) -> int:
             raise HavmjError(f"{flag}: not with --family, whose members run as they stand")
     if args.workers is not None and args.workers < 1:
         raise HavmjError(f"--workers: must be an integer >= 1, got {args.workers}")
+    common.check_frequencies(args)
+    from havmj.mujoco.check import validate_family
+
     result = validate_family(
         args.family, common.frequencies(args), tolerance=args.tolerance, workers=args.workers
     )

@@ -11,7 +11,6 @@ from pathlib import Path
 
 from havmj.cli import common
 from havmj.errors import HavmjError, parse_float
-from havmj.hand_arm import model
 
 
 def _number(text: str) -> float:
@@ -178,11 +177,13 @@ def _riding(name: str, params) -> dict[str, float] | None:
 
 
 def run_record(args: argparse.Namespace) -> int:
-    from havmj import record as R
-
     kind = _check(args)
     common.check_output(args, files=("out",))
+    common.check_model(args)
     mech = common.mechanism(args)
+    from havmj import record as R
+    from havmj.hand_arm import model
+
     compare = model(args.compare, args.params) if args.compare is not None else None
     options = {k: v for k, v in (("duration", args.duration), ("amplitude", args.amplitude)) if v is not None}
     view = args.view or ("hand" if kind == "modes" else "both")

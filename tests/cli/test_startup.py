@@ -1,7 +1,8 @@
-"""The command line answers at once (issue 21 item 5): ``import havmj.cli``, ``havmj --help`` and
-``havmj models`` load none of the heavy packages, which only the commands that run them import.
-A structural check of ``sys.modules`` in a fresh interpreter, not a timing (the times are in
-``benchmarks/bench_cli.py``)."""
+"""The command line answers at once (issue 21 item 5): ``import havmj``, ``import havmj.cli``,
+``havmj --help``, ``havmj models`` and the refusals of bad input that need no computation load
+neither numpy nor any heavy package (MuJoCo, numba, dask, matplotlib, rerun, ...), which only the
+commands that compute import, after their checks. A structural check of ``sys.modules`` in a fresh
+interpreter, not a timing (the times are in ``benchmarks/bench_cli.py``)."""
 
 from __future__ import annotations
 
@@ -12,48 +13,124 @@ import sys
 import pytest
 from processes import ROOT
 
-HEAVY = ("mujoco", "numba", "dask", "distributed", "matplotlib", "rerun", "scipy", "pymoo", "rich")
+HEAVY = (
+    "numpy", "scipy", "mujoco", "numba", "dask", "distributed", "matplotlib", "rerun", "pymoo", "rich",
+    "analytics",
+)  # fmt: skip
 
 _PROBE = """
 import contextlib, io, json, sys
-import havmj.cli
+{imports}
 argv = {argv!r}
+code, err = None, io.StringIO()
 if argv is not None:
-    with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(io.StringIO()):
+    with contextlib.redirect_stdout(io.StringIO()), contextlib.redirect_stderr(err):
         try:
-            havmj.cli.main(argv)
-        except SystemExit:
-            pass
-print(json.dumps(sorted({{m.split(".")[0] for m in sys.modules}})))
+            code = havmj.cli.main(argv)
+        except SystemExit as exc:
+            code = exc.code
+print(json.dumps({{
+    "code": code, "stderr": err.getvalue(), "loaded": sorted({{m.split(".")[0] for m in sys.modules}})
+}}))
 """
 
 
-def _loaded(argv: list[str] | None) -> set[str]:
+def _run(argv: list[str] | None, imports: str = "import havmj.cli") -> dict:
     done = subprocess.run(
-        [sys.executable, "-c", _PROBE.format(argv=argv)],
+        [sys.executable, "-c", _PROBE.format(argv=argv, imports=imports)],
         capture_output=True,
         text=True,
         cwd=ROOT,
         timeout=120,
     )
     assert done.returncode == 0, done.stderr
-    return set(json.loads(done.stdout.splitlines()[-1]))
+    return json.loads(done.stdout.splitlines()[-1])
+
+
+def _heavy(result: dict) -> set[str]:
+    return set(result["loaded"]) & set(HEAVY)
+
+
+@pytest.mark.parametrize(
+    "imports",
+    ["import havmj", "import havmj.cli", "import havmj.errors, havmj.limits", "import havmj.hand_arm"],
+)
+def test_importing_loads_no_numpy(imports):
+    assert _heavy(_run(None, imports)) == set()
 
 
 @pytest.mark.parametrize(
     "argv",
-    [
-        None,
-        ["--help"],
-        ["models"],
-        ["frf", "--help"],
-        ["frf", "gloved", "--fmax", "-1"],
-        ["record", "--help"],
-    ],
-    ids=["import", "help", "models", "frf-help", "frf-refusal", "record-help"],
+    [["--help"], ["models"], ["frf", "--help"], ["mjcf", "--help"], ["record", "--help"], ["--version"]],
+    ids=lambda a: "-".join(a),
 )
-def test_light_commands_import_no_heavy_package(argv):
-    assert _loaded(argv) & set(HEAVY) == set()
+def test_help_and_models_load_no_heavy_package(argv):
+    result = _run(argv)
+    assert result["code"] == 0, result["stderr"]
+    assert _heavy(result) == set()
+
+
+def test_models_lists_the_models_without_numpy():
+    probe = "import havmj.cli\nimport io, contextlib\nbuf = io.StringIO()\n"
+    probe += "with contextlib.redirect_stdout(buf): havmj.cli.main(['models'])\n"
+    probe += "import sys; print('numpy' in sys.modules); print(buf.getvalue())"
+    done = subprocess.run(
+        [sys.executable, "-c", probe], capture_output=True, text=True, cwd=ROOT, timeout=120
+    )
+    first, listing = done.stdout.split("\n", 1)
+    assert first == "False", done.stderr
+    from havmj.hand_arm import MODELS, PARAMETER_SETS, TABLE1
+
+    for name in (*MODELS, *PARAMETER_SETS, *TABLE1):
+        assert f" {name} " in listing or f"*{name} " in listing, name
+
+
+#: Bad input refused before anything is computed: (argv, a phrase of the one-line message).
+REFUSALS = [
+    (["--bogus"], "the following arguments are required"),
+    (["nosuch-command"], "invalid choice"),
+    (["frf", "gloved", "--bogus"], "unrecognized arguments: --bogus"),
+    (["frf", "gloved", "--fmax", "-1"], "--fmax: must be a finite number >= 0 Hz"),
+    (["frf", "gloved", "--fmax", "1e9"], "--fmax: 1000000000.0 Hz is above havmj's limit"),
+    (["frf", "gloved", "--df", "5e-324"], "--df: 5e-324 Hz gives inf frequencies"),
+    (["frf", "gloved", "--freqs", "1,,2"], "--freqs: expected comma-separated numbers of Hz"),
+    (["frf", "gloved", "--freqs", "1,-2"], "--freqs: each must be a finite number >= 0 Hz, got -2.0"),
+    (["frf", "gloved", "--freqs", "1,nan"], "--freqs: each must be a finite number >= 0 Hz, got nan"),
+    (["frf", "nosuch"], "MODEL: 'nosuch' is neither a built-in model"),
+    (["frf", "/nonexistent/hand.toml"], "is neither a built-in model (bare, gloved) nor a file"),
+    (["frf", "gloved", "--params", "nosuch"], "--params: unknown parameter set 'nosuch'"),
+    (["frf", "gloved", "--params", "/nonexistent/p.toml"], "cannot read '/nonexistent/p.toml'"),
+    (["frf", "gloved", "--quantity", "x"], "--quantity: must be one of"),
+    (["frf", "gloved", "--harmonics", "3"], "--harmonics 3: applies with --amplitude"),
+    (["frf", "gloved", "--fmax", "x"], "argument --fmax: invalid float value: 'x'"),
+    (["transmissibility", "--fmin", "10", "--fmax", "5"], "--fmax: must be > --fmin"),
+    (["transmissibility", "--params", "nosuch"], "--params: unknown parameter set"),
+    (["modes", "nosuch"], "is neither a built-in model"),
+    (["modes", "gloved", "-o", "/"], "-o '/'"),
+    (["validate", "nosuch"], "is neither a built-in model"),
+    (["validate", "gloved", "--freqs", "1,x"], "--freqs: expected comma-separated numbers of Hz"),
+    (["validate", "gloved", "--fmax", "-5"], "--fmax: must be a finite number >= 0 Hz"),
+    (["mjcf", "nosuch"], "is neither a built-in model"),
+    (["mjcf", "--all", "x", "gloved"], "--all DIR writes every built-in model"),
+]
+
+
+@pytest.mark.parametrize(
+    ("argv", "phrase"), REFUSALS, ids=lambda x: " ".join(x) if isinstance(x, list) else ""
+)
+def test_refusals_are_one_line_and_load_no_heavy_package(argv, phrase):
+    result = _run(argv)
+    assert result["code"] == 2, result["stderr"]
+    lines = result["stderr"].splitlines()
+    assert len(lines) == 1 and phrase in lines[0], result["stderr"]
+    assert _heavy(result) == set(), lines[0]
+
+
+def test_a_command_that_computes_still_gets_numpy():
+    # the control: the probe sees the imports a command makes when it runs
+    result = _run(["frf", "gloved", "--freqs", "10,20", "--format", "json"])
+    assert result["code"] == 0, result["stderr"]
+    assert {"numpy", "analytics"} <= _heavy(result)
 
 
 def test_a_command_still_gets_its_options():
