@@ -133,10 +133,12 @@ def _kind(args: argparse.Namespace) -> str:
 
 def _check(args: argparse.Namespace) -> str:
     """The kind of recording, after every check that needs no simulation (one-line errors)."""
-    from havmj.record import check_inputs, check_samples, check_view, parse_sweep, sample_rate
+    from havmj.record.checks import check_inputs, check_samples, sample_rate
 
     kind = _kind(args)
     if args.view is not None:
+        from havmj.record.views import check_view
+
         check_view(args.view)
     duration = 2.0 if args.duration is None else args.duration
     amplitude = 1e-5 if args.amplitude is None else args.amplitude
@@ -149,6 +151,8 @@ def _check(args: argparse.Namespace) -> str:
         if args.view not in (None, "hand"):
             raise HavmjError(f"--view {args.view}: --modes draws the hand view only")
     elif kind == "sweep":
+        from havmj.record.sweep_view import parse_sweep
+
         _, fmax = parse_sweep(args.sweep)
         if args.compare is not None:
             raise HavmjError(f"--compare {args.compare}: only with --freq")

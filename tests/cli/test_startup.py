@@ -85,6 +85,8 @@ def test_models_lists_the_models_without_numpy():
         assert f" {name} " in listing or f"*{name} " in listing, name
 
 
+#: A recording no refusal may write.
+_RRD = "/tmp/havmj-test-startup-never-written.rrd"
 #: Bad input refused before anything is computed: (argv, a phrase of the one-line message).
 REFUSALS = [
     (["--bogus"], "the following arguments are required"),
@@ -112,6 +114,10 @@ REFUSALS = [
     (["validate", "gloved", "--fmax", "-5"], "--fmax: must be a finite number >= 0 Hz"),
     (["mjcf", "nosuch"], "is neither a built-in model"),
     (["mjcf", "--all", "x", "gloved"], "--all DIR writes every built-in model"),
+    (["record", "nosuch", "--freq", "10", "--out", _RRD], "is neither a built-in model"),
+    (["record", "gloved", "--freq", "-1", "--out", _RRD], "--freq: must be a finite number > 0 Hz"),
+    (["record", "gloved", "--out", _RRD], "give one of --freq HZ, --modes or --sweep"),
+    (["record", "gloved", "--freq", "10", "--out", "x.txt"], "--out: expected a .rrd file name"),
 ]
 
 
