@@ -66,7 +66,7 @@ def end_to_end(folder: Path, rounds: int = 5) -> None:
     record = [py, "-m", "havmj", "record", "gloved"]
     runs = {
         "import havmj.cli (baseline)": [py, "-c", "import havmj.cli"],
-        "import havmj.record (baseline: rerun, mujoco)": [py, "-c", "import havmj.record"],
+        "import havmj.record.drive (baseline: rerun, mujoco)": [py, "-c", "import havmj.record.drive"],
         "havmj record gloved --freq 60 (defaults: --view both)": [*record, "--freq", "60", "--out", str(out)],
         "  --view diagram (no hand view)": [
             *record, "--freq", "60", "--view", "diagram", "--out", str(out)
@@ -82,7 +82,7 @@ def end_to_end(folder: Path, rounds: int = 5) -> None:
             best[name] = min(best[name], _wall(argv))
             if "--out" in argv:
                 sizes[name] = out.stat().st_size / 1e6
-    base = best["import havmj.record (baseline: rerun, mujoco)"]
+    base = best["import havmj.record.drive (baseline: rerun, mujoco)"]
     for name, wall in best.items():
         extra = f", {sizes[name]:.1f} MB, {wall / base:.1f}x the import baseline" if name in sizes else ""
         if "defaults" in name:
