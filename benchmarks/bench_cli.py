@@ -9,6 +9,11 @@ process, interleaved with the baseline ``python -c pass`` and with ``python -c "
 wall time of each is printed, with its ratio to the baseline measured in the same run and the
 margin to the target. The machine may be shared: compare the ratios, and read the absolute times
 with the load average printed beside them.
+
+Two rounds: with bytecode caches, as an installed havmj runs (``PYTHONPYCACHEPREFIX`` a temporary
+folder, written by one warm-up run of each command, so the source tree stays clean), and as this
+process's environment starts them (with ``PYTHONDONTWRITEBYTECODE=1``, as on the project machine,
+every start compiles havmj's modules from source).
 """
 
 from __future__ import annotations
@@ -17,6 +22,7 @@ import os
 import statistics
 import subprocess
 import sys
+import tempfile
 import time
 
 REPEATS = 11
@@ -34,24 +40,24 @@ COMMANDS = {
 TARGETED = tuple(name for name in COMMANDS if name.startswith("havmj"))
 
 
-def _wall(argv: list[str]) -> float:
+def _wall(argv: list[str], env: dict[str, str]) -> float:
     t0 = time.perf_counter()
-    subprocess.run(argv, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=False)
+    subprocess.run(argv, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=False, env=env)
     return time.perf_counter() - t0
 
 
-def main() -> None:
+def _round(title: str, env: dict[str, str]) -> None:
     times: dict[str, list[float]] = {name: [] for name in COMMANDS}
     load_before = os.getloadavg()[0]
     for _ in range(REPEATS):  # interleaved, so that a load change hits every command alike
         for name, argv in COMMANDS.items():
-            times[name].append(_wall(argv))
+            times[name].append(_wall(argv, env))
     load_after = os.getloadavg()[0]
     median = {name: statistics.median(t) for name, t in times.items()}
     base = median[BASELINE]
     print(
-        f"CLI start-up, median of {REPEATS} fresh processes (s), ratio to '{BASELINE}' measured in the "
-        f"same run; target {TARGET_S:g} s (load average {load_before:.1f} -> {load_after:.1f} on "
+        f"CLI start-up {title}: median of {REPEATS} fresh processes (s), ratio to '{BASELINE}' measured "
+        f"in the same run; target {TARGET_S:g} s (load average {load_before:.1f} -> {load_after:.1f} on "
         f"{os.cpu_count()} cores)"
     )
     for name, seconds in median.items():
@@ -62,6 +68,17 @@ def main() -> None:
         print(f"  {name:40s} {seconds:7.3f} s  x{seconds / base:5.1f}  (best {best:.3f} s){verdict}")
     above_base = max(median[n] for n in TARGETED) - base
     print(f"  slowest targeted command: {above_base:.3f} s above '{BASELINE}'")
+
+
+def main() -> None:
+    with tempfile.TemporaryDirectory(prefix="havmj-bench-pycache-") as cache:
+        env = {k: v for k, v in os.environ.items() if k != "PYTHONDONTWRITEBYTECODE"}
+        env["PYTHONPYCACHEPREFIX"] = cache
+        for argv in COMMANDS.values():  # the warm-up run writes the bytecode caches
+            _wall(argv, env)
+        _round("with bytecode caches (as installed)", env)
+    if os.environ.get("PYTHONDONTWRITEBYTECODE"):
+        _round("without bytecode caches (PYTHONDONTWRITEBYTECODE set here)", dict(os.environ))
 
 
 if __name__ == "__main__":

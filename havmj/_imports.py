@@ -11,7 +11,6 @@ layout to their homes; importing one still works for this release and warns (``F
 from __future__ import annotations
 
 import importlib
-import importlib.abc
 import importlib.machinery
 import sys
 import types
@@ -123,7 +122,11 @@ class _Moved(types.ModuleType):
         raise AttributeError(f"module {self.__name__!r} has no attribute {attr!r}")
 
 
-class _MovedFinder(importlib.abc.MetaPathFinder, importlib.abc.Loader):
+class _MovedFinder:
+    """Finder and loader of the old module paths (the import protocol's ``find_spec``,
+    ``create_module`` and ``exec_module``; not derived from ``importlib.abc``, whose import costs
+    every ``havmj`` command some 10 ms)."""
+
     def find_spec(self, fullname: str, path: Any = None, target: Any = None) -> Any:
         if fullname not in MOVED:
             return None

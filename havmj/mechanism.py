@@ -71,13 +71,10 @@ import math
 import os
 import re
 import stat
-import tomllib
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
-
-import tomli_w
 
 from havmj import outputs
 from havmj._imports import lazy_module
@@ -97,6 +94,8 @@ from havmj.limits import (
 )
 
 np = lazy_module("numpy", __name__, "np")  # numpy is imported when first used, not by havmj --help
+tomllib = lazy_module("tomllib", __name__, "tomllib")  # likewise the TOML reader and writer
+tomli_w = lazy_module("tomli_w", __name__, "tomli_w")
 
 GROUND = "ground"
 BASE = "base"

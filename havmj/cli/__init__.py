@@ -17,7 +17,6 @@ import re
 import signal
 import sys
 import threading
-import traceback
 import warnings
 from pathlib import Path
 
@@ -359,6 +358,8 @@ def _failed(parser, args, exc: Exception) -> int:
         return 141
     if os.environ.get("HAVMJ_DEBUG"):  # a defect in havmj, not bad input: the traceback on request
         raise exc
+    import traceback
+
     where = traceback.extract_tb(exc.__traceback__)[-1]
     print(
         f"havmj {args.command}: internal error: {type(exc).__name__}: {' '.join(str(exc).split())} "

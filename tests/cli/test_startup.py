@@ -146,3 +146,23 @@ def test_a_command_still_gets_its_options():
     )
     assert done.returncode == 2
     assert "--pop: invalid int value" in done.stderr, done.stderr
+
+
+def test_refusals_of_files_load_no_heavy_package(tmp_path):
+    bad = tmp_path / "bad.toml"
+    bad.write_text("k6 = \n")
+    overrides = tmp_path / "glove.toml"
+    overrides.write_text("k6 = 400000.0\n")
+    cases = [
+        (["frf", "gloved", "--params", str(bad)], "malformed TOML"),
+        (["frf", str(bad)], "malformed TOML"),
+        (["frf", str(tmp_path)], "Is a directory"),
+        (["frf", str(overrides)], "unknown key 'k6'"),
+        (["frf", str(overrides), "--params", "table1"], "a mechanism file"),
+        (["frf", "gloved", "--params", str(overrides), "--fmax", "-1"], "--fmax: must be a finite number"),
+    ]
+    for argv, phrase in cases:
+        result = _run(argv)
+        lines = result["stderr"].splitlines()
+        assert result["code"] == 2 and len(lines) == 1 and phrase in lines[0], (argv, result["stderr"])
+        assert _heavy(result) == set(), (argv, lines[0])
