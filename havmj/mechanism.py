@@ -71,16 +71,13 @@ import math
 import os
 import re
 import stat
-import tomllib
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-import numpy as np
-import tomli_w
-
 from havmj import outputs
+from havmj._imports import lazy_module
 from havmj.errors import HavmjError, check_number, check_path
 from havmj.limits import (
     BREAKPOINT_MAX_M,
@@ -95,6 +92,10 @@ from havmj.limits import (
     STIFFNESS_MAX_N_PER_M,
     STIFFNESS_MIN_N_PER_M,
 )
+
+np = lazy_module("numpy", __name__, "np")  # numpy is imported when first used, not by havmj --help
+tomllib = lazy_module("tomllib", __name__, "tomllib")  # likewise the TOML reader and writer
+tomli_w = lazy_module("tomli_w", __name__, "tomli_w")
 
 GROUND = "ground"
 BASE = "base"
