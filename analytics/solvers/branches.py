@@ -62,13 +62,15 @@ SWEEPS = ("up", "down")
 class _Subharmonic(_Problem):
     """Harmonic balance on half the excitation frequency: harmonics ``0 .. 2H`` of ``w / 2`` with the
     base motion ``z0 cos(w t)`` in harmonic 2. The AFT is ``_Problem``'s; only the base motion's
-    phase samples (``cos``) and the forcing move to harmonic 2."""
+    phase samples (``cos``, and ``sin`` of its velocity) and the forcing move to harmonic 2."""
 
     excitation = 2
 
     def __init__(self, mech: Mechanism, harmonics: int, samples: int):
         super().__init__(mech, harmonics, samples)
-        self.cos = np.cos(2 * 2 * np.pi * np.arange(samples) / samples)
+        theta = 2 * np.pi * np.arange(samples) / samples
+        self.cos = np.cos(2 * theta)
+        self.sin = 2 * np.sin(2 * theta)  # the base velocity over -(z0 w): a contact's damper sees it
 
     def forcing(self, w: np.ndarray, z0: np.ndarray) -> np.ndarray:
         """Right-hand side ``(F, nh n)`` for the base motion ``z0 cos(2 w t)`` (``w`` the half frequency)."""
@@ -112,62 +114,102 @@ HILL_SIZE = 96
 
 def _hill(prob: _Problem, X: np.ndarray, w: float, z0: float) -> Stability:
     """Stability of the orbit ``X`` at ``w``: Hill's method where it is credible (``HILL_REACH``)
-    and small (``HILL_SIZE``), else the monodromy of the orbit's own tangent stiffness
-    (``sampled_monodromy``)."""
+    and small (``HILL_SIZE``) and no contact opens, else the monodromy of the orbit's own tangent
+    stiffness (``sampled_monodromy``). Hill's method on the AFT Jacobian smooths the kinks of a
+    contact that lets go (its truncated harmonics converge slowly, ``tests/solvers/test_stability``);
+    the sampled monodromy resolves the switchings to ``1 / samples`` of the period."""
     if not hasattr(prob, "fastest"):
         s = prob.st
         Kmax = prob.K + s.G.T @ (s.k[:, None] * s.G)
         prob.fastest = float(np.sqrt(np.max(np.linalg.eigvals(np.linalg.solve(prob.M, Kmax)).real)))
-    if prob.fastest <= HILL_REACH * prob.H * w and 2 * prob.nh * prob.n <= HILL_SIZE:
+    if (
+        prob.fastest <= HILL_REACH * prob.H * w
+        and 2 * prob.nh * prob.n <= HILL_SIZE
+        and not _opens(prob, X, w, z0)
+    ):
         _, J, _ = prob.residual(X[None], np.array([w]), np.array([z0]))
-        return hill_stability(J[0], prob.M, prob.C, prob.H, w)
+        return hill_stability(J[0], prob.M, prob.C, prob.H, w, damping=prob.contact_damping(X, w, z0))
     return classify(sampled_monodromy(prob, X, w, z0), 2 * np.pi / w)
+
+
+def _opens(prob: _Problem, X: np.ndarray, w: float, z0: float) -> bool:
+    """Whether a contact of ``prob`` opens anywhere on the AFT samples of the orbit ``X``."""
+    if prob.ct.n_contact == 0:
+        return False
+    _, _, opened = prob.contact_samples(X[None], np.array([z0]), np.array([w]))
+    return bool(opened.any())
+
+
+def _orbit_samples(prob: _Problem, samples: int) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Midpoint phases' basis ``(samples, nh)``, its d/d(w t) ``(samples, nh)``, and the base
+    motion's ``cos``, ``-sin`` at them (cached on ``prob``)."""
+    cache = getattr(prob, "monodromy_basis", None)
+    if cache is None or cache[0].shape[0] != samples:
+        theta = 2 * np.pi * (np.arange(samples) + 0.5) / samples
+        h = np.arange(1, prob.H + 1)
+        hth = np.outer(theta, h)
+        basis = np.ones((samples, prob.nh))
+        basis[:, 1::2], basis[:, 2::2] = np.cos(hth), np.sin(hth)
+        dbasis = np.zeros((samples, prob.nh))
+        dbasis[:, 1::2], dbasis[:, 2::2] = -h * np.sin(hth), h * np.cos(hth)
+        p = getattr(prob, "excitation", 1)
+        cache = prob.monodromy_basis = (basis, dbasis, np.cos(p * theta), -p * np.sin(p * theta))
+    return cache
 
 
 def sampled_monodromy(prob: _Problem, X: np.ndarray, w: float, z0: float, samples: int = 4096) -> np.ndarray:
     """Floquet multipliers ``(2n,)`` of the harmonic-balance orbit ``X`` at ``w`` rad/s (its period
-    ``2 pi / w``): the product of the exact exponentials of ``M p'' + C p' + K_t p = 0`` over
-    ``samples`` equal steps, ``K_t`` the tangent stiffness at each step's midpoint along the orbit
-    (steps with the same ``K_t`` merged). Accurate to the sampling of the breakpoint crossings."""
-    n, st = prob.n, prob.st
-    theta = 2 * np.pi * (np.arange(samples) + 0.5) / samples
+    ``2 pi / w``): the product of the exact exponentials of ``M p'' + C_t p' + K_t p = 0`` over
+    ``samples`` equal steps, ``K_t`` the tangent stiffness and ``C_t`` the damping at each step's
+    midpoint along the orbit (an open contact, ``havmj.mechanism.Link.contact``, takes its ``k``
+    and ``c`` out; steps with the same ``K_t, C_t`` merged). The force is continuous across every
+    switching, so no saltation matrix enters (``tests/solvers/test_stability``). Accurate to the
+    sampling of the switching instants."""
+    n, st, ct = prob.n, prob.st, prob.ct
+    basis, dbasis, base, dbase = _orbit_samples(prob, samples)
     Xr = X.reshape(prob.nh, n)
-    cache = getattr(prob, "monodromy_basis", None)
-    if cache is None or cache[0].shape[0] != samples:
-        hth = np.outer(theta, np.arange(1, prob.H + 1))
-        basis = np.ones((samples, prob.nh))
-        basis[:, 1::2], basis[:, 2::2] = np.cos(hth), np.sin(hth)
-        cache = prob.monodromy_basis = (basis, np.cos(getattr(prob, "excitation", 1) * theta))
-    basis, base = cache
     z = basis @ Xr
     e = z @ st.G.T + np.outer(z0 * base, st.beta)
-    kt = st.branch_stiffness(e)  # (samples, B)
+    pattern = st.branch_stiffness(e)  # (samples, B)
+    if ct.n_contact:
+        ec = z @ ct.G.T + np.outer(z0 * base, ct.beta)
+        dec = w * (dbasis @ Xr @ ct.G.T + np.outer(z0 * dbase, ct.beta))
+        pattern = np.concatenate([pattern, ct.is_open(ct.kelvin_voigt(ec, dec)).astype(float)], axis=1)
     Minv = np.linalg.inv(prob.M)
     dt = 2 * np.pi / w / samples
+    edges = np.flatnonzero(np.any(pattern[1:] != pattern[:-1], axis=1)) + 1
+    starts, ends = np.r_[0, edges], np.r_[edges, samples]
+    B = st.n_branch
+    A = np.zeros((starts.size, 2 * n, 2 * n))
+    for i, (a, b) in enumerate(zip(starts, ends, strict=True)):
+        Kt = prob.K + st.G.T @ (pattern[a, :B][:, None] * st.G)
+        Ct = prob.C
+        if ct.n_contact:
+            op = pattern[a, B:]
+            Kt = Kt - ct.G.T @ ((op * ct.k)[:, None] * ct.G)
+            Ct = Ct - ct.G.T @ ((op * ct.c)[:, None] * ct.G)
+        A[i, :n, n:] = np.eye(n)
+        A[i, n:, :n] = -Minv @ Kt
+        A[i, n:, n:] = -Minv @ Ct
+        A[i] *= dt * (b - a)
     Phi = np.eye(2 * n)
-    edges = np.flatnonzero(np.any(kt[1:] != kt[:-1], axis=1)) + 1
-    for a, b in zip(np.r_[0, edges], np.r_[edges, samples], strict=True):
-        Kt = prob.K + st.G.T @ (kt[a][:, None] * st.G)
-        A = np.zeros((2 * n, 2 * n))
-        A[:n, n:] = np.eye(n)
-        A[n:, :n] = -Minv @ Kt
-        A[n:, n:] = -Minv @ prob.C
-        Phi = _expm(A * dt * (b - a)) @ Phi
+    for E in _expm(A):
+        Phi = E @ Phi
     return np.linalg.eigvals(Phi)
 
 
 def _expm(A: np.ndarray) -> np.ndarray:
-    """``exp(A)`` of a small matrix by scaling and squaring with a 18-term Taylor series (the
-    scaled matrix has norm <= 1/2: truncation below 1e-20). Faster than ``scipy.linalg.expm``
-    for the 2n x 2n blocks here, and as accurate."""
-    norm = float(np.max(np.sum(np.abs(A), axis=0)))
+    """``exp(A)`` of small matrices ``(..., m, m)`` by scaling and squaring with a 18-term Taylor
+    series (the scaled matrices have norm <= 1/2: truncation below 1e-20), one scaling for the
+    batch. Faster than ``scipy.linalg.expm`` for the 2n x 2n blocks here, and as accurate."""
+    norm = float(np.max(np.sum(np.abs(A), axis=-2)))
     s = max(0, int(np.ceil(np.log2(norm))) + 1) if norm > 0 else 0
     B = A / 2.0**s
-    E = np.eye(A.shape[0])
-    term = np.eye(A.shape[0])
+    E = np.broadcast_to(np.eye(A.shape[-1]), A.shape).copy()
+    term = E.copy()
     for k in range(1, 19):
         term = term @ B / k
-        E = E + term
+        E += term
     for _ in range(s):
         E = E @ E
     return E

@@ -315,8 +315,9 @@ class _Problem:
             return force + fc, None, None
         return force + fc, J + Jc, dz0 + dc
 
-    def _contact(self, X: np.ndarray, z0: np.ndarray, w: np.ndarray, jacobian: bool):
-        """The contacts' release force by AFT, as ``nonlinear`` (module docstring)."""
+    def contact_samples(self, X: np.ndarray, z0: np.ndarray, w: np.ndarray):
+        """The contacts' Kelvin-Voigt force ``k e + c e'`` at the AFT samples, ``(F, N, C)`` N, the
+        elongations' harmonics ``(F, nh, C)`` m and where each contact is open ``(F, N, C)``."""
         ct, Fn, n, nh = self.ct, X.shape[0], self.n, self.nh
         ec = X.reshape(Fn, nh, n) @ ct.G.T  # (F, nh, C) harmonics of the elongations
         zb = z0[:, None, None] * self.cos[None, :, None] * ct.beta
@@ -324,18 +325,43 @@ class _Problem:
         e = self.E @ ec + zb  # (F, N, C)
         de = w[:, None, None] * (self.D @ ec) + vb
         kv = ct.kelvin_voigt(e, de)
-        force = (self.P @ (ct.release(kv) @ ct.G)).reshape(Fn, nh * n)
-        if not jacobian:
-            return force, None, None
-        opened = ct.is_open(kv).astype(float)
-        a = -opened * ct.k  # d release / d e, (F, N, C)
-        b = -opened * ct.c * w[:, None, None]  # d release / d (e' / w)
-        Pa = self.P[None, None] * np.swapaxes(a, 1, 2)[:, :, None, :]  # (F, C, nh, N)
-        Pb = self.P[None, None] * np.swapaxes(b, 1, 2)[:, :, None, :]
-        W = Pa @ self.E + Pb @ self.D  # (F, C, nh, nh): sum_t P[h, t] a[f, t, c] E[t, g] + the b, D part
+        return kv, ec, ct.is_open(kv)
+
+    def _transform(self, a: np.ndarray, basis: np.ndarray, b: np.ndarray | None = None) -> np.ndarray:
+        """``(F, nh n, nh n)``: the harmonics of ``G^T diag(a) G`` times the motion on ``basis``
+        (``a`` ``(F, N, C)`` per contact and sample), plus ``b`` on ``self.D`` if given."""
+        ct, n, nh = self.ct, self.n, self.nh
+        Fn = a.shape[0]
+        W = (self.P[None, None] * np.swapaxes(a, 1, 2)[:, :, None, :]) @ basis  # (F, C, nh, nh)
+        if b is not None:
+            W = W + (self.P[None, None] * np.swapaxes(b, 1, 2)[:, :, None, :]) @ self.D
         GG = (ct.G[:, :, None] * ct.G[:, None, :]).reshape(ct.G.shape[0], n * n)  # (C, n n)
         J = (np.moveaxis(W, 1, -1).reshape(Fn, nh * nh, -1) @ GG).reshape(Fn, nh, nh, n, n)
-        J = J.transpose(0, 1, 3, 2, 4).reshape(Fn, nh * n, nh * n)
+        return J.transpose(0, 1, 3, 2, 4).reshape(Fn, nh * n, nh * n)
+
+    def contact_damping(self, X: np.ndarray, w: float, z0: float) -> np.ndarray:
+        """The harmonic-balance damping matrix ``(nh n, nh n)`` N s/m of a perturbation of the orbit
+        ``X`` ``(nh n,)`` at ``w`` rad/s: ``I (x) C`` plus the open contacts' ``-[open] c`` on the
+        displacement basis (Hill's method: ``p = e^{lambda t} q`` gives the contact's damper
+        ``lambda q`` beside the ``q'`` that the Jacobian holds)."""
+        out = np.kron(np.eye(self.nh), self.C)
+        if self.ct.n_contact == 0:
+            return out
+        _, _, opened = self.contact_samples(X[None], np.array([z0]), np.array([w]))
+        return out + self._transform(-opened.astype(float) * self.ct.c, self.E)[0]
+
+    def _contact(self, X: np.ndarray, z0: np.ndarray, w: np.ndarray, jacobian: bool):
+        """The contacts' release force by AFT, as ``nonlinear`` (module docstring)."""
+        ct, Fn, n, nh = self.ct, X.shape[0], self.n, self.nh
+        kv, _, is_open = self.contact_samples(X, z0, w)
+        release = np.where(is_open, -kv, 0.0)
+        force = (self.P @ (release @ ct.G)).reshape(Fn, nh * n)
+        if not jacobian:
+            return force, None, None
+        opened = is_open.astype(float)
+        a = -opened * ct.k  # d release / d e, (F, N, C)
+        b = -opened * ct.c * w[:, None, None]  # d release / d (e' / w)
+        J = self._transform(a, self.E, b)
         dr = (a * self.cos[None, :, None] - b * self.sin[None, :, None]) * ct.beta  # d release / d z0
         dz0 = (self.P @ (dr @ ct.G)).reshape(Fn, nh * n)
         return force, J, dz0

@@ -117,18 +117,26 @@ def derivative_operator(harmonics: int, w: float) -> np.ndarray:
 
 
 def hill_exponents(
-    jacobian: np.ndarray, M: np.ndarray, C: np.ndarray, harmonics: int, w: float, vectors: bool = False
+    jacobian: np.ndarray,
+    M: np.ndarray,
+    C: np.ndarray,
+    harmonics: int,
+    w: float,
+    vectors: bool = False,
+    damping: np.ndarray | None = None,
 ):
     """All eigenvalues ``(2 n (2H + 1),)`` (1/s) of Hill's quadratic problem for the harmonic-balance
     Jacobian ``jacobian`` ``(n (2H + 1), n (2H + 1))`` (N/m; rows and columns ordered harmonic block
     by harmonic block, cos before sin, each block the ``n`` DOFs), mass ``M`` ``(n, n)`` kg and
     damping ``C`` ``(n, n)`` N s/m, at the angular frequency ``w`` rad/s of the harmonics. With
-    ``vectors``, also the eigenvectors ``(2 m, 2 m)`` (the first ``m`` rows: the mode's coefficients)."""
+    ``vectors``, also the eigenvectors ``(2 m, 2 m)`` (the first ``m`` rows: the mode's coefficients).
+    ``damping`` ``(m, m)`` N s/m replaces ``I (x) C`` in ``D1`` where the damping varies along the
+    orbit (an open contact's damper: ``analytics.solvers.mhb._Problem.contact_damping``)."""
     nh = 2 * harmonics + 1
     n = M.shape[0]
     m = nh * n
     D = derivative_operator(harmonics, w)
-    D1 = np.kron(np.eye(nh), C) + 2 * np.kron(D, M)
+    D1 = (np.kron(np.eye(nh), C) if damping is None else damping) + 2 * np.kron(D, M)
     Minv = np.kron(np.eye(nh), np.linalg.inv(M))
     A = np.zeros((2 * m, 2 * m))
     A[:m, m:] = np.eye(m)
@@ -137,12 +145,15 @@ def hill_exponents(
     return np.linalg.eig(A) if vectors else np.linalg.eigvals(A)
 
 
-def hill_stability(jacobian: np.ndarray, M: np.ndarray, C: np.ndarray, harmonics: int, w: float) -> Stability:
+def hill_stability(
+    jacobian: np.ndarray, M: np.ndarray, C: np.ndarray, harmonics: int, w: float,
+    damping: np.ndarray | None = None,
+) -> Stability:  # fmt: skip
     """``Stability`` by Hill's method: the ``2n`` credible exponents of ``hill_exponents`` (harmonics
     of ``w`` rad/s) turned into multipliers ``exp(lambda T)`` over the orbit's period
     ``T = 2 pi / w`` s (a period-2 orbit is solved on half the excitation frequency, so ``T`` is
-    then two excitation periods)."""
-    lam = hill_exponents(jacobian, M, C, harmonics, w)
+    then two excitation periods); ``damping`` as in ``hill_exponents``."""
+    lam = hill_exponents(jacobian, M, C, harmonics, w, damping=damping)
     exps = credible_exponents(lam, w, 2 * M.shape[0])
     period = 2 * np.pi / w
     return classify(np.exp(exps * period), period)
