@@ -37,6 +37,7 @@ from analytics.solvers.mhb import (
     _Problem,
     arclength,
     default_samples,
+    one_blas_thread,
     reach_by_amplitude,
 )
 from analytics.solvers.stability import Stability, classify, hill_exponents, hill_stability
@@ -116,20 +117,26 @@ def _hill(prob: _Problem, X: np.ndarray, w: float, z0: float) -> Stability:
     """Stability of the orbit ``X`` at ``w``: Hill's method where it is credible (``HILL_REACH``)
     and small (``HILL_SIZE``) and no contact opens, else the monodromy of the orbit's own tangent
     stiffness (``sampled_monodromy``). Hill's method on the AFT Jacobian smooths the kinks of a
-    contact that lets go (its truncated harmonics converge slowly, ``tests/solvers/test_stability``);
-    the sampled monodromy resolves the switchings to ``1 / samples`` of the period."""
+    contact that lets go (it converges only as the harmonics and the AFT samples grow,
+    ``tests/solvers/test_contact_stability``); the sampled monodromy resolves the switchings to
+    ``1 / samples`` of the period."""
+    if _hill_credible(prob, X, w, z0):
+        _, J, _ = prob.residual(X[None], np.array([w]), np.array([z0]))
+        return hill_stability(J[0], prob.M, prob.C, prob.H, w, damping=prob.contact_damping(X, w, z0))
+    return classify(sampled_monodromy(prob, X, w, z0), 2 * np.pi / w)
+
+
+def _hill_credible(prob: _Problem, X: np.ndarray, w: float, z0: float) -> bool:
+    """Whether ``_hill`` uses Hill's method for the orbit ``X`` at ``w`` rad/s."""
     if not hasattr(prob, "fastest"):
         s = prob.st
         Kmax = prob.K + s.G.T @ (s.k[:, None] * s.G)
         prob.fastest = float(np.sqrt(np.max(np.linalg.eigvals(np.linalg.solve(prob.M, Kmax)).real)))
-    if (
+    return (
         prob.fastest <= HILL_REACH * prob.H * w
         and 2 * prob.nh * prob.n <= HILL_SIZE
         and not _opens(prob, X, w, z0)
-    ):
-        _, J, _ = prob.residual(X[None], np.array([w]), np.array([z0]))
-        return hill_stability(J[0], prob.M, prob.C, prob.H, w, damping=prob.contact_damping(X, w, z0))
-    return classify(sampled_monodromy(prob, X, w, z0), 2 * np.pi / w)
+    )
 
 
 def _opens(prob: _Problem, X: np.ndarray, w: float, z0: float) -> bool:
@@ -163,67 +170,127 @@ def sampled_monodromy(prob: _Problem, X: np.ndarray, w: float, z0: float, sample
     ``samples`` equal steps, ``K_t`` the tangent stiffness and ``C_t`` the damping at each step's
     midpoint along the orbit (an open contact, ``havmj.mechanism.Link.contact``, takes its ``k``
     and ``c`` out; steps with the same ``K_t, C_t`` merged). The force is continuous across every
-    switching, so no saltation matrix enters (``tests/solvers/test_stability``). Accurate to the
-    sampling of the switching instants."""
+    switching, so no saltation matrix enters (``tests/solvers/test_contact_stability``). Accurate
+    to the sampling of the switching instants."""
+    with one_blas_thread():
+        return sampled_monodromies(prob, X[None], np.array([w]), np.array([z0]), samples)[0]
+
+
+def sampled_monodromies(
+    prob: _Problem, X: np.ndarray, w: np.ndarray, z0: np.ndarray, samples: int = 4096
+) -> np.ndarray:
+    """``sampled_monodromy`` of several orbits ``X`` ``(F, m)`` at ``w`` rad/s and ``z0`` m ``(F,)``
+    at once: multipliers ``(F, 2n)`` (the segments' exponentials batched)."""
     n, st, ct = prob.n, prob.st, prob.ct
-    basis, dbasis, base, dbase = _orbit_samples(prob, samples)
-    Xr = X.reshape(prob.nh, n)
-    z = basis @ Xr
-    e = z @ st.G.T + np.outer(z0 * base, st.beta)
-    pattern = st.branch_stiffness(e)  # (samples, B)
-    if ct.n_contact:
-        ec = z @ ct.G.T + np.outer(z0 * base, ct.beta)
-        dec = w * (dbasis @ Xr @ ct.G.T + np.outer(z0 * dbase, ct.beta))
-        pattern = np.concatenate([pattern, ct.is_open(ct.kelvin_voigt(ec, dec)).astype(float)], axis=1)
-    Minv = np.linalg.inv(prob.M)
-    dt = 2 * np.pi / w / samples
-    edges = np.flatnonzero(np.any(pattern[1:] != pattern[:-1], axis=1)) + 1
-    starts, ends = np.r_[0, edges], np.r_[edges, samples]
+    Fn = X.shape[0]
+    Xr = X.reshape(Fn, prob.nh, n)
+    firsts, owners, segs = [], [], []
+    for lo in range(0, Fn, 32):  # a few orbits at a time: their samples stay in cache
+        f_at, t_at, seg = _switchings(prob, Xr[lo : lo + 32], w[lo : lo + 32], z0[lo : lo + 32], samples)
+        owners.append(f_at + lo)
+        firsts.append(t_at)
+        segs.append(seg)
+    owner, first, seg = np.concatenate(owners), np.concatenate(firsts), np.concatenate(segs)
+    order = np.lexsort((first, owner))
+    owner, first, seg = owner[order], first[order], seg[order].astype(float)
+    nxt = np.r_[first[1:], samples]
+    length = np.where(np.r_[owner[1:] != owner[:-1], True], samples, nxt) - first
     B = st.n_branch
-    A = np.zeros((starts.size, 2 * n, 2 * n))
-    for i, (a, b) in enumerate(zip(starts, ends, strict=True)):
-        Kt = prob.K + st.G.T @ (pattern[a, :B][:, None] * st.G)
-        Ct = prob.C
-        if ct.n_contact:
-            op = pattern[a, B:]
-            Kt = Kt - ct.G.T @ ((op * ct.k)[:, None] * ct.G)
-            Ct = Ct - ct.G.T @ ((op * ct.c)[:, None] * ct.G)
-        A[i, :n, n:] = np.eye(n)
-        A[i, n:, :n] = -Minv @ Kt
-        A[i, n:, n:] = -Minv @ Ct
-        A[i] *= dt * (b - a)
-    Phi = np.eye(2 * n)
-    for E in _expm(A):
-        Phi = E @ Phi
+    Kt = prob.K + np.einsum("sb,bi,bj->sij", seg[:, :B] * st.k, st.G, st.G)
+    Ct = np.broadcast_to(prob.C, Kt.shape)
+    if ct.n_contact:
+        op = seg[:, B:]
+        Kt = Kt - np.einsum("sc,ci,cj->sij", op * ct.k, ct.G, ct.G)
+        Ct = Ct - np.einsum("sc,ci,cj->sij", op * ct.c, ct.G, ct.G)
+    Minv = np.linalg.inv(prob.M)
+    A = np.zeros((owner.size, 2 * n, 2 * n))
+    A[:, :n, n:] = np.eye(n)
+    A[:, n:, :n] = -Minv @ Kt
+    A[:, n:, n:] = -Minv @ Ct
+    A *= (2 * np.pi / w[owner] / samples * length)[:, None, None]
+    E = _expm(A)
+    Phi = np.broadcast_to(np.eye(2 * n), (Fn, 2 * n, 2 * n)).copy()
+    rank = np.arange(owner.size) - np.searchsorted(owner, owner)  # each segment's place in its orbit
+    for k in range(int(rank.max(initial=-1)) + 1):  # the k-th segments of all orbits at once
+        sel = rank == k
+        Phi[owner[sel]] = E[sel] @ Phi[owner[sel]]
     return np.linalg.eigvals(Phi)
 
 
+def _switchings(prob: _Problem, Xr: np.ndarray, w: np.ndarray, z0: np.ndarray, samples: int):
+    """Where the branch pattern (which stiffening branches act, which contacts are open) of the
+    orbits ``Xr`` ``(F, nh, n)`` changes on the ``samples`` midpoints: orbit ``(S,)`` and sample
+    ``(S,)`` of every segment's start (each orbit's first at 0), and the segment's pattern
+    ``(S, B + C)`` (bool)."""
+    st, ct, nh, Fn = prob.st, prob.ct, prob.nh, Xr.shape[0]
+    basis, dbasis, base, dbase = _orbit_samples(prob, samples)
+    # sample-major (samples, F, links): each synthesis is one matrix product over the orbits, the
+    # base motion a column of the basis
+    coef = np.empty((nh + 1, Fn, st.n_branch))
+    coef[:nh] = np.moveaxis(Xr @ st.G.T, 1, 0)  # the elongations' harmonics
+    coef[nh] = np.outer(z0, st.beta)
+    e = (np.concatenate([basis, base[:, None]], axis=1) @ coef.reshape(nh + 1, -1))
+    lo, hi = st.bounds
+    e = e.reshape(samples, Fn, st.n_branch)
+    pattern = (e > hi) | (e < lo)  # (samples, F, B): the branch acts (stiffening_stiffness)
+    if ct.n_contact:
+        cc = np.empty((2 * nh + 2, Fn, ct.n_contact))
+        Xc = np.moveaxis(Xr @ ct.G.T, 1, 0)
+        cc[:nh] = ct.k * Xc
+        cc[nh] = np.outer(z0, ct.k * ct.beta)
+        cc[nh + 1 : 2 * nh + 1] = ct.c * w[:, None] * Xc
+        cc[2 * nh + 1] = np.outer(z0 * w, ct.c * ct.beta)
+        full = np.concatenate([basis, base[:, None], dbasis, dbase[:, None]], axis=1)
+        kv = (full @ cc.reshape(2 * nh + 2, -1)).reshape(samples, Fn, ct.n_contact)  # k e + c e'
+        pattern = np.concatenate([pattern, ct.is_open(kv)], axis=2)
+    change = np.any(pattern[1:] != pattern[:-1], axis=2)  # (samples - 1, F)
+    f_at, t_at = np.nonzero(change.T)
+    owner = np.concatenate([np.arange(Fn), f_at])
+    first = np.concatenate([np.zeros(Fn, int), t_at + 1])
+    return owner, first, pattern[first, owner]
+
+
 def _expm(A: np.ndarray) -> np.ndarray:
-    """``exp(A)`` of small matrices ``(..., m, m)`` by scaling and squaring with a 18-term Taylor
-    series (the scaled matrices have norm <= 1/2: truncation below 1e-20), one scaling for the
-    batch. Faster than ``scipy.linalg.expm`` for the 2n x 2n blocks here, and as accurate."""
-    norm = float(np.max(np.sum(np.abs(A), axis=-2)))
-    s = max(0, int(np.ceil(np.log2(norm))) + 1) if norm > 0 else 0
-    B = A / 2.0**s
+    """``exp(A)`` of small matrices ``(S, m, m)`` by scaling and squaring with a 18-term Taylor
+    series (each scaled matrix has norm <= 1/2: truncation below 1e-20), the squarings grouped by
+    their count. Faster than ``scipy.linalg.expm`` for the 2n x 2n blocks here, and as accurate."""
+    norm = np.max(np.sum(np.abs(A), axis=-2), axis=-1)  # (S,)
+    s = np.where(norm > 0, np.maximum(0, np.ceil(np.log2(np.where(norm > 0, norm, 1.0))) + 1), 0).astype(int)
+    B = A / (2.0**s)[:, None, None]
     E = np.broadcast_to(np.eye(A.shape[-1]), A.shape).copy()
     term = E.copy()
     for k in range(1, 19):
         term = term @ B / k
         E += term
-    for _ in range(s):
-        E = E @ E
+    for q in range(1, int(s.max(initial=0)) + 1):
+        sel = s >= q
+        E[sel] = E[sel] @ E[sel]
     return E
 
 
 def orbit_stability(response: HarmonicResponse) -> list[Stability]:
     """Stability of every period-1 orbit of a ``multi_harmonic_balance`` result, one per frequency
-    (Hill's method where credible, else ``sampled_monodromy``; see ``_hill``)."""
+    (Hill's method where credible, else ``sampled_monodromy``, batched; see ``_hill``)."""
     prob = _Problem(response.mechanism, response.harmonics, response.samples)
     w = 2 * np.pi * response.freq_hz
-    return [
-        _hill(prob, to_real(response.coefficients[j]), float(w[j]), float(response.base_amplitude[j]))
-        for j in range(w.size)
-    ]
+    z0 = response.base_amplitude
+    C = response.coefficients
+    X = np.empty((w.size, prob.nh, prob.n))
+    X[:, 0], X[:, 1::2], X[:, 2::2] = C[:, 0].real, C[:, 1:].real, -C[:, 1:].imag  # to_real, batched
+    X = X.reshape(w.size, -1)
+    out: list[Stability | None] = [None] * w.size
+    rest = []
+    for j in range(w.size):
+        if _hill_credible(prob, X[j], float(w[j]), float(z0[j])):
+            out[j] = _hill(prob, X[j], float(w[j]), float(z0[j]))
+        else:
+            rest.append(j)
+    if rest:
+        with one_blas_thread():
+            mu = sampled_monodromies(prob, X[rest], w[rest], z0[rest])
+        for i, j in enumerate(rest):
+            out[j] = classify(mu[i], 2 * np.pi / w[j])
+    return out
 
 
 def _check(mech, amplitude, harmonics, samples):

@@ -16,9 +16,10 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from threadpoolctl import threadpool_limits
 
 from havmj.errors import HavmjError
-from havmj.mechanism import Mechanism
+from havmj.mechanism import Mechanism, stiffening_force
 
 #: Samples per period on which a harmonic solution's separation is measured (crossings are
 #: interpolated linearly, so the open fraction's error is O(SAMPLES^-2)).
@@ -50,20 +51,33 @@ def contact_signals(
     carry if it could pull (module docstring), ``opening`` a function that is negative exactly where
     it is open: ``max(s (k e + c e'), k_1 (s e - x_1))`` (``k_1`` the larger of ``k`` and 1 N/m; the
     second term only for a contact that stiffens)."""
-    ct, st = mech.contacts(), mech.stiffening()
+    ct = mech.contacts()
     z, v = np.asarray(z, float), np.asarray(v, float)
-    e = z @ ct.G.T + np.multiply.outer(np.asarray(zb, float), ct.beta)
-    de = v @ ct.G.T + np.multiply.outer(np.asarray(vb, float), ct.beta)
+    zb, vb = np.asarray(zb, float), np.asarray(vb, float)
+    e = z @ ct.G.T + np.multiply.outer(zb, ct.beta)
+    de = v @ ct.G.T + np.multiply.outer(vb, ct.beta)
+    return _signals(mech, e, de, lambda G, beta: z @ G.T + np.multiply.outer(zb, beta))
+
+
+def _signals(mech: Mechanism, e: np.ndarray, de: np.ndarray, elongation) -> tuple[np.ndarray, np.ndarray]:
+    """``contact_signals`` from the contacts' elongations ``e`` ``(..., C)`` m and rates ``de`` m/s;
+    ``elongation(G, beta)`` gives the elongations ``(..., B')`` of stiffening branches (rows of
+    ``G`` ``(B', n)``, base coefficients ``beta`` ``(B',)``) at the same samples."""
+    ct, st = mech.contacts(), mech.stiffening()
     kv = ct.sign * ct.kelvin_voigt(e, de)
     force, opening = kv.copy(), kv.copy()
     if st.n_branch:
-        fb = st.branch_force(st.elongation(z, zb))
-        for j, name in enumerate(ct.link):
-            mine = [b for b, lk in enumerate(st.link) if lk == name]
-            if mine:
-                force[..., j] += ct.sign[j] * fb[..., mine].sum(axis=-1)
-                x1 = float(np.min(st.x[mine]))
-                opening[..., j] = np.maximum(kv[..., j], max(ct.k[j], 1.0) * (ct.sign[j] * e[..., j] - x1))
+        mine = [b for b, lk in enumerate(st.link) if lk in ct.link]  # only the contacts' branches
+        if mine:
+            eb = elongation(st.G[mine], st.beta[mine])
+            fb = stiffening_force(eb, st.x[mine], st.k[mine], st.side[mine])
+            for j, name in enumerate(ct.link):
+                cols = [i for i, b in enumerate(mine) if st.link[b] == name]
+                if cols:
+                    force[..., j] += ct.sign[j] * fb[..., cols].sum(axis=-1)
+                    x1 = float(np.min(st.x[[mine[i] for i in cols]]))
+                    k1 = max(ct.k[j], 1.0)
+                    opening[..., j] = np.maximum(kv[..., j], k1 * (ct.sign[j] * e[..., j] - x1))
     return force, opening
 
 
@@ -115,12 +129,25 @@ def separation(mech: Mechanism, freq_hz: np.ndarray, coefficients: np.ndarray, b
     m, sampled at ``samples`` points per period."""
     f = np.asarray(freq_hz, float)
     C = np.asarray(coefficients)
+    if not mech.contact_links:
+        raise HavmjError(f"mechanism {mech.name!r}: no contact links (link field 'contact')")
     theta = 2 * np.pi * np.arange(samples) / samples
     h = np.arange(C.shape[1])
     cos, sin = np.cos(np.multiply.outer(theta, h)), np.sin(np.multiply.outer(theta, h))
     w = 2 * np.pi * f
-    z = cos @ C.real - sin @ C.imag  # Re(e^{i h theta} Z_h), (F, N, n)
-    v = -((h * sin) @ C.real + (h * cos) @ C.imag) * w[:, None, None]
-    zb = np.multiply.outer(np.asarray(base_amplitude, float), np.cos(theta))
-    vb = -np.multiply.outer(np.asarray(base_amplitude, float) * w, np.sin(theta))
-    return separation_from_samples(mech, f, z, v, zb, vb)
+    z0 = np.asarray(base_amplitude, float)
+    zb = np.multiply.outer(z0, np.cos(theta))
+    vb = -np.multiply.outer(z0 * w, np.sin(theta))
+
+    # synthesised link by link from the elongations' harmonics (C @ G^T), not DOF by DOF
+    def elongation(G, beta):
+        Ce = C @ G.T  # (F, H + 1, L)
+        return cos @ Ce.real - sin @ Ce.imag + np.multiply.outer(zb, beta)
+
+    ct = mech.contacts()
+    with threadpool_limits(limits=1, user_api="blas"):  # small products: see mhb.one_blas_thread
+        Ce = C @ ct.G.T
+        e = elongation(ct.G, ct.beta)
+        de = -((h * sin) @ Ce.real + (h * cos) @ Ce.imag) * w[:, None, None] + np.multiply.outer(vb, ct.beta)
+        force, opening = _signals(mech, e, de, elongation)
+    return Separation(f, negative_fraction(opening), periodic_minimum(force), mech.contact_links)

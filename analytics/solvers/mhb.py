@@ -38,6 +38,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
+from threadpoolctl import ThreadpoolController
 
 from analytics.solvers.hbm import check_frequencies, frequency_response
 from analytics.solvers.static import TOLERANCE as STATIC_TOLERANCE
@@ -59,6 +60,19 @@ ROUNDOFF = 1e3 * np.finfo(float).eps
 MAX_ITER = 40
 #: Largest number of halvings of a continuation step.
 MAX_HALVINGS = 8
+
+
+_THREADS: list[ThreadpoolController] = []
+
+
+def one_blas_thread():
+    """A context in which BLAS runs on one thread. The products here are small (a few hundred
+    samples by a dozen harmonics): threads only add their start-up, and on a machine whose cores
+    are busy a multi-threaded OpenBLAS waits for them (a 4096 x 12 by 12 x 12 product measured
+    26 ms threaded against 0.1 ms on one thread on the shared 2-core machine)."""
+    if not _THREADS:
+        _THREADS.append(ThreadpoolController())
+    return _THREADS[0].limit(limits=1, user_api="blas")
 
 
 def default_samples(harmonics: int) -> int:
@@ -240,6 +254,41 @@ class Target:
     amplitude: np.ndarray | float
 
 
+def _gram_index(H: int) -> tuple[np.ndarray, np.ndarray]:
+    """Indices ``(2, nh, nh)`` into ``[c_0 .. c_2H, s_0 .. s_2H]`` and their factors ``(2, nh, nh)``
+    such that ``(P diag(k) E)[a, b] = sum_i factor[i, a, b] v[index[i, a, b]]`` (``_Problem.gram``):
+    ``cos h cos g = (cos(h - g) + cos(h + g)) / 2`` and the like, ``P`` taking the mean with
+    ``1 / N`` and the harmonics with ``2 / N``."""
+    nh = 2 * H + 1
+    S = 2 * H + 1  # offset of the s_m
+    idx = np.zeros((2, nh, nh), int)
+    fac = np.zeros((2, nh, nh))
+
+    def put(a, b, terms):
+        for i, (m, kind, f) in enumerate(terms):
+            sign = 1.0
+            if kind == "s" and m < 0:
+                m, sign = -m, -1.0
+            idx[i, a, b] = abs(m) + (S if kind == "s" else 0)
+            fac[i, a, b] = f * sign
+
+    put(0, 0, [(0, "c", 1.0)])
+    for g in range(1, H + 1):
+        put(0, 2 * g - 1, [(g, "c", 1.0)])
+        put(0, 2 * g, [(g, "s", 1.0)])
+    for h in range(1, H + 1):
+        ch, sh = 2 * h - 1, 2 * h
+        put(ch, 0, [(h, "c", 2.0)])
+        put(sh, 0, [(h, "s", 2.0)])
+        for g in range(1, H + 1):
+            cg, sg = 2 * g - 1, 2 * g
+            put(ch, cg, [(h - g, "c", 1.0), (h + g, "c", 1.0)])
+            put(ch, sg, [(g + h, "s", 1.0), (g - h, "s", 1.0)])
+            put(sh, cg, [(h + g, "s", 1.0), (h - g, "s", 1.0)])
+            put(sh, sg, [(h - g, "c", 1.0), (h + g, "c", -1.0)])
+    return idx, fac
+
+
 class _Problem:
     """The harmonic-balance equations of one mechanism, vectorised over frequencies."""
 
@@ -277,6 +326,33 @@ class _Problem:
         self.sum[np.arange(self.st.n_branch), self.owner] = 1.0
         self.GGl = np.einsum("li,lm->lim", self.Gl, self.Gl).reshape(len(unique), self.n * self.n)
 
+    def gram(self, k: np.ndarray) -> np.ndarray:
+        """``P diag(k) E`` ``(..., L, nh, nh)`` for samples ``k`` ``(..., N, L)``: the harmonics of
+        ``k(t) phi_b(t)`` on the basis ``phi`` of ``E``, from the discrete Fourier coefficients
+        ``c_m, s_m`` (``m = 0 .. 2H``) of ``k`` by the product formulas of cos and sin (exact, to
+        round-off: the same sums), in ``O(N log N)`` instead of ``O(N nh^2)`` per link."""
+        if getattr(self, "_gram_index", None) is None:
+            self._gram_index = _gram_index(self.H)
+        idx, coef = self._gram_index
+        m = np.arange(2 * self.H + 1)
+        if self.N >= 4 * self.H:
+            K = np.fft.rfft(np.swapaxes(k, -1, -2), axis=-1)[..., m] / self.N
+        else:  # few samples: the harmonics above N / 2 alias, as the sums over the samples do
+            K = np.fft.fft(np.swapaxes(k, -1, -2), axis=-1)[..., m % self.N] / self.N
+        v = np.concatenate([K.real, -K.imag], axis=-1)  # [c_0 .. c_2H, s_0 .. s_2H]
+        return v[..., idx[0]] * coef[0] + v[..., idx[1]] * coef[1]
+
+    @property
+    def Dm(self) -> np.ndarray:
+        """``(nh, nh)``: d/d(w t) on the coefficients, ``D = E Dm``."""
+        if getattr(self, "_Dm", None) is None:
+            out = np.zeros((self.nh, self.nh))
+            for h in range(1, self.H + 1):
+                out[2 * h, 2 * h - 1] = -h
+                out[2 * h - 1, 2 * h] = h
+            self._Dm = out
+        return self._Dm
+
     def linear(self, w: np.ndarray) -> np.ndarray:
         """Block matrix of the linear terms, ``(F, nh n, nh n)``."""
         n, nh = self.n, self.nh
@@ -313,18 +389,23 @@ class _Problem:
         fc, Jc, dc = self._contact(X, z0, np.asarray(w, float), jacobian)
         if not jacobian:
             return force + fc, None, None
-        return force + fc, J + Jc, dz0 + dc
+        rows, Jrows = Jc
+        J[rows] += Jrows  # only the frequencies where a contact opens
+        return force + fc, J, dz0 + dc
 
     def contact_samples(self, X: np.ndarray, z0: np.ndarray, w: np.ndarray):
         """The contacts' Kelvin-Voigt force ``k e + c e'`` at the AFT samples, ``(F, N, C)`` N, the
         elongations' harmonics ``(F, nh, C)`` m and where each contact is open ``(F, N, C)``."""
         ct, Fn, n, nh = self.ct, X.shape[0], self.n, self.nh
         ec = X.reshape(Fn, nh, n) @ ct.G.T  # (F, nh, C) harmonics of the elongations
-        zb = z0[:, None, None] * self.cos[None, :, None] * ct.beta
-        vb = -(z0 * w)[:, None, None] * self.sin[None, :, None] * ct.beta
-        e = self.E @ ec + zb  # (F, N, C)
-        de = w[:, None, None] * (self.D @ ec) + vb
-        kv = ct.kelvin_voigt(e, de)
+        if getattr(self, "_kv_basis", None) is None:  # [E, cos, D, sin]: one synthesis of k e + c e'
+            self._kv_basis = np.concatenate([self.E, self.cos[:, None], self.D, self.sin[:, None]], axis=1)
+        coef = np.empty((Fn, 2 * nh + 2, ct.G.shape[0]))
+        coef[:, :nh] = ct.k * ec
+        coef[:, nh] = np.outer(z0, ct.k * ct.beta)
+        coef[:, nh + 1 : 2 * nh + 1] = ct.c * w[:, None, None] * ec
+        coef[:, 2 * nh + 1] = -np.outer(z0 * w, ct.c * ct.beta)
+        kv = self._kv_basis @ coef  # (F, N, C): k (E ec + zb) + c (w D ec + vb)
         return kv, ec, ct.is_open(kv)
 
     def _transform(self, a: np.ndarray, basis: np.ndarray, b: np.ndarray | None = None) -> np.ndarray:
@@ -332,11 +413,13 @@ class _Problem:
         (``a`` ``(F, N, C)`` per contact and sample), plus ``b`` on ``self.D`` if given."""
         ct, n, nh = self.ct, self.n, self.nh
         Fn = a.shape[0]
-        W = (self.P[None, None] * np.swapaxes(a, 1, 2)[:, :, None, :]) @ basis  # (F, C, nh, nh)
+        W = self.gram(a)  # (F, C, nh, nh): P diag(a) E
+        if basis is self.D:
+            W = W @ self.Dm
         if b is not None:
-            W = W + (self.P[None, None] * np.swapaxes(b, 1, 2)[:, :, None, :]) @ self.D
+            W = W + self.gram(b) @ self.Dm  # P diag(b) D = P diag(b) E Dm
         GG = (ct.G[:, :, None] * ct.G[:, None, :]).reshape(ct.G.shape[0], n * n)  # (C, n n)
-        J = (np.moveaxis(W, 1, -1).reshape(Fn, nh * nh, -1) @ GG).reshape(Fn, nh, nh, n, n)
+        J = (np.moveaxis(W, 1, -1).reshape(Fn, nh * nh, ct.n_contact) @ GG).reshape(Fn, nh, nh, n, n)
         return J.transpose(0, 1, 3, 2, 4).reshape(Fn, nh * n, nh * n)
 
     def contact_damping(self, X: np.ndarray, w: float, z0: float) -> np.ndarray:
@@ -351,7 +434,8 @@ class _Problem:
         return out + self._transform(-opened.astype(float) * self.ct.c, self.E)[0]
 
     def _contact(self, X: np.ndarray, z0: np.ndarray, w: np.ndarray, jacobian: bool):
-        """The contacts' release force by AFT, as ``nonlinear`` (module docstring)."""
+        """The contacts' release force by AFT, as ``nonlinear`` (module docstring); the Jacobian as
+        ``(rows, (R, nh n, nh n))``: the frequencies where a contact opens and theirs."""
         ct, Fn, n, nh = self.ct, X.shape[0], self.n, self.nh
         kv, _, is_open = self.contact_samples(X, z0, w)
         release = np.where(is_open, -kv, 0.0)
@@ -361,7 +445,8 @@ class _Problem:
         opened = is_open.astype(float)
         a = -opened * ct.k  # d release / d e, (F, N, C)
         b = -opened * ct.c * w[:, None, None]  # d release / d (e' / w)
-        J = self._transform(a, self.E, b)
+        rows = np.flatnonzero(is_open.any(axis=(1, 2)))
+        J = (rows, self._transform(a[rows], self.E, b[rows]))  # zero where nothing opens
         dr = (a * self.cos[None, :, None] - b * self.sin[None, :, None]) * ct.beta  # d release / d z0
         dz0 = (self.P @ (dr @ ct.G)).reshape(Fn, nh * n)
         return force, J, dz0
@@ -376,8 +461,12 @@ class _Problem:
         # The mean elongation and its force are taken out before the transform and added back to
         # the mean: under a large preload the vibration's force is then not lost in rounding.
         e0 = (C[:, 0] @ self.Gl.T)[:, self.owner]  # (F, B)
-        dz = self.E[:, 1:] @ C[:, 1:]  # (F, N, n)
-        de = dz @ self.Gl.T + np.multiply.outer(z0[:, None] * self.cos, self.betal)  # (F, N, Lnl)
+        if getattr(self, "_e_basis", None) is None:  # [E without the mean, cos]
+            self._e_basis = np.concatenate([self.E[:, 1:], self.cos[:, None]], axis=1)
+        coef = np.empty((Fn, nh, self.Gl.shape[0]))
+        coef[:, : nh - 1] = C[:, 1:] @ self.Gl.T  # the links' elongation harmonics
+        coef[:, nh - 1] = np.outer(z0, self.betal)
+        de = self._e_basis @ coef  # (F, N, Lnl)
         e = e0[:, None, :] + de[:, :, self.owner]  # (F, N, B)
         f0 = self.st.branch_force(e0)  # (F, B)
         fl = (self.st.branch_force(e) - f0[:, None, :]) @ self.sum  # (F, N, Lnl)
@@ -387,7 +476,7 @@ class _Problem:
         if not jacobian:
             return force, None, None
         kt = self.st.branch_stiffness(e) @ self.sum  # (F, N, Lnl)
-        W = (self.P[None, None] * np.swapaxes(kt, 1, 2)[:, :, None, :]) @ self.E  # (F, Lnl, nh, nh)
+        W = self.gram(kt)  # (F, Lnl, nh, nh): P diag(kt) E
         J = np.swapaxes(W.reshape(Fn, W.shape[1], nh * nh), 1, 2) @ self.GGl  # (F, nh nh, n n)
         J = J.reshape(Fn, nh, nh, n, n).transpose(0, 1, 3, 2, 4).reshape(Fn, nh * n, nh * n)
         dz0 = self.P @ ((kt * self.cos[None, :, None] * self.betal) @ self.Gl)
@@ -572,6 +661,15 @@ def multi_harmonic_balance(
     HarmonicResponse with ``coefficients`` ``(F, H + 1, n)``. A frequency where Newton does not
     converge even with halved continuation steps is a one-line ``HavmjError``.
     """
+    with one_blas_thread():
+        return _multi_harmonic_balance(
+            mech, freq_hz, amplitude, harmonics, samples, method, target, rtol, max_iter, start
+        )
+
+
+def _multi_harmonic_balance(
+    mech, freq_hz, amplitude, harmonics, samples, method, target, rtol, max_iter, start
+) -> HarmonicResponse:
     check_mechanism(mech)
     f = check_frequencies(freq_hz, positive=True)
     H = check_integer(harmonics, "harmonics", 1, high=MAX_HARMONICS)
@@ -601,7 +699,7 @@ def multi_harmonic_balance(
             check_number(float(a), "target amplitude", "m")
         tgt = (mech.index(target.dof), A)
     prob = _Problem(mech, H, int(N))
-    eq = equilibrium(mech, tolerance=STATIC_TOLERANCE)
+    eq = static_equilibrium(mech)
     tangent = eq.tangent
     prob.tangent_and_static = (tangent, eq.z)
     w = 2 * np.pi * f
@@ -646,7 +744,26 @@ def multi_harmonic_balance(
     C[:, 1:] = Xr[:, 1::2] - 1j * Xr[:, 2::2]
     if not np.all(np.isfinite(C)):
         raise HavmjError(f"multi-harmonic balance of {mech.name!r}: the solution is not finite")
-    return HarmonicResponse(mech, f, z0, C, eq.z, res, it, jumps, int(N), method, mech.dofs, mech.roles)
+    static = eq.z.copy()  # the equilibrium is remembered (static_equilibrium): not shared
+    return HarmonicResponse(mech, f, z0, C, static, res, it, jumps, int(N), method, mech.dofs, mech.roles)
+
+
+#: The static equilibria of the last few mechanisms solved (by identity: a ``Mechanism`` is frozen),
+#: so that a sweep in level or a quadrature's refinement does not solve it again each call.
+_EQUILIBRIA: dict[int, tuple[Mechanism, Any]] = {}
+
+
+def static_equilibrium(mech: Mechanism):
+    """``analytics.solvers.static.equilibrium`` of ``mech`` (at the static tolerance), remembered
+    for the last 16 mechanisms (the same object: a ``Mechanism`` is immutable)."""
+    hit = _EQUILIBRIA.get(id(mech))
+    if hit is not None and hit[0] is mech:
+        return hit[1]
+    eq = equilibrium(mech, tolerance=STATIC_TOLERANCE)
+    if len(_EQUILIBRIA) >= 16:
+        _EQUILIBRIA.pop(next(iter(_EQUILIBRIA)))
+    _EQUILIBRIA[id(mech)] = (mech, eq)
+    return eq
 
 
 def _by_amplitude(prob, w, z0, tgt, where, residual, tried=""):
