@@ -136,18 +136,26 @@ def separation(mech: Mechanism, freq_hz: np.ndarray, coefficients: np.ndarray, b
     cos, sin = np.cos(np.multiply.outer(theta, h)), np.sin(np.multiply.outer(theta, h))
     w = 2 * np.pi * f
     z0 = np.asarray(base_amplitude, float)
-    zb = np.multiply.outer(z0, np.cos(theta))
-    vb = -np.multiply.outer(z0 * w, np.sin(theta))
+    Fn, H1 = C.shape[0], C.shape[1]
+    # Sample-major (N, F, links), synthesised link by link from the elongations' harmonics
+    # (C @ G^T, not DOF by DOF) in one matrix product each, the base motion a column of the basis.
+    basis = np.concatenate([cos, -sin, np.cos(theta)[:, None]], axis=1)  # Re(Z e^{i h theta}) + zb
+    dbasis = np.concatenate([-(h * sin), -(h * cos), np.sin(theta)[:, None]], axis=1)  # / w
 
-    # synthesised link by link from the elongations' harmonics (C @ G^T), not DOF by DOF
+    def synthesis(Ce, base, B):
+        coef = np.concatenate([Ce.real, Ce.imag, base[:, None, :]], axis=1)  # (F, 2 (H + 1) + 1, L)
+        L = coef.shape[2]
+        return (B @ np.moveaxis(coef, 1, 0).reshape(2 * H1 + 1, Fn * L)).reshape(samples, Fn, L)
+
     def elongation(G, beta):
-        Ce = C @ G.T  # (F, H + 1, L)
-        return cos @ Ce.real - sin @ Ce.imag + np.multiply.outer(zb, beta)
+        return synthesis(C @ G.T, np.outer(z0, beta), basis)
 
     ct = mech.contacts()
     with threadpool_limits(limits=1, user_api="blas"):  # small products: see mhb.one_blas_thread
         Ce = C @ ct.G.T
-        e = elongation(ct.G, ct.beta)
-        de = -((h * sin) @ Ce.real + (h * cos) @ Ce.imag) * w[:, None, None] + np.multiply.outer(vb, ct.beta)
+        e = synthesis(Ce, np.outer(z0, ct.beta), basis)
+        de = synthesis(Ce * w[:, None, None], -np.outer(z0 * w, ct.beta), dbasis)
         force, opening = _signals(mech, e, de, elongation)
-    return Separation(f, negative_fraction(opening), periodic_minimum(force), mech.contact_links)
+    return Separation(
+        f, negative_fraction(opening, axis=0), periodic_minimum(force, axis=0), mech.contact_links
+    )
