@@ -10,14 +10,17 @@ kb z_b + cb z_b' + F_static`` gives ``n (2H + 1)`` real equations. The linear pa
 by block. The stiffening force ``f`` (``havmj.mechanism.stiffening_force``) is evaluated by the
 alternating frequency/time method (AFT): the motion is sampled at ``N`` equally spaced phases, the
 force computed there, and its harmonics ``0 .. H`` taken by the discrete Fourier transform. The
-Jacobian is analytic: the same transform of the sampled tangent stiffness. The sampled residual is
-piecewise linear in the harmonics, so Newton converges in a few steps to its round-off; the AFT
-itself is accurate to ``O(N^-2)`` (the force has kinks at the breakpoints).
+Jacobian is analytic: the same transform of the sampled tangent stiffness, ``P diag(k) E``, formed
+from the Fourier coefficients of ``k`` up to harmonic ``2H`` by the product formulas of cos and sin
+(``_Problem.gram``: exact, and ``O(N log N)`` per link instead of ``O(N (2H + 1)^2)``). The
+sampled residual is piecewise linear in the harmonics, so Newton converges in a few steps to its
+round-off; the AFT itself is accurate to ``O(N^-2)`` (the force has kinks at the breakpoints).
 
 A contact link (``havmj.mechanism.Link.contact``) adds its release force ``-s max(0, -s (k e +
 c e'))`` the same way: the motion and its velocity (the time derivative of the harmonics, ``h w``)
 are sampled, the clamped force computed there and transformed back; its Jacobian is the same
-transform of ``-[open] k`` (on the displacement basis) and ``-[open] c`` (on the velocity basis).
+transform of ``-[open] k`` (on the displacement basis) and ``-[open] c`` (on the velocity basis),
+formed only at the frequencies where a contact opens (elsewhere it is zero).
 
 A sweep follows the branch by continuation in frequency: each frequency starts from the solution
 at the previous one (``method="continuation"``, halving the step where Newton fails), or all

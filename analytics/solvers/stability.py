@@ -10,9 +10,12 @@ monodromy matrix, the period map's Jacobian) lies inside the unit circle. Two in
   ``(lambda^2 D2 + lambda D1 + J) Q = 0`` with ``J`` the harmonic-balance Jacobian at the orbit
   (``analytics.solvers.mhb``: the linear blocks and the AFT tangent stiffness),
   ``D1 = I (x) C + 2 D (x) M`` (``D`` the time derivative on the cos/sin coefficients) and
-  ``D2 = I (x) M``. Its ``2 n (2H + 1)`` eigenvalues are the Floquet exponents and copies of them
-  shifted by ``i k w``; the ``2n`` most credible are those with the smallest ``|Im lambda|``, one per
-  family of shifted copies. The multipliers are ``exp(lambda T)``.
+  ``D2 = I (x) M``; where the damping varies along the orbit (a contact that lets go carries its
+  damper only while closed) ``I (x) C`` is the harmonic-balance matrix of the orbit's damping
+  (``analytics.solvers.mhb._Problem.contact_damping``): the Jacobian holds the damper's ``q'``
+  part, the ``lambda q`` part must be added. Its ``2 n (2H + 1)`` eigenvalues are the Floquet
+  exponents and copies of them shifted by ``i k w``; the ``2n`` most credible are those with the
+  smallest ``|Im lambda|``, one per family of shifted copies. The multipliers are ``exp(lambda T)``.
 
 ``classify`` turns multipliers into ``stable``, ``floquet_max`` (largest modulus) and the kind of
 loss of stability of an unstable orbit: ``fold`` (the critical multiplier is real and > 0, it left
