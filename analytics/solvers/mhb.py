@@ -528,17 +528,19 @@ def _newton(
     def base(u, idx):
         return u[:, m] if target is not None else z0[idx]
 
-    def evaluate(u, idx, sc):
-        """Scaled residual ``(k, m')`` and Jacobian ``(k, m', m')`` at the frequencies ``idx``,
-        rows divided by the force scales ``sc`` ``(k, m)``."""
+    def evaluate(u, idx, sc, jac=True):
+        """Scaled residual ``(k, m')`` and Jacobian ``(k, m', m')`` (``None`` without ``jac``) at
+        the frequencies ``idx``, rows divided by the force scales ``sc`` ``(k, m)``."""
         if target is None:
-            R, J, _ = prob.residual(u, w[idx], z0[idx], L[idx])
-            return R / sc, J / sc[:, :, None]
+            R, J, _ = prob.residual(u, w[idx], z0[idx], L[idx], jacobian=jac)
+            return R / sc, (J / sc[:, :, None] if jac else None)
         Xi, zi = u[:, :m], u[:, m]
-        R, J, dR = prob.residual(Xi, w[idx], zi, L[idx])
+        R, J, dR = prob.residual(Xi, w[idx], zi, L[idx], jacobian=jac)
         dof, A = target
         re, im = Xi[:, n + dof], Xi[:, 2 * n + dof]
         amp = np.hypot(re, im)
+        if not jac:
+            return np.concatenate([R / sc, ((amp - A[idx]) / A[idx])[:, None]], axis=1), None
         Ja = np.zeros((idx.size, m + 1, m + 1))
         Ja[:, :m, :m] = J / sc[:, :, None]
         Ja[:, :m, m] = dR / sc
@@ -570,15 +572,21 @@ def _newton(
         norm0 = np.linalg.norm(R[a], axis=1)
         step = np.ones(a.size)
         pending = np.ones(a.size, bool)
-        for _ in range(40):
+        for halving in range(40):
             p = np.flatnonzero(pending)
             if p.size == 0:
                 break
             trial = u[a[p]] + step[p, None] * du[p]
-            Rt, Jt = evaluate(trial, a[p], sc[a[p]])
+            # the full step with its Jacobian; the halved ones by their residual alone (the same
+            # numbers), the Jacobian only where one is accepted
+            Rt, Jt = evaluate(trial, a[p], sc[a[p]], jac=halving == 0)
             ok = np.linalg.norm(Rt, axis=1) < (1 - 1e-4 * step[p]) * norm0[p]
             acc = a[p[ok]]
-            u[acc], R[acc], J[acc] = trial[ok], Rt[ok], Jt[ok]
+            if acc.size and halving > 0:
+                Jt = np.zeros((p.size, *J.shape[1:]))
+                Jt[ok] = evaluate(trial[ok], acc, sc[acc])[1]
+            if acc.size:
+                u[acc], R[acc], J[acc] = trial[ok], Rt[ok], Jt[ok]
             pending[p[ok]] = False
             step[p[~ok]] /= 2
             pending[p[step[p] < 1e-9]] = False
