@@ -34,6 +34,7 @@ from havmj.mechanism import (
     assemble,
     check_mechanism,
     incidence,
+    is_mjcf_path,
     read_toml,
 )
 
@@ -445,7 +446,7 @@ def parameters(spec: str | Path | Mapping[str, float] | None = None) -> dict[str
         )
     if str(spec) in PARAMETER_SETS:
         return dict(PARAMETER_SETS[str(spec)])
-    if Path(spec).suffix == ".toml" or Path(spec).exists():
+    if Path(spec).suffix.lower() == ".toml" or Path(spec).exists():
         return load_parameters(spec)
     raise HavmjError(
         f"params: unknown parameter set {str(spec)!r} (built-in: {', '.join(PARAMETER_SETS)}; "
@@ -464,10 +465,15 @@ def model(name: str, params: str | Path | Mapping[str, float] | None = None) -> 
 
 
 def resolve(model_arg: str, params: str | Path | None = None) -> Mechanism:
-    """What the CLI's MODEL argument means: a built-in name or a mechanism TOML path."""
+    """What the CLI's MODEL argument means: a built-in name or a mechanism TOML path (an MJCF file,
+    ``is_mjcf_path``, is read by ``havmj.mujoco.reader.read``, as the CLI does)."""
     if model_arg in MODELS:
         return model(model_arg, params)
     _check_mechanism_file(model_arg, params)
+    if is_mjcf_path(model_arg):
+        raise HavmjError(
+            f"model {model_arg!r}: an MJCF file, not a mechanism TOML; read it with havmj.mujoco.reader.read"
+        )
     return Mechanism.load(model_arg)
 
 

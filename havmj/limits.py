@@ -55,6 +55,9 @@ MAX_NAME_LENGTH = 64
 MAX_INPUT_BYTES = 10_000_000
 #: Most MuJoCo steps one run of an MJCF file as it stands may take (``validate FILE.xml``).
 MAX_FILE_RUN_STEPS = 4_000_000
+#: Most control-history samples (``nsample``) of one actuator or sensor of an MJCF file: each is two
+#: numbers of the state MuJoCo keeps, and havmj records that state at every step (havmj writes 8).
+MAX_HISTORY_SAMPLES = 100
 
 #: Highest frequency any command accepts, Hz. A lumped hand-arm model says nothing above a few kHz;
 #: far above it the products ``w^2 m`` overflow in double precision.
@@ -162,6 +165,8 @@ LIMITS: tuple[Limit, ...] = (
     Limit("MAX_INPUT_BYTES", MAX_INPUT_BYTES, "bytes", "input files are small", ""),
     Limit("MAX_FILE_RUN_STEPS", MAX_FILE_RUN_STEPS, "steps per run", "an MJCF file runs at its own step",
           "a larger <option timestep> in the file"),
+    Limit("MAX_HISTORY_SAMPLES", MAX_HISTORY_SAMPLES, "samples per actuator or sensor",
+          "an MJCF file's nsample: the state recorded at every step holds 2 numbers per sample", ""),
     Limit("FREQ_MAX_HZ", FREQ_MAX_HZ, "Hz", "a lumped model means nothing far above a few kHz; "
           "w^2 m overflows beyond", ""),
     Limit("MAX_FREQUENCIES", MAX_FREQUENCIES, "frequencies", "each is a row of every result", ""),

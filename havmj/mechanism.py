@@ -884,6 +884,13 @@ class Mechanism:
             raise HavmjError(f"{path}: {exc}", exc.params) from None
 
 
+def is_mjcf_path(path: str | os.PathLike[str]) -> bool:
+    """Whether a model file is MJCF: its name ends in ``.xml`` in any case (``FILE.XML`` too); every
+    other model file is a mechanism TOML. The one rule of every command and of
+    ``havmj.hand_arm.resolve``."""
+    return os.fspath(path).lower().endswith(".xml")
+
+
 def read_input(path: Path, where: str, limit: int | None = None) -> bytes:
     """The bytes of an input file, at most ``limit`` (default ``MAX_INPUT_BYTES``): a file whose
     size says more is refused before reading, and at most ``limit + 1`` bytes are ever read, so a
@@ -899,13 +906,21 @@ def read_input(path: Path, where: str, limit: int | None = None) -> bytes:
 def _read_regular(path: Path, where: str, limit: int) -> bytes:
     """``read_input`` without its ``OSError`` translation."""
     mode = os.stat(path).st_mode
-    if not (stat.S_ISREG(mode) or stat.S_ISDIR(mode)):  # a folder fails below with its own message
+    if not (stat.S_ISREG(mode) or stat.S_ISDIR(mode)):  # refused before it is opened
         kind = outputs.file_kind(mode)
         raise HavmjError(f"{where}: is {kind}, not a regular file; havmj reads regular files only")
-    size = os.stat(path).st_size
-    if size > limit:
-        raise HavmjError(f"{where}: {size} bytes; input files may have at most {limit}")
-    with open(path, "rb") as fh:
+    if stat.S_ISDIR(mode):  # a folder fails with its own message
+        open(path, "rb").close()
+    # opened without blocking and checked on the open file: a path swapped for a FIFO after the
+    # stat above cannot make the open wait for a writer
+    fd = os.open(path, os.O_RDONLY | getattr(os, "O_NONBLOCK", 0) | getattr(os, "O_NOCTTY", 0))
+    with open(fd, "rb", closefd=True) as fh:
+        st = os.fstat(fd)
+        if not stat.S_ISREG(st.st_mode):
+            kind = outputs.file_kind(st.st_mode)
+            raise HavmjError(f"{where}: is {kind}, not a regular file; havmj reads regular files only")
+        if st.st_size > limit:
+            raise HavmjError(f"{where}: {st.st_size} bytes; input files may have at most {limit}")
         data = fh.read(limit + 1)
     if len(data) > limit:
         raise HavmjError(f"{where}: more than {limit} bytes; input files may have at most {limit}")

@@ -37,7 +37,8 @@ def add_model(p: argparse.ArgumentParser) -> None:
     p.add_argument(
         "model",
         metavar="MODEL",
-        help="'bare' (4 DOF), 'gloved' (6 DOF) or the path of a mechanism TOML file",
+        help="'bare' (4 DOF), 'gloved' (6 DOF), the path of a mechanism TOML file or of an MJCF file "
+        "(.xml in any case)",
     )
     add_params(p)
 
@@ -125,9 +126,16 @@ def check_model(args: argparse.Namespace) -> None:
 
 def mechanism(args: argparse.Namespace) -> Mechanism:
     """The MODEL argument, with the nonlinear options (``add_nonlinear``) applied if present."""
-    from havmj.hand_arm import resolve
+    from havmj.hand_arm import check_model_argument, resolve
+    from havmj.mechanism import is_mjcf_path
 
-    mech = resolve(args.model, args.params)
+    if is_mjcf_path(args.model):  # FILE.xml and FILE.XML alike
+        check_model_argument(args.model, args.params)
+        from havmj.mujoco.reader import read
+
+        mech = read(args.model)
+    else:
+        mech = resolve(args.model, args.params)
     law, grip, push = (getattr(args, k, None) for k in ("glove_law", "grip", "push"))
     if law is None and grip is None and push is None:
         return mech

@@ -154,12 +154,9 @@ def run_mjcf(args: argparse.Namespace) -> int:
     return 0
 
 
-def is_mjcf_path(model: str) -> bool:
-    """Whether MODEL names an MJCF file: it ends in ``.xml`` in any case (``FILE.XML`` too)."""
-    return model.lower().endswith(".xml")
-
-
 def run_validate(args: argparse.Namespace) -> int:
+    from havmj.mechanism import is_mjcf_path
+
     common.check_output(args)
     common.harmonics(args)
     if args.family is not None:

@@ -488,7 +488,7 @@ def glove_design(
     if spec is None or (isinstance(spec, (str, Path)) and str(spec) in PARAMETER_SETS):
         name = "table1" if spec is None else str(spec)
         return name, np.array([PARAMETER_SETS[name][k] for k in GLOVE_PARAMETERS])
-    if not isinstance(spec, Mapping) and Path(spec).suffix != ".toml" and not Path(spec).exists():
+    if not isinstance(spec, Mapping) and Path(spec).suffix.lower() != ".toml" and not Path(spec).exists():
         raise HavmjError(
             f"glove: unknown parameter set {str(spec)!r} (built-in: {', '.join(PARAMETER_SETS)}; or a "
             ".toml file of glove parameters)"

@@ -45,7 +45,7 @@ from analytics.solvers.modal import fastest_rate, modes
 from havmj import outputs
 from havmj.errors import HavmjError, check_number
 from havmj.limits import MAX_FILE_RUN_STEPS, MAX_MUJOCO_SECONDS, check_time, step_seconds
-from havmj.mechanism import Mechanism
+from havmj.mechanism import Mechanism, read_input
 from havmj.mujoco.builder import nice_step
 from havmj.mujoco.planning import plan
 from havmj.mujoco.reader import HAVMJ_HISTORY, INTERP, MjcfFile, inspect, integrator_code, set_havmj_history
@@ -591,8 +591,10 @@ def fixed_text(source: str | Path, timestep: float, integrator: str | None = Non
     dt = check_number(timestep, "timestep", "s")
     code = None if integrator is None else integrator_code(integrator)
     f = inspect(source)
-    text = Path(source).read_text(encoding="utf-8")
     where = f"MJCF {str(source)!r}"
+    # read again with read_input's rules (a file swapped for a FIFO since cannot make it wait); a
+    # file changed since is caught by _check_fix
+    text = read_input(Path(source), where).decode("utf-8", errors="replace")
     if re.search(r"<include\b", text):
         raise HavmjError(f"{where}: includes another file; fix the model file it includes instead")
     body = re.sub(r"<!--.*?-->", lambda m: " " * len(m.group(0)), text, flags=re.S)

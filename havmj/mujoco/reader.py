@@ -63,16 +63,20 @@ element the file lacks is an error (edit or delete the field).
 
 from __future__ import annotations
 
+import html
 import math
+import os
 import re
+import stat
 from dataclasses import dataclass
 from pathlib import Path
 
 import mujoco
 import numpy as np
 
+from havmj import outputs
 from havmj.errors import HavmjError, check_path
-from havmj.limits import MAX_NAME_LENGTH
+from havmj.limits import MAX_HISTORY_SAMPLES, MAX_INPUT_BYTES, MAX_NAME_LENGTH, check_memory
 from havmj.mechanism import (
     BASE,
     GROUND,
@@ -228,23 +232,18 @@ def load_spec(source: str | Path) -> mujoco.MjSpec:
 def _parse_file(source: str | Path) -> tuple[mujoco.MjSpec, tuple[str, ...]]:
     """``load_spec``, and MuJoCo's parser warnings (caught, one line each)."""
     p = check_path(source, "MJCF source")
-    head = read_input(p, f"MJCF {str(p)!r}")
-    if b"\0" in head[:4096] or p.suffix.lower() == ".mjb":
-        raise HavmjError(f"MJCF {str(p)!r}: a binary file (e.g. a compiled .mjb), expected MJCF XML text")
-    try:
-        text = head.decode("utf-8")
-    except UnicodeDecodeError:
-        raise HavmjError(f"MJCF {str(p)!r}: not UTF-8 text, expected MJCF XML") from None
-    root = _ROOT.match(text)
-    if root is not None and root.group(1) != "mujoco":  # MuJoCo also reads URDF (<robot>)
-        raise HavmjError(f"MJCF {str(p)!r}: root element <{root.group(1)}>, expected MJCF's <mujoco>")
+    where = f"MJCF {str(p)!r}"
+    text = _mjcf_text(p, read_input(p, where), where)
+    include = _includes(p, text, where)
 
     def parse() -> mujoco.MjSpec:
+        # MuJoCo reads only what havmj already read (``include``): left to itself it would open an
+        # included FIFO or device and wait, or read it without a bound
         if p.suffix == ".xml":
-            return mujoco.MjSpec.from_file(str(p))
+            return mujoco.MjSpec.from_file(str(p), include=include)
         # MuJoCo picks its decoder by the name's ending and knows only ".xml": FILE.XML is parsed
         # from its text, with meshes and textures found next to it
-        spec = mujoco.MjSpec.from_string(text)
+        spec = mujoco.MjSpec.from_string(text, include=include)
         spec.modelfiledir = str(p.resolve().parent) + "/"
         return spec
 
@@ -252,15 +251,90 @@ def _parse_file(source: str | Path) -> tuple[mujoco.MjSpec, tuple[str, ...]]:
         return captured(parse, stderr=True)
     except Exception as exc:  # MuJoCo raises ValueError with its parser's message
         why = " ".join(str(exc).split())
-        missing = re.search(r"Error opening file '([^']*)'", why)
-        if missing and "include" in why:
-            hint = (
-                "" if p.suffix == ".xml" else " (for a file not named *.xml, relative to the working folder)"
-            )
-            raise HavmjError(
-                f"MJCF {str(p)!r}: an <include> names a missing file {missing[1]!r}{hint}"
-            ) from None
-        raise HavmjError(f"MJCF {str(p)!r}: malformed: {why}") from None
+        raise HavmjError(f"{where}: malformed: {why}") from None
+
+
+def _mjcf_text(p: Path, data: bytes, where: str) -> str:
+    """The text of an MJCF file (or of a file it includes) read as ``data``; binary data, other
+    encodings than UTF-8 and another root element than ``<mujoco>`` are one line."""
+    if b"\0" in data[:4096] or p.suffix.lower() == ".mjb":
+        raise HavmjError(f"{where}: a binary file (e.g. a compiled .mjb), expected MJCF XML text")
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError:
+        raise HavmjError(f"{where}: not UTF-8 text, expected MJCF XML") from None
+    root = _ROOT.match(text)
+    if root is not None and root.group(1) != "mujoco":  # MuJoCo also reads URDF (<robot>)
+        raise HavmjError(f"{where}: root element <{root.group(1)}>, expected MJCF's <mujoco>")
+    return text
+
+
+#: Comments and CDATA sections (no element inside them is one), an ``<include>`` element or a
+#: ``<model>`` asset (an MJCF file to attach, read while parsing), and their ``file`` attribute.
+_NOT_ELEMENTS = re.compile(r"<!--.*?-->|<!\[CDATA\[.*?\]\]>", re.S)
+_INCLUDE = re.compile(r"<(include|model)\b([^>]*)>")
+_FILE_ATTRIBUTE = re.compile(r"""(?:^|\s)file\s*=\s*(?:"([^"]*)"|'([^']*)')""")
+
+
+def _includes(p: Path, text: str, where: str) -> dict[str, bytes]:
+    """Every file the ``<include>`` elements of MJCF file ``p`` (text ``text``) name, and those
+    they include in turn: ``{file attribute: bytes}``, each path relative to ``p``'s folder (as
+    MuJoCo resolves them). Each is read with ``read_input``'s rules (a regular file, never a FIFO or
+    a device), and the file and its includes together hold at most ``MAX_INPUT_BYTES``: anything
+    else is one line naming the include and its path. A ``<model file>`` asset (which MuJoCo reads
+    itself) is checked by the same rules."""
+    found: dict[str, bytes] = {}
+    total = len(text.encode("utf-8"))
+    todo = [text]
+    while todo:
+        for element in _INCLUDE.finditer(_NOT_ELEMENTS.sub("", todo.pop())):
+            attribute = _FILE_ATTRIBUTE.search(element.group(2))
+            if attribute is None:
+                continue  # MuJoCo's own message names the missing attribute
+            name = html.unescape(attribute.group(1) if attribute.group(1) is not None else attribute.group(2))
+            if name in found:
+                continue  # included twice (or by itself): MuJoCo's own message
+            path = p.parent / name
+            at = f"{where}: <{element.group(1)} file={name!r}> ({str(path)!r})"
+            if not os.path.lexists(path):
+                raise HavmjError(
+                    f"{where}: an <{element.group(1)}> names a missing file {name!r} ({str(path)!r})"
+                )
+            data = read_input(path, at)
+            if element.group(1) == "model":
+                continue
+            total += len(data)
+            if total > MAX_INPUT_BYTES:
+                raise HavmjError(
+                    f"{at}: the file and its includes hold more than {MAX_INPUT_BYTES} bytes; "
+                    f"input files may have at most {MAX_INPUT_BYTES}"
+                )
+            found[name] = data
+            todo.append(_mjcf_text(path, data, at))
+    return found
+
+
+def _check_assets(spec: mujoco.MjSpec, where: str) -> None:
+    """The files MuJoCo reads when it compiles ``spec`` (meshes, textures, height fields, skins)
+    must be regular files, if they exist: a FIFO would make it wait, a device read without end."""
+    home = Path(spec.modelfiledir or ".")
+    for kind, elements, folder in (
+        ("mesh", spec.meshes, spec.meshdir), ("texture", spec.textures, spec.texturedir),
+        ("hfield", spec.hfields, spec.meshdir), ("skin", spec.skins, spec.meshdir),
+    ):  # fmt: skip
+        for e in elements:
+            names = [e.file, *(getattr(e, "cubefiles", None) or ())]
+            for name in (n for n in names if n):
+                path = home / (folder or "") / name
+                try:
+                    mode = os.stat(path).st_mode
+                except OSError:
+                    continue  # missing: MuJoCo's own message
+                if not stat.S_ISREG(mode):
+                    raise HavmjError(
+                        f"{where}: {kind} {e.name or '(unnamed)'!r} file {name!r} ({str(path)!r}) is "
+                        f"{outputs.file_kind(mode)}, not a regular file; havmj reads regular files only"
+                    )
 
 
 def inspect(source: str | Path | mujoco.MjSpec) -> MjcfFile:
@@ -286,6 +360,8 @@ def inspect(source: str | Path | mujoco.MjSpec) -> MjcfFile:
             raise HavmjError(
                 f"{where}: {label} has {len(b.joints)} joints; havmj reads one slide joint per body"
             )
+    check_sizes(spec, where)
+    _check_assets(spec, where)
     try:
         m, warned = captured(spec.compile, stderr=True)
     except Exception as exc:
@@ -293,6 +369,41 @@ def inspect(source: str | Path | mujoco.MjSpec) -> MjcfFile:
     reader = _Reader(spec, m, where, "" if isinstance(source, mujoco.MjSpec) else str(source))
     reader.warnings = parsed + tuple(w for w in warned if w not in parsed)
     return reader.read()
+
+
+def check_sizes(spec: mujoco.MjSpec, where: str, available: int | None = None) -> float:
+    """Refuse, before MuJoCo compiles ``spec`` and makes its data, the sizes that would make it
+    allocate without bound: a control history (``nsample``) longer than ``MAX_HISTORY_SAMPLES``, or
+    ``<size memory nuserdata nkey nuser_*>`` asking together for more than ``MEMORY_FRACTION`` of
+    the ``available`` memory (bytes; default: what is available now). The message names the
+    attribute and its value. Returns the bytes those sizes ask for."""
+    for kind, elements in (("actuator", spec.actuators), ("sensor", spec.sensors)):
+        for i, e in enumerate(elements):
+            if e.nsample > MAX_HISTORY_SAMPLES:
+                label = f"{kind} {e.name!r}" if e.name else f"unnamed {kind} #{i}"
+                raise HavmjError(
+                    f'{where}: {label} nsample="{e.nsample}": a control history of more than '
+                    f"{MAX_HISTORY_SAMPLES} samples (havmj's limit; havmj writes {HISTORY_SAMPLES}); "
+                    "its samples are part of the state recorded at every step"
+                )
+    numbers = 8  # bytes per mjtNum
+    per_key = 13 * len(spec.joints) + 2 * len(spec.actuators) + 7 * len(spec.bodies) + 1
+    asked = [
+        (max(spec.memory, 0), "memory"),
+        (numbers * spec.nuserdata, "nuserdata"),
+        (numbers * spec.nkey * per_key, "nkey"),
+    ]
+    for attribute, elements in (
+        ("nuser_body", spec.bodies), ("nuser_jnt", spec.joints), ("nuser_geom", spec.geoms),
+        ("nuser_site", spec.sites), ("nuser_cam", spec.cameras), ("nuser_tendon", spec.tendons),
+        ("nuser_actuator", spec.actuators), ("nuser_sensor", spec.sensors),
+    ):  # fmt: skip
+        asked.append((numbers * max(getattr(spec, attribute), 0) * len(elements), attribute))
+    need = float(sum(b for b, _ in asked))
+    largest = max(asked)[1]
+    what = f'{where}: <size {largest}="{getattr(spec, largest)}">'
+    check_memory(what, need, f"lower <size {largest}> in the file", available)
+    return need
 
 
 def read(source: str | Path | mujoco.MjSpec) -> Mechanism:

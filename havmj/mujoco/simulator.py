@@ -19,7 +19,7 @@ from mujoco import rollout
 
 from analytics.solvers.modal import fastest_rate
 from havmj.errors import HavmjError, check_number
-from havmj.limits import check_mujoco
+from havmj.limits import check_memory, check_mujoco
 from havmj.mechanism import Mechanism
 from havmj.mujoco.builder import build, default_timestep
 from havmj.mujoco.excitation import Excitation, Multisine
@@ -30,6 +30,18 @@ from havmj.signals import TimeResponse
 CHUNK_STEPS = 200_000
 #: The state ``rollout`` takes and returns (``x[0]`` is the time, then ``qpos``).
 STATE = mujoco.mjtState.mjSTATE_FULLPHYSICS
+
+
+def check_states(m: mujoco.MjModel, n_models: int, n_steps: int) -> float:
+    """Refuse (one line) a ``rollout`` of ``n_models`` models like ``m`` over ``n_steps`` steps whose
+    recorded states (``STATE``, control histories included) would not fit in memory; returns the
+    bytes."""
+    size = mujoco.mj_stateSize(m, STATE)
+    return check_memory(
+        f"MuJoCo run of {n_models} model(s) x {n_steps} steps x {size} state numbers",
+        8.0 * n_models * n_steps * size,
+        "use shorter control histories (nsample), fewer actuators and sensors, or a larger time step",
+    )
 
 
 def control(
@@ -177,6 +189,7 @@ class Simulator:
         m = self.model(timestep)
         dt = m.opt.timestep
         d, x, ctrl = self.start(m, excitation)
+        check_states(m, 1, min(CHUNK_STEPS, n_steps))
         total = n_steps if sensors else n_steps + 1
         keep = np.arange(total) if record is None else np.asarray(record(range(total)))
         t_out = [np.zeros(0)]

@@ -35,7 +35,7 @@ from havmj.mechanism import Mechanism
 from havmj.mujoco.excitation import Multisine
 from havmj.mujoco.harmonics import FIT_SAMPLES_PER_PERIOD, fit_periodic
 from havmj.mujoco.planning import MAX_WINDOW, periodic, plan, run_step, settled_steps
-from havmj.mujoco.simulator import STATE, Simulator, pack, start, unstable
+from havmj.mujoco.simulator import STATE, Simulator, check_states, pack, start, unstable
 from havmj.mujoco.transient import TRANSIENT_EXTRA, TRANSIENT_RESIDUAL, remove_free_response, step_modes
 from havmj.signals import fit_harmonics, settling_time
 
@@ -440,6 +440,7 @@ class _Batch:
                 x0.append(x)
                 u.append(controls[key])
             models = [m for m, _, _ in built]
+            check_states(models[0], len(models), n_steps)
             datas = [mujoco.MjData(models[0]) for _ in range(threads)]  # one per pool thread
             call = pool.rollout if pool is not None else rollout.rollout
             states, _ = call(models, datas, np.array(x0), np.array(u))
