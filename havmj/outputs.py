@@ -354,7 +354,11 @@ def check_names(folder: str | Path, names: Iterable[str], what: str = "out") -> 
 
 
 def _check_file_slot(dest: Path, what: str) -> None:
-    """``dest`` can take a file of an output folder: not a folder, not a special file."""
+    """``dest`` can take a file of an output folder: not a folder, not a special file, and no file
+    where one of its folders should be."""
+    for q in reversed(dest.parents):
+        if os.path.lexists(q) and not q.is_dir():
+            raise HavmjError(f"{what} {str(dest)!r}: {str(q)!r} is not a folder")
     if dest.is_dir():
         raise HavmjError(f"{what} {str(dest)!r}: is a folder, cannot replace it with a file")
     _check_regular(dest, what)

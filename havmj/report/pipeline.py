@@ -268,6 +268,38 @@ _STALE_DESIGN = tuple(f"optimize/{n}" for n in design.OPTIONAL_FILES) + tuple(
 )
 
 
+#: The figures ``render_figures`` draws (file stems): always, and (``OPTIONAL_FIGURES``) with a
+#: robust design or a grip study.
+FIGURES = (
+    "fig2_time_response", "fig3_palm_transmissibility", "fig4_parametric_study",
+    "fig5_relative_transmissibility", "iso10819_bands", "exposure_table", "population", "biodynamics",
+    "pareto_front", "validation_error",
+)  # fmt: skip
+
+
+def job_files(job: str, *, svg: bool = True) -> tuple[str, ...]:
+    """Every file (relative to ``out``) that job ``job`` (``"figures"``, ``"report"`` or ``"demo"``)
+    may write, optional ones included: checked before the job starts (``outputs.check_names``), so
+    that a folder or a special file in the way is refused at once, not at the final move."""
+    from havmj.hand_arm import BUILTIN
+    from havmj.mujoco.builder import SCENES
+
+    formats = ("png", "svg") if svg else ("png",)
+    drawn = tuple(f"{k}.{e}" for k in (*FIGURES, "robust_comparison", "grip_study") for e in formats)
+    if job == "figures":
+        return drawn
+    if job not in ("report", "demo"):
+        raise HavmjError(f"job {job!r}: expected one of figures, report, demo")
+    names = [*(f"figures/{n}" for n in drawn), "report.html"]
+    names += [f"optimize/{n}" for n in (*design.FILES, *design.OPTIONAL_FILES)]
+    if job == "demo":
+        names += [f"mjcf/{n}" for stem in BUILTIN for n in (f"{stem}.xml", SCENES[stem])]
+        names += [f"population/{n}" for n in population.FILES]
+        names += [f"robust/{n}" for n in (*design.FILES, *design.OPTIONAL_FILES)]
+        names.append("hand.rrd")
+    return tuple(names)
+
+
 def _moved(tmp: Path, out: Path) -> tuple[Path, ...]:
     return tuple(out / p.relative_to(tmp) for p in sorted(tmp.rglob("*")) if p.is_file())
 
@@ -308,6 +340,7 @@ def figures(
     """``havmj figures``: every figure into ``out``; with ``extra`` also those of the demo's robust
     design and grip study (which take about a minute more)."""
     t0 = time.perf_counter()
+    outputs.check_names(outputs.check_folder(out), job_files("figures", svg=svg))
     analysis = analyse(step, **(_EXTRA if extra else {}))
     with outputs.output_dir(out, stale=OPTIONAL_FIGURES) as tmp:
         render_figures(tmp, analysis, step, dpi=dpi, svg=svg)
@@ -319,6 +352,7 @@ def report(out: str | Path, step: Step, *, extra: bool = False) -> JobResult:
     """``havmj report``: ``report.html``, ``figures/`` and ``optimize/`` into ``out``; with
     ``extra`` also the demo's robust design and grip study."""
     t0 = time.perf_counter()
+    outputs.check_names(outputs.check_folder(out), job_files("report"))
     analysis = analyse(step, **(_EXTRA if extra else {}))
     with outputs.output_dir(out, stale=_STALE_FIGURES + _STALE_DESIGN) as tmp:
         write_design(analysis.design, tmp / "optimize")
@@ -345,6 +379,7 @@ def demo(
 
     t0 = time.perf_counter()
     out = outputs.check_folder(out)
+    outputs.check_names(out, job_files("demo"))
     with outputs.output_dir(out, stale=_STALE_FIGURES + _STALE_DESIGN) as tmp:
         step("generate the MJCF models (MjSpec) into mjcf/")
         mjcf.write_all(tmp / "mjcf")

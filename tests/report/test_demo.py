@@ -60,6 +60,8 @@ def test_demo_writes_every_output(demo):
     robust = json.loads((out / "robust" / "summary.json").read_text())["robust"]
     assert robust and (out / "robust" / "robust_comparison.png").exists()
     assert {p.relative_to(out).as_posix() for p in demo.files} >= {"report.html", "hand.rrd"}
+    # every file was named up front (checked before the job started)
+    assert {p.relative_to(out).as_posix() for p in demo.files} <= set(pipeline.job_files("demo"))
     assert not list(out.parent.glob(".havmj-tmp-*"))  # no temporary folder left behind
 
 
@@ -90,6 +92,7 @@ def test_figures_command_writes_every_figure(demo, monkeypatch, tmp_path, assert
     monkeypatch.setattr(pipeline, "analyse", analyse)
     assert main(["figures", "--out", str(tmp_path / "f"), "--dpi", "40", "--no-svg", "--extra"]) == 0
     assert sorted(p.stem for p in (tmp_path / "f").iterdir()) == sorted(FIGURES)
+    assert {p.name for p in (tmp_path / "f").iterdir()} <= set(pipeline.job_files("figures", svg=False))
     assert_real_png(tmp_path / "f" / "fig4_parametric_study.png")
     assert asked == [{"robust": pipeline.DEMO_ROBUST, "grip": pipeline.DEMO_GRIP}]
 
