@@ -273,7 +273,7 @@ _STALE_DESIGN = tuple(f"optimize/{n}" for n in design.OPTIONAL_FILES) + tuple(
 FIGURES = (
     "fig2_time_response", "fig3_palm_transmissibility", "fig4_parametric_study",
     "fig5_relative_transmissibility", "iso10819_bands", "exposure_table", "population", "biodynamics",
-    "pareto_front", "validation_error",
+    "response_curve", "pareto_front", "validation_error",
 )  # fmt: skip
 
 

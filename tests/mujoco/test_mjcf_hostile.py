@@ -52,9 +52,7 @@ def test_an_included_device_is_refused_without_reading_it(tmp_path):
     scene = _scene(tmp_path, "/dev/zero", "SCENE.XML")
     code = f"from havmj.mujoco.reader import read\nread({str(scene)!r})"
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
-    done = subprocess.run(
-        [sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=60
-    )
+    done = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=60)
     assert done.returncode == 1
     last = done.stderr.strip().splitlines()[-1]
     assert last.startswith("havmj.errors.HavmjError:") and "<include file='/dev/zero'>" in last
@@ -94,7 +92,7 @@ def test_nested_includes_are_read_by_havmj_from_the_main_files_folder(tmp_path, 
 
 
 def test_a_missing_include_names_its_path(tmp_path):
-    with pytest.raises(HavmjError, match="an <include> names a missing file 'no.xml'") as err:
+    with pytest.raises(HavmjError, match=r"an <include> names a missing file 'no\.xml'") as err:
         mjcf.read(_scene(tmp_path, "no.xml"))
     assert str(tmp_path / "no.xml") in str(err.value) and "malformed" not in str(err.value)
 
@@ -167,7 +165,8 @@ def test_frf_and_modes_read_an_mjcf_file_in_any_case(tmp_path, cli, name):
 )
 def test_an_asset_file_that_is_a_fifo_is_refused_without_waiting(tmp_path, asset, named):
     os.mkfifo(tmp_path / "pipe.stl")
-    (tmp_path / "m.xml").write_text(GLOVED.replace("<worldbody>", f"<asset>{asset}</asset>\n  <worldbody>", 1))
+    text = GLOVED.replace("<worldbody>", f"<asset>{asset}</asset>\n  <worldbody>", 1)
+    (tmp_path / "m.xml").write_text(text)
     done = _havmj("validate", "m.xml", "--freqs", "100", cwd=tmp_path)
     assert done.returncode == 2 and done.stderr.count("\n") == 1, done.stderr
     assert named in done.stderr and "FIFO" in done.stderr

@@ -4,7 +4,9 @@ at the final move. The analysis is replaced by one that fails the test if it is 
 
 from __future__ import annotations
 
+import inspect
 import os
+import re
 
 import pytest
 
@@ -51,7 +53,7 @@ def test_an_obstacle_is_refused_before_any_work(tmp_path, cli, no_work, job, nam
     code, stdout, err = cli(job, "--out", str(out))
     assert code == 2 and stdout == "", err
     assert err.count("\n") == 1 and str(obstacle) in err
-    assert (obstacle.is_dir() if kind == "dir" else obstacle.exists())  # untouched
+    assert obstacle.is_dir() if kind == "dir" else obstacle.exists()  # untouched
 
 
 @pytest.mark.parametrize("job", ["figures", "report", "demo"])
@@ -61,6 +63,7 @@ def test_every_file_a_job_writes_is_named(job):
     names = pipeline.job_files(job)
     assert len(names) == len(set(names))
     figures = {n.removeprefix("figures/") for n in names if job == "figures" or n.startswith("figures/")}
-    stems = {*pipeline.FIGURES, "robust_comparison", "grip_study"}
+    stems = set(re.findall(r'put\(\s*"(\w+)"', inspect.getsource(pipeline.render_figures)))
+    assert stems == {*pipeline.FIGURES, "robust_comparison", "grip_study"}
     assert figures == {f"{k}.{e}" for k in stems for e in ("png", "svg")}
     assert {n.removesuffix(".png") for n in pipeline.job_files(job, svg=False) if job == "figures"} <= stems
