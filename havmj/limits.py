@@ -55,6 +55,9 @@ MAX_NAME_LENGTH = 64
 MAX_INPUT_BYTES = 10_000_000
 #: Most MuJoCo steps one run of an MJCF file as it stands may take (``validate FILE.xml``).
 MAX_FILE_RUN_STEPS = 4_000_000
+#: Longest MuJoCo time step, s: vibration runs take many steps per period of a few Hz and more;
+#: far beyond, a run's window holds no whole step and 3 steps of control delay overflow.
+TIMESTEP_MAX_S = 1.0
 #: Most control-history samples (``nsample``) of one actuator or sensor of an MJCF file: each is two
 #: numbers of the state MuJoCo keeps, and havmj records that state at every step (havmj writes 8).
 MAX_HISTORY_SAMPLES = 100
@@ -165,6 +168,7 @@ LIMITS: tuple[Limit, ...] = (
     Limit("MAX_INPUT_BYTES", MAX_INPUT_BYTES, "bytes", "input files are small", ""),
     Limit("MAX_FILE_RUN_STEPS", MAX_FILE_RUN_STEPS, "steps per run", "an MJCF file runs at its own step",
           "a larger <option timestep> in the file"),
+    Limit("TIMESTEP_MAX_S", TIMESTEP_MAX_S, "s", "a MuJoCo time step of a vibration run", ""),
     Limit("MAX_HISTORY_SAMPLES", MAX_HISTORY_SAMPLES, "samples per actuator or sensor",
           "an MJCF file's nsample: the state recorded at every step holds 2 numbers per sample", ""),
     Limit("FREQ_MAX_HZ", FREQ_MAX_HZ, "Hz", "a lumped model means nothing far above a few kHz; "
@@ -197,6 +201,13 @@ LIMITS: tuple[Limit, ...] = (
     Limit("MEMORY_FRACTION", MEMORY_FRACTION, "of the available memory", "a job that does not fit "
           "cannot finish", ""),
 )  # fmt: skip
+
+
+def check_timestep(value: object, where: str = "timestep") -> float:
+    """A MuJoCo time step in s: a finite number > 0 and at most ``TIMESTEP_MAX_S``, else a one-line
+    ``HavmjError`` naming ``where`` and the value."""
+    return check_number(value, where, "s", high=TIMESTEP_MAX_S)
+
 
 # --- lifting the time limits ---------------------------------------------------------------------
 

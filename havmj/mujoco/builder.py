@@ -79,6 +79,7 @@ from analytics.solvers.static import equilibrium
 from havmj import outputs
 from havmj.errors import HavmjError, check_number, check_path
 from havmj.hand_arm import BUILTIN, DOF_ROLES, GLOVED, model, provenance
+from havmj.limits import check_timestep
 from havmj.mechanism import BASE, GROUND, Body, Mechanism, check_mechanism
 from havmj.mujoco.format import (
     HISTORY_DELAY_STEPS,
@@ -118,7 +119,7 @@ _silence_mujoco_log()
 
 def nice_step(dt: float) -> float:
     """Largest number ``{1, 2, 2.5, 4, 5, 8} x 10^k`` that is <= ``dt`` (s), so file time steps read well."""
-    dt = check_number(dt, "timestep", "s")
+    dt = check_timestep(dt)
     exp = math.floor(math.log10(dt))
     for m in reversed(_NICE):
         if m * 10.0**exp <= dt * (1 + 1e-12):
@@ -428,7 +429,7 @@ def build(mech: Mechanism, *, timestep: float | None = None, provenance: str | N
         raise HavmjError(
             f"provenance: expected text saying where the numbers come from, got {provenance!r:.60}"
         )
-    dt = default_timestep(mech) if timestep is None else check_number(timestep, "timestep", "s")
+    dt = default_timestep(mech) if timestep is None else check_timestep(timestep)
     spec = mujoco.MjSpec()
     spec.modelname = mech.name
     spec.comment = _header(mech, provenance, dt)

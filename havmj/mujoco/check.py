@@ -44,7 +44,7 @@ from analytics.solvers.hbm import check_frequencies, frequency_response
 from analytics.solvers.modal import fastest_rate, modes
 from havmj import outputs
 from havmj.errors import HavmjError, check_number
-from havmj.limits import MAX_FILE_RUN_STEPS, MAX_MUJOCO_SECONDS, check_time, step_seconds
+from havmj.limits import MAX_FILE_RUN_STEPS, MAX_MUJOCO_SECONDS, check_time, check_timestep, step_seconds
 from havmj.mechanism import Mechanism, read_input
 from havmj.mujoco.builder import nice_step
 from havmj.mujoco.planning import plan
@@ -588,7 +588,7 @@ def fixed_text(source: str | Path, timestep: float, integrator: str | None = Non
     ``<option integrator>`` to ``integrator``, e.g. ``"RK4"``, if given) and every base actuator given
     havmj's control history (``nsample="8" interp="cubic" delay="3 steps"``), nothing else changed.
     The edit is checked against the same change made through ``MjSpec``."""
-    dt = check_number(timestep, "timestep", "s")
+    dt = check_timestep(timestep)
     code = None if integrator is None else integrator_code(integrator)
     f = inspect(source)
     where = f"MJCF {str(source)!r}"

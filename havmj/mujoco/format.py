@@ -20,7 +20,8 @@ from typing import TypeVar
 import mujoco
 import numpy as np
 
-from havmj.errors import HavmjError, check_number
+from havmj.errors import HavmjError
+from havmj.limits import check_timestep
 from havmj.mechanism import Mechanism
 
 #: Control-history samples per actuator and the delay in steps (cubic interpolation needs the
@@ -134,7 +135,7 @@ class MjcfModel:
 
     def set_timestep(self, dt: float) -> None:
         """Change the time step (s) and the control-history delay with it; recompile afterwards."""
-        dt = check_number(dt, "timestep", "s")
+        dt = check_timestep(dt)
         self.spec.option.timestep = dt
         if not self.scale_delay:
             return

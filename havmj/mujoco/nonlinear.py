@@ -15,7 +15,7 @@ from mujoco import rollout
 from analytics.solvers.hbm import check_frequencies
 from analytics.solvers.modal import modes
 from havmj.errors import HavmjError, check_integer, check_number
-from havmj.limits import check_mujoco
+from havmj.limits import check_mujoco, check_timestep
 from havmj.mechanism import Mechanism
 from havmj.mujoco.builder import default_timestep, nice_step
 from havmj.mujoco.excitation import Multisine
@@ -126,7 +126,7 @@ def harmonic_steady_state(
     check_integer(periods, "periods", 1)
     check_integer(threads, "threads", 1)
     if timestep is not None:
-        check_number(timestep, "timestep", "s")
+        check_timestep(timestep)
     eq = equilibrium(mech)
     sigma = modes(eq.tangent).slowest_decay_rate
     t_settle = settling_time(sigma, tolerance)

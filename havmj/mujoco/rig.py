@@ -36,6 +36,7 @@ from analytics.solvers.biodynamics import HANDLE, SIDES
 from analytics.solvers.hbm import check_frequencies
 from analytics.solvers.modal import modes
 from havmj.errors import HavmjError, check_number
+from havmj.limits import check_timestep
 from havmj.mechanism import BASE, RESERVED, Link, Mechanism, check_mechanism
 from havmj.mujoco.builder import build, default_timestep
 from havmj.mujoco.excitation import Multisine
@@ -134,7 +135,7 @@ def rig(mech: Mechanism, *, riding: Mapping[str, float] | None = None, timestep:
         if key not in SIDES:
             raise HavmjError(f"riding: location must be 'fingers' or 'palm', got {key!r:.60}")
         ride[key] = check_number(value, f"riding: {key}", "kg", positive=False)
-    dt = default_timestep(hand) if timestep is None else check_number(timestep, "timestep", "s")
+    dt = default_timestep(hand) if timestep is None else check_timestep(timestep)
     mjm = build(
         hand, timestep=dt, provenance=f"virtual test rig of {mech.name}: the handle motion prescribed"
     )

@@ -19,7 +19,7 @@ from mujoco import rollout
 
 from analytics.solvers.modal import fastest_rate
 from havmj.errors import HavmjError, check_number
-from havmj.limits import check_memory, check_mujoco
+from havmj.limits import check_memory, check_mujoco, check_timestep
 from havmj.mechanism import Mechanism
 from havmj.mujoco.builder import build, default_timestep
 from havmj.mujoco.excitation import Excitation, Multisine
@@ -130,7 +130,7 @@ class Simulator:
         if isinstance(mech, MjcfModel):
             self.mjcf: MjcfModel = mech
             if timestep is not None:
-                self.mjcf.set_timestep(check_number(timestep, "timestep", "s"))
+                self.mjcf.set_timestep(check_timestep(timestep))
         else:
             self.mjcf = build(mech, timestep=timestep)
         self.mechanism = self.mjcf.mechanism
@@ -140,7 +140,7 @@ class Simulator:
 
     def model(self, timestep: float | None = None) -> mujoco.MjModel:
         """The compiled model with time step ``timestep`` s (default: the spec's)."""
-        dt = self.mjcf.timestep if timestep is None else check_number(timestep, "timestep", "s")
+        dt = self.mjcf.timestep if timestep is None else check_timestep(timestep)
         if dt not in self._compiled:
             self.mjcf.set_timestep(dt)
             self._compiled[dt] = self.mjcf.compile()

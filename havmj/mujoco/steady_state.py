@@ -30,7 +30,7 @@ from threadpoolctl import threadpool_limits
 from analytics.solvers.hbm import check_frequencies
 from analytics.solvers.modal import fastest_rate, modes
 from havmj.errors import HavmjError, check_number
-from havmj.limits import SYNTH_SECONDS, check_mujoco
+from havmj.limits import SYNTH_SECONDS, check_mujoco, check_timestep
 from havmj.mechanism import Mechanism
 from havmj.mujoco.excitation import Multisine
 from havmj.mujoco.harmonics import FIT_SAMPLES_PER_PERIOD, fit_periodic
@@ -226,7 +226,7 @@ def _check_settings(freq_hz, method: str, timestep, tolerance, max_window) -> np
         raise HavmjError(f"tolerance: the remaining transient fraction must be in (0, 1), got {tolerance!r}")
     check_number(max_window, "max_window", "s")
     if timestep is not None:
-        check_number(timestep, "timestep", "s")
+        check_timestep(timestep)
     return f_in
 
 

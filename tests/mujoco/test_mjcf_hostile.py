@@ -7,6 +7,7 @@ hang (MuJoCo opens the FIFO and waits for a writer) or read until the memory is 
 from __future__ import annotations
 
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -170,3 +171,19 @@ def test_an_asset_file_that_is_a_fifo_is_refused_without_waiting(tmp_path, asset
     done = _havmj("validate", "m.xml", "--freqs", "100", cwd=tmp_path)
     assert done.returncode == 2 and done.stderr.count("\n") == 1, done.stderr
     assert named in done.stderr and "FIFO" in done.stderr
+
+
+@pytest.mark.parametrize(
+    "argv",
+    [
+        ("validate", "gloved", "--freqs", "100", "--timestep", "1e308"),  # was exit 3 (ZeroDivisionError)
+        ("mjcf", "gloved", "--timestep", "1e308"),  # wrote delay="0" (3 steps overflowed)
+        ("validate", "FILE", "--freqs", "100"),  # <option timestep="1e308">: was exit 3
+    ],
+)
+def test_a_time_step_beyond_the_limit_is_refused(tmp_path, cli, argv):
+    path = tmp_path / "big.xml"
+    path.write_text(re.sub(r'timestep="[^"]*"', 'timestep="1e308"', GLOVED, count=1))
+    code, out, err = cli(*(str(path) if a == "FILE" else a for a in argv))
+    assert code == 2 and out == "" and err.count("\n") == 1, err
+    assert "1e+308" in err and f"limit of {limits.TIMESTEP_MAX_S:g} s" in err
