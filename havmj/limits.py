@@ -57,7 +57,7 @@ MAX_INPUT_BYTES = 10_000_000
 MAX_FILE_RUN_STEPS = 4_000_000
 #: Longest MuJoCo time step, s: vibration runs take many steps per period of a few Hz and more;
 #: far beyond, a run's window holds no whole step and 3 steps of control delay overflow.
-TIMESTEP_MAX_S = 1.0
+MAX_TIMESTEP_S = 1.0
 #: Most control-history samples (``nsample``) of one actuator or sensor of an MJCF file: each is two
 #: numbers of the state MuJoCo keeps, and havmj records that state at every step (havmj writes 8).
 MAX_HISTORY_SAMPLES = 100
@@ -168,7 +168,7 @@ LIMITS: tuple[Limit, ...] = (
     Limit("MAX_INPUT_BYTES", MAX_INPUT_BYTES, "bytes", "input files are small", ""),
     Limit("MAX_FILE_RUN_STEPS", MAX_FILE_RUN_STEPS, "steps per run", "an MJCF file runs at its own step",
           "a larger <option timestep> in the file"),
-    Limit("TIMESTEP_MAX_S", TIMESTEP_MAX_S, "s", "a MuJoCo time step of a vibration run", ""),
+    Limit("MAX_TIMESTEP_S", MAX_TIMESTEP_S, "s", "a MuJoCo time step of a vibration run", ""),
     Limit("MAX_HISTORY_SAMPLES", MAX_HISTORY_SAMPLES, "samples per actuator or sensor",
           "an MJCF file's nsample: the state recorded at every step holds 2 numbers per sample", ""),
     Limit("FREQ_MAX_HZ", FREQ_MAX_HZ, "Hz", "a lumped model means nothing far above a few kHz; "
@@ -204,9 +204,9 @@ LIMITS: tuple[Limit, ...] = (
 
 
 def check_timestep(value: object, where: str = "timestep") -> float:
-    """A MuJoCo time step in s: a finite number > 0 and at most ``TIMESTEP_MAX_S``, else a one-line
+    """A MuJoCo time step in s: a finite number > 0 and at most ``MAX_TIMESTEP_S``, else a one-line
     ``HavmjError`` naming ``where`` and the value."""
-    return check_number(value, where, "s", high=TIMESTEP_MAX_S)
+    return check_number(value, where, "s", high=MAX_TIMESTEP_S)
 
 
 # --- lifting the time limits ---------------------------------------------------------------------

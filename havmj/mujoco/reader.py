@@ -76,7 +76,7 @@ import numpy as np
 
 from havmj import outputs
 from havmj.errors import HavmjError, check_path
-from havmj.limits import MAX_HISTORY_SAMPLES, MAX_INPUT_BYTES, MAX_NAME_LENGTH, TIMESTEP_MAX_S, check_memory
+from havmj.limits import MAX_HISTORY_SAMPLES, MAX_INPUT_BYTES, MAX_NAME_LENGTH, MAX_TIMESTEP_S, check_memory
 from havmj.mechanism import (
     BASE,
     GROUND,
@@ -487,8 +487,8 @@ class _Reader:
             raise self.fail("has no body besides the world")
         if not (math.isfinite(opt.timestep) and opt.timestep > 0):
             raise self.fail(f"option timestep={opt.timestep:g}: must be a finite number > 0 s")
-        if opt.timestep > TIMESTEP_MAX_S:
-            raise self.fail(f"option timestep={opt.timestep:g}: above havmj's limit of {TIMESTEP_MAX_S:g} s")
+        if opt.timestep > MAX_TIMESTEP_S:
+            raise self.fail(f"option timestep={opt.timestep:g}: above havmj's limit of {MAX_TIMESTEP_S:g} s")
         dis = int(opt.disableflags)
         if np.any(opt.gravity != 0) and not dis & _DSBL.mjDSBL_GRAVITY:
             g = " ".join(f"{v:g}" for v in opt.gravity)

@@ -186,4 +186,4 @@ def test_a_time_step_beyond_the_limit_is_refused(tmp_path, cli, argv):
     path.write_text(re.sub(r'timestep="[^"]*"', 'timestep="1e308"', GLOVED, count=1))
     code, out, err = cli(*(str(path) if a == "FILE" else a for a in argv))
     assert code == 2 and out == "" and err.count("\n") == 1, err
-    assert "1e+308" in err and f"limit of {limits.TIMESTEP_MAX_S:g} s" in err
+    assert "1e+308" in err and f"limit of {limits.MAX_TIMESTEP_S:g} s" in err
