@@ -24,11 +24,15 @@ def bar(description: str, total: int, *, quiet: bool = False) -> Iterator[Callab
         TimeElapsedColumn(),
         TextColumn("{task.fields[status]}"),
     )
-    with Progress(*columns, console=Console(stderr=True), transient=False) as p:
-        task = p.add_task(description, total=total, status="")
+    # drawn from the first update on: a job refused before its first step prints its one line only
+    with contextlib.ExitStack() as stack:
+        drawn: list = []
 
         def update(done: int, status: str = "") -> None:
-            p.update(task, completed=done, status=status)
+            if not drawn:
+                p = stack.enter_context(Progress(*columns, console=Console(stderr=True), transient=False))
+                drawn.extend((p, p.add_task(description, total=total, status="")))
+            drawn[0].update(drawn[1], completed=done, status=status)
 
         yield update
 
