@@ -30,12 +30,12 @@ from threadpoolctl import threadpool_limits
 from analytics.solvers.hbm import check_frequencies
 from analytics.solvers.modal import fastest_rate, modes
 from havmj.errors import HavmjError, check_number
-from havmj.limits import SYNTH_SECONDS, check_mujoco
+from havmj.limits import SYNTH_SECONDS, check_mujoco, check_timestep
 from havmj.mechanism import Mechanism
 from havmj.mujoco.excitation import Multisine
 from havmj.mujoco.harmonics import FIT_SAMPLES_PER_PERIOD, fit_periodic
 from havmj.mujoco.planning import MAX_WINDOW, periodic, plan, run_step, settled_steps
-from havmj.mujoco.simulator import STATE, Simulator, pack, start, unstable
+from havmj.mujoco.simulator import STATE, Simulator, check_states, pack, start, unstable
 from havmj.mujoco.transient import TRANSIENT_EXTRA, TRANSIENT_RESIDUAL, remove_free_response, step_modes
 from havmj.signals import fit_harmonics, settling_time
 
@@ -226,7 +226,7 @@ def _check_settings(freq_hz, method: str, timestep, tolerance, max_window) -> np
         raise HavmjError(f"tolerance: the remaining transient fraction must be in (0, 1), got {tolerance!r}")
     check_number(max_window, "max_window", "s")
     if timestep is not None:
-        check_number(timestep, "timestep", "s")
+        check_timestep(timestep)
     return f_in
 
 
@@ -440,6 +440,7 @@ class _Batch:
                 x0.append(x)
                 u.append(controls[key])
             models = [m for m, _, _ in built]
+            check_states(models[0], len(models), n_steps)
             datas = [mujoco.MjData(models[0]) for _ in range(threads)]  # one per pool thread
             call = pool.rollout if pool is not None else rollout.rollout
             states, _ = call(models, datas, np.array(x0), np.array(u))
