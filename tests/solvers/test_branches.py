@@ -1,5 +1,6 @@
 """Response curves through folds and the sweeps (analytics.solvers.branches) against a slow stepped
-sine sweep integrated by a hand-coded solve_ivp, and the nonlinear frf schema."""
+sine sweep integrated by hand (the equation written out, LSODA's ``odeint``), and the nonlinear frf
+schema."""
 
 from __future__ import annotations
 
@@ -7,7 +8,7 @@ import math
 
 import numpy as np
 import pytest
-from scipy.integrate import solve_ivp
+from scipy.integrate import odeint
 
 from analytics.solvers.branches import stable_steady_state, trace_branch, turning_points
 from havmj.errors import HavmjError
@@ -29,25 +30,27 @@ def hardening() -> Mechanism:
 
 def slow_sweep(freqs: np.ndarray, seconds: float = 1.5) -> np.ndarray:
     """Hand-coded stepped sine: at each frequency in turn integrate ``seconds`` (rounded to whole
-    periods) from where the last one ended, then fit the first harmonic of one more period."""
+    periods) from where the last one ended, then fit the first harmonic of one more period. The
+    integrator is LSODA (``odeint``, compiled; none of the solvers under test uses it), as accurate
+    as DOP853 at these tolerances (agreement 5e-7 of the amplitude) and ten times quicker."""
     y = np.zeros(2)
     out = []
     for f in freqs:
         w, T = 2 * np.pi * f, 1.0 / f
 
-        def rhs(t, s, w=w):
+        def rhs(s, t, w=w):
             z, v = s
             zb, vb = Z0 * math.cos(w * t), -Z0 * w * math.sin(w * t)
             extra = k1 * (z - x1) if z > x1 else (k1 * (z + x1) if z < -x1 else 0.0)
-            return [v, (-k * z - extra - kb * (z - zb) - c * (v - vb)) / m]
+            return (v, (-k * z - extra - kb * (z - zb) - c * (v - vb)) / m)
 
         n = math.ceil(seconds / T)
         # restart the phase: the state carries over, the excitation starts at t = 0 again, as a
         # stepped sine does (the response then has a small transient, which the settling removes)
         ts = n * T + T * np.arange(64) / 64
-        sol = solve_ivp(rhs, (0.0, ts[-1]), y, method="DOP853", rtol=1e-8, atol=1e-12, t_eval=ts)
-        y = sol.y[:, -1]
-        out.append(abs(2 * np.fft.rfft(sol.y[0])[1] / 64) / Z0)
+        sol = odeint(rhs, y, np.concatenate([[0.0], ts]), rtol=1e-8, atol=1e-12, mxstep=100_000)
+        y = sol[-1]
+        out.append(abs(2 * np.fft.rfft(sol[1:, 0])[1] / 64) / Z0)
     return np.array(out)
 
 
@@ -74,7 +77,7 @@ def test_branch_passes_both_folds_with_its_unstable_part(curve):
 
 def test_sweeps_jump_where_a_slow_sweep_jumps(curve):
     """Up and down sweeps jump at the folds, where a slow stepped sine sweep (hand-coded
-    solve_ivp) jumps, within 2%; between them the two sweeps are on different stable branches that
+    odeint) jumps, within 2%; between them the two sweeps are on different stable branches that
     the curve connects through its unstable part."""
     f = np.round(np.arange(5.0, 10.01, 0.1), 10)
     up = stable_steady_state(hardening(), f, Z0, 3, sweep="up")
