@@ -164,6 +164,9 @@ class _Piecewise:
         self.offset = offset
         self.F0 = mech.static_force() - self.K @ offset
         lo, hi = self.st.bounds
+        # the force law's arrays once (acceleration runs thousands of times a period): the same
+        # operations as ``Stiffening.force`` and ``Contacts.release``, in the same order
+        self._law = (self.st.G.T, self.st.G, self.st.beta, np.asarray(self.st.k, float), lo, hi)
         # switch rows: g = a . [u, v] + p zb + q vb - level (u the motion about ``offset``)
         rows = []
         for b in range(self.st.n_branch):
@@ -184,13 +187,19 @@ class _Piecewise:
         return self.z0 * c, -self.z0 * self.w * s, -self.z0 * self.w**2 * c
 
     def acceleration(self, t: float, u: np.ndarray, v: np.ndarray) -> np.ndarray:
-        zb, vb, _ = self.base(t)
+        c, s = math.cos(self.w * t), math.sin(self.w * t)
+        zb, vb = self.z0 * c, -self.z0 * self.w * s
         z = self.offset + u
-        f = self.F0 + self.kb * zb + self.cb * vb - self.K @ u - self.C @ v - self.st.force(z, zb)
-        if self.ct.n_contact:
-            e = self.ct.G @ z + self.ct.beta * zb
-            de = self.ct.G @ v + self.ct.beta * vb
-            f = f - self.ct.release(self.ct.kelvin_voigt(e, de)) @ self.ct.G
+        GT, G, beta, k, lo, hi = self._law
+        eb = z @ GT + zb * beta  # Stiffening.elongation, branch_force and force written out
+        fs = (k * (eb - np.minimum(np.maximum(eb, lo), hi))) @ G
+        f = self.F0 + self.kb * zb + self.cb * vb - self.K @ u - self.C @ v - fs
+        ct = self.ct
+        if ct.n_contact:
+            e = ct.G @ z + ct.beta * zb
+            de = ct.G @ v + ct.beta * vb
+            kv = ct.k * e + ct.c * de
+            f = f - np.where(ct.sign * kv < 0, -kv, 0.0) @ ct.G  # Contacts.release
         return self.Minv * f
 
     def switches(self, t: float, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
