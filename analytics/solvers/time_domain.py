@@ -76,7 +76,7 @@ def steady_state(
     *,
     method: str = "shooting",
     tolerance: float = 1e-9,
-    periods: int = 4,
+    periods: int | None = None,
     samples_per_period: int = 32,
     rtol: float = 1e-11,
     atol: float = 1e-14,
@@ -86,10 +86,13 @@ def steady_state(
     ``method`` is ``"shooting"`` or ``"settle"`` (see the module docstring); ``tolerance`` is the
     settle method's remaining transient, ``ln(1/tolerance) / sigma_min`` s of settling with
     ``sigma_min`` the slowest decay rate (1/s). The fit covers ``periods`` whole periods sampled
-    ``samples_per_period`` times each.
+    ``samples_per_period`` times each (default: one for ``"shooting"``, whose orbit is periodic, so
+    more periods fit the same amplitudes, to 1e-12, at that many times the cost; four for ``"settle"``).
     """
     s = as_system(system)
     freq_hz = check_number(freq_hz, "frequency", "Hz")
+    if periods is None:
+        periods = 1 if method == "shooting" else 4
     period = 1.0 / freq_hz
     n2 = 2 * s.n_dof
     A, u = _forcing(s, freq_hz)

@@ -27,13 +27,11 @@ def rel_err(a, b):
 @pytest.mark.parametrize("name", ["bare", "gloved"])
 @pytest.mark.parametrize("params", ["table1", "paper-optimum"])
 def test_hbm_matches_solve_ivp_from_rest(name, params):
-    """Paper Fig. 2's check: the time integration's steady state equals HBM to 1e-6 (every DOF).
-    The shooting's orbit is periodic, so one period of it is fitted (the default four cost four
-    times the integration at 1 Hz and fit the same amplitudes)."""
+    """Paper Fig. 2's check: the time integration's steady state equals HBM to 1e-6 (every DOF)."""
     mech = model(name, params)
     H = frequency_response(mech, FREQS).response
     for j, f in enumerate(FREQS):
-        Z = steady_state(mech, f, periods=1)
+        Z = steady_state(mech, f)
         assert rel_err(Z, H[j]).max() < 1e-6, (name, params, f)
 
 
