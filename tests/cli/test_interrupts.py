@@ -32,6 +32,8 @@ pipeline.design.run = lambda settings=None, **kw: real_run(OptimizeSettings(pop=
 pipeline.POPULATION_HANDS = 300
 pipeline.DEFAULT_FREQS_HZ = pipeline.np.array([5.0, 10.0, 15.0, 20.0])
 pipeline.SPARSE_HZ = pipeline.np.array([10.0, 50.8])
+real_responses = pipeline.fig.time_response_data
+pipeline.fig.time_response_data = lambda mechanisms, **kw: real_responses(mechanisms, duration=0.05)
 """
 LOCAL_CLUSTER = "import havmj.design.population as P\nP.LOCAL_CLUSTER_ABOVE_S = 0.0\n"
 

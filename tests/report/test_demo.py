@@ -82,19 +82,34 @@ def test_figures_are_real_pictures(demo, name, assert_real_png):
 
 def test_figures_command_writes_every_figure(demo, monkeypatch, tmp_path, assert_real_png):
     """``havmj figures`` renders from the same analysis (shared with the demo here); ``--extra`` asks
-    for the demo's robust design and grip study."""
-    asked = []
+    for the demo's robust design and grip study. The rendering is the demo's (``render_figures``
+    with the same analysis, checked above): here it is asked for at ``--dpi`` without SVG, and its
+    files are the demo's PNGs, which the command moves into ``--out``."""
+    import shutil
+    from pathlib import Path
+
+    asked, rendered = [], []
 
     def analyse(step, **kw):
         asked.append(kw)
         return demo.analysis
 
+    def render_as_the_demo(out, analysis, step, **kw):
+        assert analysis is demo.analysis
+        rendered.append(kw)
+        made = {}
+        for png in sorted((demo.out / "figures").glob("*.png")):
+            made[png.stem] = (Path(shutil.copy(png, out / png.name)), png.stem)
+        return made
+
     monkeypatch.setattr(pipeline, "analyse", analyse)
+    monkeypatch.setattr(pipeline, "render_figures", render_as_the_demo)
     assert main(["figures", "--out", str(tmp_path / "f"), "--dpi", "40", "--no-svg", "--extra"]) == 0
     assert sorted(p.stem for p in (tmp_path / "f").iterdir()) == sorted(FIGURES)
     assert {p.name for p in (tmp_path / "f").iterdir()} <= set(pipeline.job_files("figures", svg=False))
     assert_real_png(tmp_path / "f" / "fig4_parametric_study.png")
     assert asked == [{"robust": pipeline.DEMO_ROBUST, "grip": pipeline.DEMO_GRIP}]
+    assert rendered == [{"dpi": 40.0, "svg": False}]
 
 
 def test_report_command_writes_report_figures_and_front(demo, monkeypatch, tmp_path):

@@ -36,8 +36,8 @@ def test_relative_data_matches_the_solver():
         lambda: figures.plot_curves(
             figures.palm_transmissibility_data(freq_hz=np.geomspace(1, 500, 60)), "Fig. 3"
         ),
-        lambda: figures.plot_parametric_study(
-            figures.parametric_study(n_values=3, freq_hz=np.geomspace(1, 500, 60))
+        lambda: figures.plot_parametric_study(  # four panels (two left empty); all nine: the demo
+            figures.parametric_study(("mg1", "k4", "k6", "c6"), n_values=3, freq_hz=np.geomspace(1, 500, 60))
         ),
         lambda: figures.plot_relative(figures.relative_data({"Table 1": {}}, np.linspace(1, 500, 60))),
     ],
