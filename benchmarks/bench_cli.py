@@ -35,7 +35,21 @@ COMMANDS = {
     "havmj models": [sys.executable, "-m", "havmj", "models"],
     "havmj frf gloved --fmax -1 (refused)": [sys.executable, "-m", "havmj", "frf", "gloved", "--fmax", "-1"],
     "havmj frf nosuch (refused)": [sys.executable, "-m", "havmj", "frf", "nosuch"],
-}
+    "havmj optimize --help": [sys.executable, "-m", "havmj", "optimize", "--help"],
+    "havmj optimize --pop 0 (refused)": [sys.executable, "-m", "havmj", "optimize", "--pop", "0"],
+    "havmj population --n 0 (refused)": [sys.executable, "-m", "havmj", "population", "--n", "0"],
+    "havmj iso10819 --level nan (refused)": [sys.executable, "-m", "havmj", "iso10819", "--level", "nan"],
+    "havmj exposure --hours -1 (refused)": [
+        sys.executable, "-m", "havmj", "exposure", "--tool", "grinder-illustrative", "--hours", "-1",
+    ],
+    "havmj fit --data missing.csv (refused)": [
+        sys.executable, "-m", "havmj", "fit", "gloved", "--data", "missing.csv", "--free", "k2",
+    ],
+    "havmj validate missing.xml (refused)": [sys.executable, "-m", "havmj", "validate", "missing.xml"],
+    "havmj record --sweep bad (refused)": [
+        sys.executable, "-m", "havmj", "record", "gloved", "--sweep", "bad", "--out", "never-written.rrd",
+    ],
+}  # fmt: skip
 #: The commands the target applies to.
 TARGETED = tuple(name for name in COMMANDS if name.startswith("havmj"))
 
@@ -65,7 +79,7 @@ def _round(title: str, env: dict[str, str]) -> None:
         if name in TARGETED:
             verdict = "  within target" if seconds < TARGET_S else f"  ABOVE the {TARGET_S:g} s target"
         best = min(times[name])
-        print(f"  {name:40s} {seconds:7.3f} s  x{seconds / base:5.1f}  (best {best:.3f} s){verdict}")
+        print(f"  {name:44s} {seconds:7.3f} s  x{seconds / base:5.1f}  (best {best:.3f} s){verdict}")
     above_base = max(median[n] for n in TARGETED) - base
     print(f"  slowest targeted command: {above_base:.3f} s above '{BASELINE}'")
 

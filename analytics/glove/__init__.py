@@ -3,6 +3,7 @@ read from the model, the Pareto optimisation, the robust problem and the grip st
 
 Modules, in import order (each imports only those above it, and only lower wings):
 
+- ``options``: the defaults, choices and cheap checks the parsers need, in plain Python (no numpy);
 - ``bounds``: box bounds on the 14 glove parameters of the optimisation;
 - ``iec_61260_1_2014``: one-third-octave bands (IEC 61260-1:2014);
 - ``iso_8041_1_2017``: the hand-arm frequency weighting W_h (ISO 8041-1:2017);
@@ -19,6 +20,7 @@ Modules, in import order (each imports only those above it, and only lower wings
 from havmj._imports import lazy_exports
 
 _EXPORTS = {
+    "options": ["OptimizeOptions", "OPTIMIZE_DEFAULTS"],
     "bounds": ["Bounds", "paper_bounds", "bounds_from_dict", "load_bounds"],
     "iec_61260_1_2014": ["FITTED_UP_TO_HZ", "NOMINAL_HZ", "Bands", "band_number", "bands", "span_mask"],
     "iso_8041_1_2017": ["w_h_polynomials", "w_h"],

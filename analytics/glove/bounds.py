@@ -10,6 +10,7 @@ from typing import Any
 
 import numpy as np
 
+from analytics.glove.options import BOUNDS_HELP  # noqa: F401  (re-exported)
 from havmj.errors import HavmjError, check_number
 from havmj.hand_arm import GLOVE_LOWER, GLOVE_PARAMETERS, GLOVE_UPPER, unit
 from havmj.limits import DAMPING_MIN_N_S_PER_M, STIFFNESS_MIN_N_PER_M
@@ -19,17 +20,6 @@ from havmj.mechanism import DAMPING_MAX_N_S_PER_M, MASS_LIMITS_KG, STIFFNESS_MAX
 VALUE_LIMITS = {"kg": MASS_LIMITS_KG[1], "N/m": STIFFNESS_MAX_N_PER_M, "N s/m": DAMPING_MAX_N_S_PER_M}
 #: Smallest nonzero stiffness and damping a design may take (a link's limits, ``havmj.limits``).
 NONZERO_MIN = {"N/m": STIFFNESS_MIN_N_PER_M, "N s/m": DAMPING_MIN_N_S_PER_M}
-
-
-BOUNDS_HELP = """\
-Bounds file (TOML): one entry per glove parameter to change, 'name = [lower, upper]' in SI units
-(masses mg1..mg6 in kg, stiffnesses k4..k7 in N/m, dampings c4..c7 in N s/m); parameters not listed
-keep the paper's bounds. Values must be finite and >= 0 with lower <= upper (lower == upper fixes
-the parameter), and at most havmj's limits (1e6 kg, 1e12 N/m, 1e9 N s/m); a stiffness or damping
-range is [0, 0] (none) or starts at 1e-9 or more. Example:
-    mg5 = [0.0, 0.0]        # no glove mass on the handle side
-    k4 = [1e5, 5e5]         # N/m
-"""
 
 
 @dataclass(frozen=True)

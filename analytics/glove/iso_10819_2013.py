@@ -38,21 +38,13 @@ from typing import Any
 import numpy as np
 
 from analytics.glove.iec_61260_1_2014 import FITTED_UP_TO_HZ, Bands, bands, span_mask
+from analytics.glove.options import EXTRAPOLATION_CAVEAT, MODEL_CAVEAT
 from analytics.solvers.fast_response import output_magnitude
 from analytics.solvers.hbm import check_batches, frequency_response
 from havmj import outputs
 from havmj.errors import HavmjError, check_integer
 from havmj.hand_arm import BARE, GLOVED, parameters
 from havmj.mechanism import Mechanism, SystemMatrices, as_system, role_dof
-
-MODEL_CAVEAT = (
-    "Model-based estimate from the paper's lumped hand-arm model, not a laboratory measurement "
-    "or a certification (ISO 10819 and ISO 5349 prescribe measurements)."
-)
-EXTRAPOLATION_CAVEAT = (
-    "Above 500 Hz the model is extrapolated: the paper's models were fitted to data up to 500 Hz, "
-    "so the bands 630-1250 Hz (4 of TR_H's 9) are extrapolation."
-)
 
 #: The 18 ISO 10819 bands, 25-1250 Hz.
 ISO10819_BANDS = bands(25.0, 1250.0)

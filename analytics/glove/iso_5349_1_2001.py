@@ -14,7 +14,6 @@ import io
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
-from importlib import resources
 from pathlib import Path
 from typing import Any
 
@@ -28,6 +27,7 @@ from analytics.glove.iso_10819_2013 import (
     NODES_PER_BAND,
     band_transmissibility,
 )
+from analytics.glove.options import builtin_tools, check_hours, tool_source, tools_dir  # noqa: F401
 from havmj.errors import HavmjError, check_number, check_path, parse_float
 from havmj.hand_arm import GLOVED, parameters
 from havmj.limits import MAX_TOOL_ACCEL_M_S2, TOOL_A_HW_MIN_M_S2
@@ -42,17 +42,6 @@ TOOL_BANDS = bands(6.3, 1250.0)
 EU_ACTION_VALUE, EU_LIMIT_VALUE = 2.5, 5.0
 #: Header of a tool spectrum CSV file.
 TOOL_COLUMNS = ("band_hz", "accel_m_s2")
-
-
-def tools_dir() -> Path:
-    """The folder of the built-in example spectra (``havmj/data/tools``, installed with havmj)."""
-    return Path(str(resources.files("havmj") / "data" / "tools"))
-
-
-def builtin_tools() -> dict[str, Path]:
-    """The built-in example spectra by name (file stem). They are illustrative shapes, not
-    measurements (``havmj/data/tools/README.md``)."""
-    return {p.stem: p for p in sorted(tools_dir().glob("*.csv"))}
 
 
 @dataclass(frozen=True)
@@ -130,33 +119,11 @@ def _float(text: str, where: str, unit: str) -> float:
 
 def tool_spectrum(tool: str | Path) -> ToolSpectrum:
     """A built-in example spectrum by name (see :func:`builtin_tools`), or a CSV file."""
-    known = builtin_tools()
-    if not isinstance(tool, (str, Path)):
-        raise HavmjError(f"tool: expected a built-in tool name or a CSV path, got {tool!r:.60}")
-    if str(tool) in known:
-        return read_tool_spectrum(known[str(tool)], str(tool), illustrative=True)
-    p = check_path(tool, "tool")
-    if p.exists() or p.suffix.lower() == ".csv":
-        return read_tool_spectrum(p, str(tool))
-    raise HavmjError(
-        f"tool: unknown tool {str(tool)!r} (built-in illustrative spectra: {', '.join(known)}; "
-        "or a CSV file band_hz,accel_m_s2)"
-    )
+    path, name, illustrative = tool_source(tool)
+    return read_tool_spectrum(path, name, illustrative=illustrative)
 
 
 # --- exposure -------------------------------------------------------------------------------------
-def check_hours(hours: object) -> float:
-    """Daily exposure time in hours: a finite number > 0 and <= 24 (a string is parsed)."""
-    value = _float(hours.strip(), "hours", "h") if isinstance(hours, str) else hours
-    try:
-        h = check_number(value, "hours", "h", positive=True)
-    except HavmjError:
-        raise HavmjError(f"hours: must be a finite number > 0 h, got {hours!r}") from None
-    if h > 24:
-        raise HavmjError(f"hours: a daily exposure time must be <= 24 h, got {hours!r}")
-    return h
-
-
 @dataclass(frozen=True)
 class Exposure:
     """W_h-weighted acceleration and daily exposure of a tool, without and with the glove.

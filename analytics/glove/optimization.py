@@ -47,6 +47,18 @@ from analytics.glove.iso_10819_2013 import (
     passes_iso10819,
 )
 from analytics.glove.iso_fast import FastIso
+from analytics.glove.options import (  # noqa: F401  (re-exported: the names' old home)
+    ALGORITHMS,
+    AREAS,
+    EXPOSURE,
+    HOLDOUT_HANDS,
+    ISO_FIGURES,
+    OBJECTIVE_KINDS,
+    OBJECTIVES,
+    ROBUST_HANDS,
+    OptimizeOptions,
+    parse_objectives,
+)
 from analytics.solvers.fast_response import output_integrals, output_magnitude
 from analytics.solvers.hbm import (
     FINGER,
@@ -58,7 +70,7 @@ from analytics.solvers.hbm import (
     trapezoid_weights,
 )
 from analytics.solvers.modal import modes
-from havmj.errors import HavmjError, check_integer, check_number
+from havmj.errors import HavmjError
 from havmj.hand_arm import (
     BARE,
     GLOVE_PARAMETERS,
@@ -70,23 +82,10 @@ from havmj.hand_arm import (
 from havmj.limits import (
     EVALUATION_SECONDS,
     MAX_OPTIMIZE_SECONDS,
-    MAX_POP,
     PLAIN_SOLVE_SECONDS,
     SORT_SECONDS,
     check_time,
 )
-
-#: The default objectives (the paper's pair), in the order of the columns of ``F``.
-OBJECTIVES = ("area_palm", "area_finger")
-
-#: The objectives ``optimize`` knows (any two, both minimised) and their units. ``exposure:TOOL``
-#: is the glove's A(8) for TOOL (a built-in spectrum name or a CSV file, see
-#: ``analytics.glove.iso_10819_2013``)
-#: used 8 h a day, i.e. its W_h-weighted acceleration with the glove.
-OBJECTIVE_KINDS = {"area_palm": "Hz", "area_finger": "Hz", "tr_m": "-", "tr_h": "-", "exposure:TOOL": "m/s^2"}
-AREAS = ("area_palm", "area_finger")
-ISO_FIGURES = ("tr_m", "tr_h")
-EXPOSURE = "exposure:"
 
 
 def objective_unit(name: str) -> str:
@@ -116,28 +115,8 @@ def objective_label(name: str, freq_hz: np.ndarray | None = None) -> str:
     return f"A(8) with the glove, {name[len(EXPOSURE) :]} 8 h a day (m/s^2), model-based estimate"
 
 
-def parse_objectives(spec: str | tuple[str, ...] | list[str]) -> tuple[str, str]:
-    """Two distinct objective names from ``"A,B"`` (or a sequence); a one-line error otherwise."""
-    known = ", ".join(OBJECTIVE_KINDS)
-    if not isinstance(spec, (str, tuple, list)):
-        raise HavmjError(f"objectives: expected two names 'A,B' from {known}, got {spec!r}")
-    names = [n.strip() for n in spec.split(",")] if isinstance(spec, str) else [str(n).strip() for n in spec]
-    if len(names) != 2 or not all(names):
-        raise HavmjError(f"objectives: expected two names 'A,B' from {known}, got {spec!r}")
-    for n in names:
-        if n not in OBJECTIVE_KINDS or n == "exposure:TOOL":
-            if not (n.startswith(EXPOSURE) and len(n) > len(EXPOSURE)):
-                raise HavmjError(f"objectives: unknown objective {n!r} (choose two of {known})")
-    if names[0] == names[1]:
-        raise HavmjError(f"objectives: the two objectives must differ, got {spec!r}")
-    return names[0], names[1]
-
-
 #: Table 1's glove as a vector in ``GLOVE_PARAMETERS`` order (outside the bounds, ERRATA point 6).
 TABLE1_GLOVE = np.array([TABLE1[p] for p in GLOVE_PARAMETERS], float)
-
-#: Algorithms ``optimize`` knows, by CLI name.
-ALGORITHMS = ("nsga2", "nsga3", "smsemoa", "spea2")
 
 
 def objective_tools(objectives: tuple[str, ...]) -> dict[str, ToolSpectrum]:
@@ -154,55 +133,13 @@ def objective_tools(objectives: tuple[str, ...]) -> dict[str, ToolSpectrum]:
 
 # --- settings -----------------------------------------------------------------------------------
 @dataclass(frozen=True)
-class OptimizeSettings:
-    """How the front is searched: the one home of the optimiser's defaults.
-
-    ``pop`` and ``gens``: population size and number of generations (``pop * gens`` evaluations at
-    most); ``seed``: the same seed gives the same front; ``fmin, fmax, df``: the frequency grid of
-    the areas in Hz; ``algorithm``: one of ``ALGORITHMS``; ``objectives``: two of
-    ``OBJECTIVE_KINDS`` (default the paper's areas); ``robust``: robust design over that many
-    sampled hands (``None``: the nominal hand), minimising each area's ``quantile`` over them
-    (``analytics.glove.robust``; the hands come from ``havmj.design.population``); ``freqs``: an
-    explicit grid in Hz, strictly increasing, instead of ``fmin, fmax, df``.
-    """
-
-    pop: int = 100
-    gens: int = 200
-    seed: int = 1
-    fmin: float = 0.0
-    fmax: float = 500.0
-    df: float = 1.0
-    algorithm: str = "nsga2"
-    objectives: tuple[str, ...] = OBJECTIVES
-    robust: int | None = None
-    quantile: float = 0.9
-    freqs: tuple[float, ...] | None = None
-
-    def __post_init__(self) -> None:
-        if isinstance(self.objectives, (str, list)):  # "A,B" or [A, B]: the tuple the rest reads
-            names = self.objectives.split(",") if isinstance(self.objectives, str) else self.objectives
-            object.__setattr__(self, "objectives", tuple(str(n).strip() for n in names))
+class OptimizeSettings(OptimizeOptions):
+    """How the front is searched (``OptimizeOptions``): its checks, grid, tools and description."""
 
     def check(self) -> OptimizeSettings:
         """One-line ``HavmjError`` for impossible settings, before any work starts; returns self."""
-        for name, low in (("pop", 4), ("gens", 1), ("seed", 0)):
-            check_integer(getattr(self, name), name, low, high=MAX_POP if name == "pop" else None)
-        if self.algorithm not in ALGORITHMS:
-            raise HavmjError(
-                f"algorithm: unknown algorithm {self.algorithm!r} (choose from {', '.join(ALGORITHMS)})"
-            )
-        if self.robust is not None:
-            check_integer(self.robust, "robust", 1)
-            if tuple(self.objectives) != OBJECTIVES:
-                raise HavmjError(
-                    f"robust: robust design minimises quantiles of the areas ({','.join(OBJECTIVES)}); "
-                    f"got objectives {','.join(self.objectives)}"
-                )
-        q = check_number(self.quantile, "quantile", "(a probability)", positive=True)
-        if q > 1:
-            raise HavmjError(f"quantile: must be in (0, 1], got {self.quantile!r}")
+        self.check_values()
         n_freq = self.grid().size
-        parse_objectives(self.objectives)
         self.tools()
         hands = 1 if self.robust is None else self.robust + 1  # and the nominal front beside it
         # a robust front's knee and two extremes are re-checked on every hand by the plain solver
@@ -249,10 +186,6 @@ class OptimizeSettings:
 
 #: The default settings (the paper's setting of the problem, havmj's of the algorithm).
 DEFAULTS = OptimizeSettings()
-#: Hands sampled for robust design when their number is not given (``robust``).
-ROBUST_HANDS = 64
-#: Fresh hands on which the robust and the nominal designs are compared at the end.
-HOLDOUT_HANDS = 10_000
 
 
 # --- the problem --------------------------------------------------------------------------------

@@ -4,13 +4,14 @@ from __future__ import annotations
 
 import argparse
 import os
+import stat
 import sys
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 from havmj import outputs
-from havmj.errors import HavmjError, parse_float
+from havmj.errors import HavmjError, check_path, parse_float
 from havmj.limits import check_frequency_list, check_grid_spec
 
 if TYPE_CHECKING:  # the commands import numpy and the models when they run, after their checks
@@ -122,6 +123,33 @@ def check_model(args: argparse.Namespace) -> None:
     from havmj.hand_arm import check_model_argument
 
     check_model_argument(args.model, args.params)
+
+
+def check_params(args: argparse.Namespace) -> None:
+    """``--params`` of a command without MODEL (a parameter set of the built-in models), checked
+    without numpy (``hand_arm.parameters``)."""
+    from havmj.hand_arm import parameters
+
+    parameters(args.params)
+
+
+def check_file(value: str | None, where: str) -> None:
+    """A file the command will read (``value``; None: none) exists and is a regular file, the first
+    checks of ``havmj.mechanism.read_input``, so that a missing one is refused in one line
+    (``where: cannot read: ...``) before anything heavy loads. Its contents are checked by the
+    reader."""
+    if value is None:
+        return
+    path = check_path(value, where)
+    try:
+        mode = os.stat(path).st_mode
+    except OSError as exc:
+        raise HavmjError(f"{where}: cannot read: {exc.strerror or exc}") from None
+    if stat.S_ISDIR(mode):
+        raise HavmjError(f"{where}: cannot read: Is a directory")
+    if not stat.S_ISREG(mode):
+        kind = outputs.file_kind(mode)
+        raise HavmjError(f"{where}: is {kind}, not a regular file; havmj reads regular files only")
 
 
 def mechanism(args: argparse.Namespace) -> Mechanism:

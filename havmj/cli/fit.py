@@ -84,9 +84,17 @@ def register(sub) -> None:
 
 
 def run_fit(args: argparse.Namespace) -> int:
+    from havmj.design.options import check_fit_values
+    from havmj.engine import Engine
+
+    common.check_model(args)
+    check_fit_values(args.fmin, args.fmax, args.starts, args.seed, args.bootstrap)
+    Engine(args.scheduler, args.workers)  # checks the address and the number of workers; starts nothing
+    for path in args.data:  # a missing or unreadable file refused before pymoo and numba load
+        common.check_file(path, f"--data file {path!r}")
+    common.check_output(args)
     from havmj.design import fitting
 
-    common.check_output(args)
     if args.out is not None:
         outputs.check_folder(args.out)
     job = fitting.plan(

@@ -10,7 +10,7 @@ from havmj.cli import common
 
 
 def _iso10819_description() -> str:
-    from analytics.glove.iso_10819_2013 import EXTRAPOLATION_CAVEAT, MODEL_CAVEAT
+    from analytics.glove.options import EXTRAPOLATION_CAVEAT, MODEL_CAVEAT
 
     return f"""\
 ISO 10819 glove transmissibility from the model, in the 18 one-third-octave bands 25-1250 Hz
@@ -30,8 +30,7 @@ JSON: {{"params", "bands_hz", "center_hz", "tr", "tr_m", "tr_h", "criteria", "pa
 
 
 def _exposure_description() -> str:
-    from analytics.glove.iso_5349_1_2001 import builtin_tools
-    from analytics.glove.iso_10819_2013 import EXTRAPOLATION_CAVEAT, MODEL_CAVEAT
+    from analytics.glove.options import EXTRAPOLATION_CAVEAT, MODEL_CAVEAT, builtin_tools
 
     return f"""\
 W_h-weighted acceleration (ISO 8041-1 W_h, ISO 5349-1 a_hw = sqrt(sum (W_i a_i)^2), m/s^2) of a
@@ -138,7 +137,26 @@ def _exposure_options(p: argparse.ArgumentParser) -> None:
     common.add_output(p, ("table", "json"))
 
 
+def _check_glove(args: argparse.Namespace) -> None:
+    """The checks of ``--params``, ``--level``, ``--amplitude``, ``--grip``, ``--push`` and
+    ``--glove-law`` that need no numpy (the library's own limits), before anything heavy loads."""
+    from havmj.errors import check_number
+    from havmj.limits import AMPLITUDE_MAX_M, AMPLITUDE_MIN_M, FORCE_MAX_N, LEVEL_MIN_M_S2, MAX_LEVEL_M_S2
+
+    common.check_params(args)
+    if args.level is not None:
+        check_number(args.level, "level", "m/s^2", low=LEVEL_MIN_M_S2, high=MAX_LEVEL_M_S2)
+    if getattr(args, "amplitude", None) is not None:
+        check_number(args.amplitude, "amplitude", "m", low=AMPLITUDE_MIN_M, high=AMPLITUDE_MAX_M)
+    for name in ("grip", "push"):
+        if getattr(args, name) is not None:
+            check_number(getattr(args, name), name, "N", positive=False, high=FORCE_MAX_N)
+    if args.glove_law not in (None, "illustrative"):
+        common.check_file(args.glove_law, f"--glove-law {args.glove_law!r}")
+
+
 def run_iso10819(args: argparse.Namespace) -> int:
+    _check_glove(args)
     from analytics.glove.iso_10819_2013 import EXTRAPOLATION_CAVEAT, MODEL_CAVEAT, glove_iso10819
 
     common.check_output(args)
@@ -172,6 +190,13 @@ def run_iso10819(args: argparse.Namespace) -> int:
 
 
 def run_exposure(args: argparse.Namespace) -> int:
+    from analytics.glove.options import check_hours, tool_source
+
+    check_hours(args.hours)
+    _check_glove(args)
+    path, _, builtin = tool_source(args.tool)
+    if not builtin:
+        common.check_file(str(path), f"--tool {args.tool!r}")
     from analytics.glove.iso_5349_1_2001 import tool_exposure
     from analytics.glove.iso_10819_2013 import MODEL_CAVEAT
 

@@ -155,8 +155,10 @@ def run_mjcf(args: argparse.Namespace) -> int:
 
 
 def run_validate(args: argparse.Namespace) -> int:
+    from havmj.errors import check_number
     from havmj.mechanism import is_mjcf_path
 
+    check_number(args.tolerance, "tolerance", "(relative)")  # before MuJoCo loads
     common.check_output(args)
     common.harmonics(args)
     if args.family is not None:
@@ -232,6 +234,7 @@ def _validate_file(args: argparse.Namespace) -> int:
                 "forces are in the file"
             )
     common.check_frequencies(args)
+    common.check_file(args.model, f"MJCF {args.model!r}")  # before MuJoCo loads
     from havmj.mujoco.check import check_fixable, fixed_text, validate_file
     from havmj.mujoco.reader import read
 
@@ -284,6 +287,9 @@ def _validate_family(args: argparse.Namespace) -> int:
     if args.workers is not None and args.workers < 1:
         raise HavmjError(f"--workers: must be an integer >= 1, got {args.workers}")
     common.check_frequencies(args)
+    common.check_file(
+        str(Path(args.family) / "manifest.csv"), f"--family folder {args.family!r}: manifest.csv"
+    )
     from havmj.mujoco.check import validate_family
 
     result = validate_family(

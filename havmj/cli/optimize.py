@@ -47,12 +47,17 @@ def register(sub) -> None:
 
 
 def _options(p: argparse.ArgumentParser) -> None:
-    from analytics.glove.bounds import BOUNDS_HELP
-    from analytics.glove.optimization import ALGORITHMS, DEFAULTS, HOLDOUT_HANDS, ROBUST_HANDS
+    from analytics.glove.options import (
+        ALGORITHMS,
+        BOUNDS_HELP,
+        HOLDOUT_HANDS,
+        OPTIMIZE_DEFAULTS,
+        ROBUST_HANDS,
+    )
 
     p.description = DESCRIPTION + BOUNDS_HELP
     common.add_params(p)
-    d = DEFAULTS
+    d = OPTIMIZE_DEFAULTS
     p.add_argument(
         "--algorithm", choices=ALGORITHMS, default=d.algorithm, help=f"pymoo algorithm ({d.algorithm})"
     )
@@ -126,13 +131,10 @@ def _short(objective: str, value: float) -> str:
     return f"{name} {value:.4g}" + ("" if unit == "-" else f" {unit}")
 
 
-def run_optimize(args: argparse.Namespace) -> int:
-    from analytics.glove.bounds import load_bounds
-    from analytics.glove.optimization import OptimizeSettings, hypervolume_unit, parse_objectives
-    from havmj.design import pareto as design
-
-    objectives = parse_objectives(args.objectives)
-    settings = OptimizeSettings(
+def _values(args: argparse.Namespace) -> tuple:
+    """The settings' values of the options (``OptimizeOptions`` field order)."""
+    freqs = common.check_frequencies(args)
+    return (
         args.pop,
         args.gens,
         args.seed,
@@ -140,11 +142,37 @@ def run_optimize(args: argparse.Namespace) -> int:
         args.fmax,
         args.df,
         args.algorithm,
-        objectives,
+        args.objectives,
         args.robust,
         args.quantile,
-        None if args.freqs is None else tuple(common.frequencies(args).tolist()),
+        None if freqs is None else tuple(freqs),
     )
+
+
+def _check(args: argparse.Namespace) -> None:
+    """The checks that need no numpy (values, grid, ``--params``, ``--scheduler``, ``--workers``,
+    that ``--bounds`` is a file), before anything heavy loads."""
+    from analytics.glove.options import OptimizeOptions, parse_objectives
+    from havmj.engine import Engine
+
+    parse_objectives(args.objectives)  # as typed, for the message
+    OptimizeOptions(*_values(args)).check_values()
+    common.check_params(args)
+    Engine(args.scheduler, args.workers)  # checks the address and the number of workers; starts nothing
+    common.check_file(args.bounds, f"--bounds {args.bounds!r}")
+
+
+def run_optimize(args: argparse.Namespace) -> int:
+    _check(args)
+    from analytics.glove.bounds import load_bounds
+    from analytics.glove.optimization import OptimizeSettings, hypervolume_unit, parse_objectives
+    from havmj.design import pareto as design
+
+    objectives = parse_objectives(args.objectives)
+    values = _values(args)
+    if values[-1] is not None:  # the grid as numpy reads it (the same values)
+        values = (*values[:-1], tuple(common.frequencies(args).tolist()))
+    settings = OptimizeSettings(*values)
     settings.check()
     bounds = load_bounds(args.bounds) if args.bounds is not None else None
     common.check_output(args, files=(), folders={"out": (*design.FILES, *design.OPTIONAL_FILES)})

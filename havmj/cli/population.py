@@ -9,7 +9,7 @@ from havmj.cli import common, progress
 
 
 def _description() -> str:
-    from havmj.design import population
+    from havmj.design import options as population
 
     return (
         f"""\
@@ -41,7 +41,7 @@ def register(sub) -> None:
 
 
 def _options(p: argparse.ArgumentParser) -> None:
-    from havmj.design import population
+    from havmj.design import options as population
 
     p.description = _description()
     p.add_argument(
@@ -78,10 +78,29 @@ def _options(p: argparse.ArgumentParser) -> None:
     p.add_argument("-q", "--quiet", action="store_true", help="no progress display")
 
 
+def _check(args: argparse.Namespace) -> None:
+    """The checks that need no numpy (``--n``, ``--seed``, that a ``--population`` or ``--glove``
+    file exists, the output folder), before anything heavy loads."""
+    from havmj.design.options import FILES, population_source
+    from havmj.engine import Engine
+    from havmj.errors import check_integer
+
+    if args.n is not None:
+        check_integer(args.n, "n", 1)
+    check_integer(args.seed, "seed", 0)
+    Engine(args.scheduler)  # checks the address; starts nothing
+    path, _, where = population_source(args.population)
+    if args.population is not None and where == str(path):  # a file, not a built-in name
+        common.check_file(args.population, f"--population {args.population!r}")
+    if args.glove is not None and args.glove.lower().endswith(".toml"):
+        common.check_file(args.glove, f"--glove {args.glove!r}")
+    common.check_output(args, files=(), folders={"out": FILES})
+
+
 def run_population(args: argparse.Namespace) -> int:
+    _check(args)
     from havmj.design import population
 
-    common.check_output(args, files=(), folders={"out": population.FILES})
     job = population.plan(args.glove, args.population, args.n, args.seed, scheduler=args.scheduler)
     quiet = args.quiet or args.format == "json"
     with progress.bar(f"glove {job.glove} on hands", job.n, quiet=quiet) as update:

@@ -137,7 +137,7 @@ def _check(args: argparse.Namespace) -> str:
 
     kind = _kind(args)
     if args.view is not None:
-        from havmj.record.views import check_view
+        from havmj.record.checks import check_view
 
         check_view(args.view)
     duration = 2.0 if args.duration is None else args.duration
@@ -151,7 +151,7 @@ def _check(args: argparse.Namespace) -> str:
         if args.view not in (None, "hand"):
             raise HavmjError(f"--view {args.view}: --modes draws the hand view only")
     elif kind == "sweep":
-        from havmj.record.sweep_view import parse_sweep
+        from havmj.record.checks import parse_sweep
 
         _, fmax = parse_sweep(args.sweep)
         if args.compare is not None:

@@ -4,6 +4,7 @@ serialise themselves.
 
 Modules, in import order (each imports only those above it, and only lower wings):
 
+- ``options``: what the parser of ``havmj population`` needs, in plain Python (no numpy);
 - ``population``: populations of hands and a glove's metrics over them;
 - ``robust``: the robust design against the nominal one, judged on the same held-out hands;
 - ``pareto``: the Pareto glove-design job behind ``havmj optimize``;
@@ -13,9 +14,8 @@ Modules, in import order (each imports only those above it, and only lower wings
 from havmj._imports import lazy_exports
 
 _EXPORTS = {
+    "options": ["populations_dir", "builtin_populations", "population_source"],
     "population": [
-        "populations_dir",
-        "builtin_populations",
         "Hands",
         "nominal_hand",
         "LognormalPopulation",

@@ -24,6 +24,7 @@ from analytics.glove.iso_10819_2013 import CRITERIA, MODEL_CAVEAT, glove_iso1081
 from analytics.solvers.fit import Curve, FitResult, Parametrisation, Problem, fit, parametrise
 from analytics.solvers.measured import Dataset, read_data
 from havmj import outputs
+from havmj.design.options import check_fit_values
 from havmj.design.population import PERSON_PARAMETERS
 from havmj.errors import HavmjError, check_integer, check_number, check_path
 from havmj.hand_arm import GLOVE_PARAMETERS, MODELS, TABLE1, column, provenance
@@ -77,13 +78,7 @@ def plan(
     ``params`` (built-in models); any problem is a one-line ``HavmjError``."""
     if isinstance(data, (str, Path)) or not data:
         raise HavmjError("data: give at least one data file (a list of paths)")
-    fmin = None if fmin is None else check_number(fmin, "fmin", "Hz", positive=False)
-    fmax = None if fmax is None else check_number(fmax, "fmax", "Hz")
-    if fmin is not None and fmax is not None and fmax <= fmin:
-        raise HavmjError(f"fmax: must be > fmin ({fmin!r} Hz), got {fmax!r}", params=("fmin",))
-    starts = check_integer(starts, "starts", low=1, high=1000)
-    seed = check_integer(seed, "seed")
-    bootstrap = check_integer(bootstrap, "bootstrap", high=10_000)
+    fmin, fmax, starts, seed, bootstrap = check_fit_values(fmin, fmax, starts, seed, bootstrap)
     if model in MODELS:
         par = parametrise(model, free, params, spread=spread)
     else:

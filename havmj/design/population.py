@@ -39,7 +39,6 @@ import math
 import time
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
-from importlib import resources
 from pathlib import Path
 from typing import Any
 
@@ -48,6 +47,18 @@ import numpy as np
 from analytics.glove.optimization import DEFAULTS
 from analytics.solvers.hbm import check_grid
 from havmj import outputs
+from havmj.design.options import (  # noqa: F401  (re-exported: the names' old home)
+    DEFAULT_N,
+    DEFAULT_POPULATION,
+    FILES,
+    FIXTURE_PARAMETERS,
+    GROUPS,
+    PERSON_PARAMETERS,
+    POPULATION_HELP,
+    builtin_populations,
+    population_source,
+    populations_dir,
+)
 from havmj.errors import HavmjError, check_integer, check_number, check_path
 from havmj.hand_arm import (
     GLOVE_PARAMETERS,
@@ -68,68 +79,10 @@ from havmj.limits import (
     check_time,
     gigabytes,
 )
-from havmj.mechanism import BASE, read_csv_text, read_toml
+from havmj.mechanism import read_csv_text, read_toml
 
-
-def _fixture_parameters() -> tuple[str, ...]:
-    """The handle's own mass and the base column's stiffness and damping, read off the gloved
-    model: the parameters of the handle body and of the links to the moving base that are not
-    glove parameters (``mH, ks, cs``)."""
-    handle = GLOVED.role_dofs["handle"]
-    names = [p for dof, terms in GLOVED.bodies if dof == handle for p in terms]
-    names += [p for _, a, b, k, c in GLOVED.links if BASE in (a, b) for p in (k, c)]
-    return tuple(p for p in names if p not in GLOVE_PARAMETERS)
-
-
-#: The test rig (handle and base column), fixed in every population.
-FIXTURE_PARAMETERS: tuple[str, ...] = _fixture_parameters()
-#: The parameters of a person, in ``TABLE1`` order (SI units).
-PERSON_PARAMETERS: tuple[str, ...] = tuple(
-    p for p in TABLE1 if p not in GLOVE_PARAMETERS and p not in FIXTURE_PARAMETERS
-)
-#: Groups of person parameters a coefficient of variation can be given for, by unit.
-GROUPS: dict[str, tuple[str, ...]] = {
-    group: tuple(p for p in PERSON_PARAMETERS if unit(p) == u)
-    for group, u in (("mass", "kg"), ("stiffness", "N/m"), ("damping", "N s/m"))
-}
 #: What the nominal hand is in a lognormal population.
 CENTRE = "median"
-
-POPULATION_HELP = f"""\
-Population file (TOML): a lognormal variation per hand parameter or per group, the nominal hand
-(Table 1's) being the median of every parameter. 'cv' is the coefficient of variation (std/mean,
->= 0) of the parameter itself; a parameter's own table overrides its group's; parameters not
-covered do not vary. Groups: mass ({", ".join(GROUPS["mass"])}), stiffness
-({", ".join(GROUPS["stiffness"])}), damping ({", ".join(GROUPS["damping"])}). The handle and base
-column ({", ".join(FIXTURE_PARAMETERS)}) and the glove stay fixed. [correlation] gives the
-correlation (-1..1) of the log values of two varied parameters (a Gaussian copula); the matrix
-must be positive definite. Example:
-    description = "my population"
-    [mass]
-    cv = 0.15
-    [m0]
-    cv = 0.2
-    [correlation]
-    m0.mp = 0.6             # arm and palm mass
-Or a CSV file of explicit subjects: one header row of parameter names (m0 or m0_kg, ...), one row
-per person, SI units; parameters left out take Table 1's value.
-"""
-
-
-def populations_dir() -> Path:
-    """The folder of the built-in population files (``havmj/data/populations``)."""
-    return Path(str(resources.files("havmj") / "data" / "populations"))
-
-
-def builtin_populations() -> dict[str, Path]:
-    """Built-in population files by name (file stem). Their numbers are illustrative, not
-    measured."""
-    return {p.stem: p for p in sorted(populations_dir().glob("*.toml"))}
-
-
-#: The population used when none is given, and how many hands are drawn from it.
-DEFAULT_POPULATION = "illustrative"
-DEFAULT_N = 10_000
 
 
 # --- hands ----------------------------------------------------------------------------------------
@@ -455,21 +408,10 @@ Population = LognormalPopulation | SubjectPopulation
 def load_population(spec: str | Path | None = None) -> Population:
     """A built-in population by name (default ``DEFAULT_POPULATION``), a TOML file (lognormal) or a
     CSV file (explicit subjects)."""
-    spec = DEFAULT_POPULATION if spec is None else spec
-    check_path(spec, "population")
-    known = builtin_populations()
-    if str(spec) in known:
-        path = known[str(spec)]
-        return population_from_dict(read_toml(path), where=path.name)
-    p = Path(spec)
-    if p.suffix.lower() == ".csv":
-        return read_subjects(p)
-    if p.suffix.lower() == ".toml" or p.exists():
-        return population_from_dict(read_toml(p), where=str(p))
-    raise HavmjError(
-        f"population: unknown population {str(spec)!r} (built-in: {', '.join(known)}; or a .toml "
-        "variation file or a .csv file of subjects)"
-    )
+    path, kind, where = population_source(spec)
+    if kind == "csv":
+        return read_subjects(path)
+    return population_from_dict(read_toml(path), where=where)
 
 
 # --- the glove ------------------------------------------------------------------------------------
@@ -963,10 +905,6 @@ def run(
     _check_progress(progress)
     job = plan(glove, population, n, seed, scheduler=scheduler, workers=workers, freq_hz=freq_hz, label=label)
     return execute(job, progress)
-
-
-#: The files a population job writes.
-FILES = ("subjects.csv", "summary.json", "population.png")
 
 
 def write_outputs(

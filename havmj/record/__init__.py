@@ -75,7 +75,17 @@ from havmj._imports import lazy_exports
 #: The names this package exports, by module; each is imported on first use, so that a command
 #: that refuses its input (``havmj record``) loads neither rerun nor MuJoCo.
 _EXPORTS = {
-    "checks": ["MAX_SAMPLES", "check_inputs", "check_positive", "check_samples", "sample_rate"],
+    "checks": [
+        "MAX_SAMPLES",
+        "check_inputs",
+        "check_positive",
+        "check_samples",
+        "sample_rate",
+        "check_sweep",
+        "VIEWS",
+        "check_view",
+        "parse_sweep",
+    ],
     "curve": [
         "CURVE_ROOT",
         "RecordedCurve",
@@ -127,15 +137,13 @@ _EXPORTS = {
         "DISPLAY_SAMPLES_PER_CYCLE",
         "FREQ_TIMELINE",
         "RecordedSweep",
-        "check_sweep",
         "describe_sweep",
         "display_samples",
-        "parse_sweep",
         "record_sweep",
         "sweep_blueprint",
         "sweep_duration",
     ],
-    "views": ["VIEWS", "check_view", "hand_bounds"],
+    "views": ["hand_bounds"],
 }
 __all__, _exported, __dir__ = lazy_exports(__name__, _EXPORTS)
 

@@ -6,7 +6,7 @@ Bad values raise a one-line ``HavmjError`` named after the parameter of ``havmj.
 
 from __future__ import annotations
 
-from havmj.errors import HavmjError, check_number
+from havmj.errors import HavmjError, check_number, parse_float
 from havmj.limits import AMPLITUDE_MAX_M, AMPLITUDE_MIN_M, FREQ_MAX_HZ, MAX_SAMPLES, MAX_SCALE
 
 #: Highest driving frequency, Hz: the FRF curves beside the motion reach 1.5 times it.
@@ -56,3 +56,33 @@ def check_samples(duration: float, rate: float) -> None:
             "(shorten duration or lower rate_hz)",
             params=("duration", "rate_hz"),
         )
+
+
+def parse_sweep(text: str) -> tuple[float, float]:
+    """``"FMIN:FMAX"`` (Hz) as two numbers, checked: finite, > 0 and FMIN < FMAX."""
+    parts = str(text).split(":")
+    try:
+        fmin, fmax = (parse_float(p, "sweep", "Hz") for p in parts)
+    except (ValueError, HavmjError):
+        raise HavmjError(f"sweep: expected FMIN:FMAX in Hz, e.g. 2:500, got {text!r}") from None
+    return check_sweep(fmin, fmax)
+
+
+def check_sweep(fmin: float, fmax: float) -> tuple[float, float]:
+    """``(fmin, fmax)`` in Hz if both are finite, > 0 and ``fmin < fmax``; else a one-line error."""
+    fmin = check_number(fmin, "fmin", "Hz")
+    fmax = check_number(fmax, "fmax", "Hz", high=RECORD_FREQ_MAX_HZ)
+    if not fmax > fmin:
+        raise HavmjError(f"sweep {fmin:g}:{fmax:g}: FMAX must be above FMIN (a rising sweep)")
+    return fmin, fmax
+
+
+#: The 3D views a recording can carry: the MuJoCo model's geoms, the spring/damper diagram, or both.
+VIEWS = ("hand", "diagram", "both")
+
+
+def check_view(view: str) -> str:
+    """``view`` if it is one of ``VIEWS``, else a one-line ``HavmjError``."""
+    if view not in VIEWS:
+        raise HavmjError(f"view: expected one of {', '.join(VIEWS)}, got {view!r}")
+    return view

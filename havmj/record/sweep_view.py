@@ -15,9 +15,16 @@ import rerun as rr
 import rerun.blueprint as rrb
 
 from analytics.solvers.hbm import FINGER, PALM
-from havmj.errors import HavmjError, check_number, parse_float
+from havmj.errors import HavmjError
 from havmj.mechanism import Mechanism
-from havmj.record.checks import RECORD_FREQ_MAX_HZ, check_positive, check_samples, check_scale, sample_rate
+from havmj.record.checks import (  # noqa: F401  (parse_sweep, check_sweep: re-exported)
+    check_positive,
+    check_samples,
+    check_scale,
+    check_sweep,
+    parse_sweep,
+    sample_rate,
+)
 from havmj.record.scene import TIMELINE, log_hand, log_motion, log_scene, time_columns
 from havmj.record.style import DRIVE_COLOR, EXACT_COLOR, label, nice_scale, series_color
 from havmj.record.sweep import (
@@ -76,25 +83,6 @@ def display_samples(phase: np.ndarray, per_cycle: int = DISPLAY_SAMPLES_PER_CYCL
     bins = np.floor(np.asarray(phase, float) * per_cycle / (2 * np.pi))
     keep = np.flatnonzero(np.r_[True, np.diff(bins) != 0])
     return np.union1d(keep, [len(bins) - 1])
-
-
-def parse_sweep(text: str) -> tuple[float, float]:
-    """``"FMIN:FMAX"`` (Hz) as two numbers, checked: finite, > 0 and FMIN < FMAX."""
-    parts = str(text).split(":")
-    try:
-        fmin, fmax = (parse_float(p, "sweep", "Hz") for p in parts)
-    except (ValueError, HavmjError):
-        raise HavmjError(f"sweep: expected FMIN:FMAX in Hz, e.g. 2:500, got {text!r}") from None
-    return check_sweep(fmin, fmax)
-
-
-def check_sweep(fmin: float, fmax: float) -> tuple[float, float]:
-    """``(fmin, fmax)`` in Hz if both are finite, > 0 and ``fmin < fmax``; else a one-line error."""
-    fmin = check_number(fmin, "fmin", "Hz")
-    fmax = check_number(fmax, "fmax", "Hz", high=RECORD_FREQ_MAX_HZ)
-    if not fmax > fmin:
-        raise HavmjError(f"sweep {fmin:g}:{fmax:g}: FMAX must be above FMIN (a rising sweep)")
-    return fmin, fmax
 
 
 def sweep_duration(mech: Mechanism, fmin: float, fmax: float) -> float:

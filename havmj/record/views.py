@@ -12,20 +12,10 @@ import mujoco
 import numpy as np
 import rerun.blueprint as rrb
 
-from havmj.errors import HavmjError
 from havmj.mechanism import Mechanism
 from havmj.record import rerun_mujoco as rerun_mujoco
+from havmj.record.checks import VIEWS, check_view  # noqa: F401  (re-exported)
 from havmj.record.scene import ANCHOR_DROP, COMPARE_OFFSET, hand_model, layout
-
-#: The 3D views a recording can carry: the MuJoCo model's geoms, the spring/damper diagram, or both.
-VIEWS = ("hand", "diagram", "both")
-
-
-def check_view(view: str) -> str:
-    """``view`` if it is one of ``VIEWS``, else a one-line ``HavmjError``."""
-    if view not in VIEWS:
-        raise HavmjError(f"view: expected one of {', '.join(VIEWS)}, got {view!r}")
-    return view
 
 
 def view_parts(view: str) -> tuple[bool, bool]:

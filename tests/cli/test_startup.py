@@ -17,6 +17,9 @@ HEAVY = (
     "numpy", "scipy", "mujoco", "numba", "dask", "distributed", "matplotlib", "rerun", "pymoo", "rich",
     "analytics",
 )  # fmt: skip
+#: The modules of ``analytics`` a light command may load: the packages (lazy) and the plain-Python
+#: defaults and checks of the glove jobs; any other is heavy.
+LIGHT_ANALYTICS = ("analytics", "analytics.glove", "analytics.glove.options")
 
 _PROBE = """
 import contextlib, io, json, sys
@@ -30,7 +33,8 @@ if argv is not None:
         except SystemExit as exc:
             code = exc.code
 print(json.dumps({{
-    "code": code, "stderr": err.getvalue(), "loaded": sorted({{m.split(".")[0] for m in sys.modules}})
+    "code": code, "stderr": err.getvalue(),
+    "loaded": sorted({{m.split(".")[0] if m.split(".")[0] != "analytics" else m for m in sys.modules}})
 }}))
 """
 
@@ -48,7 +52,8 @@ def _run(argv: list[str] | None, imports: str = "import havmj.cli") -> dict:
 
 
 def _heavy(result: dict) -> set[str]:
-    return set(result["loaded"]) & set(HEAVY)
+    loaded = set(result["loaded"]) - set(LIGHT_ANALYTICS)
+    return {m for m in loaded if m.split(".")[0] in HEAVY}
 
 
 @pytest.mark.parametrize(
@@ -59,11 +64,16 @@ def test_importing_loads_no_numpy(imports):
     assert _heavy(_run(None, imports)) == set()
 
 
-@pytest.mark.parametrize(
-    "argv",
-    [["--help"], ["models"], ["frf", "--help"], ["mjcf", "--help"], ["record", "--help"], ["--version"]],
-    ids=lambda a: "-".join(a),
-)
+#: Every command's help, the top level's, its version and ``models``.
+HELPS = [
+    ["--help"], ["models"], ["frf", "--help"], ["mjcf", "--help"], ["record", "--help"], ["--version"],
+    ["optimize", "--help"], ["population", "--help"], ["iso10819", "--help"], ["exposure", "--help"],
+    ["fit", "--help"], ["validate", "--help"], ["modes", "--help"], ["transmissibility", "--help"],
+    ["report", "--help"], ["figures", "--help"], ["demo", "--help"],
+]  # fmt: skip
+
+
+@pytest.mark.parametrize("argv", HELPS, ids=lambda a: "-".join(a))
 def test_help_and_models_load_no_heavy_package(argv):
     result = _run(argv)
     assert result["code"] == 0, result["stderr"]
@@ -118,6 +128,41 @@ REFUSALS = [
     (["record", "gloved", "--freq", "-1", "--out", _RRD], "--freq: must be a finite number > 0 Hz"),
     (["record", "gloved", "--out", _RRD], "give one of --freq HZ, --modes or --sweep"),
     (["record", "gloved", "--freq", "10", "--out", "x.txt"], "--out: expected a .rrd file name"),
+    (["record", "gloved", "--sweep", "bad", "--out", _RRD], "--sweep: expected FMIN:FMAX in Hz"),
+    (["record", "gloved", "--sweep", "5:1", "--out", _RRD], "FMAX must be above FMIN"),
+    (["record", "gloved", "--freq", "10", "--view", "x", "--out", _RRD], "--view: expected one of hand"),
+    (["optimize", "--bogus"], "unrecognized arguments: --bogus"),
+    (["optimize", "--pop", "0"], "--pop: must be an integer >= 4, got 0"),
+    (["optimize", "--gens", "0"], "--gens: must be an integer >= 1"),
+    (["optimize", "--quantile", "2"], "--quantile: must be in (0, 1]"),
+    (["optimize", "--objectives", "x"], "--objectives: expected two names 'A,B'"),
+    (["optimize", "--df", "0"], "--df: must be in (0, --fmax - --fmin]"),
+    (["optimize", "--params", "nosuch"], "--params: unknown parameter set"),
+    (["optimize", "--bounds", "/nonexistent/b.toml"], "--bounds '/nonexistent/b.toml': cannot read"),
+    (["population", "--n", "0"], "--n: must be an integer >= 1, got 0"),
+    (["population", "--seed", "-1"], "--seed: must be an integer >= 0"),
+    (["population", "--population", "nosuch"], "--population: unknown population 'nosuch'"),
+    (["population", "--population", "/nonexistent/p.csv"], "cannot read: No such file"),
+    (["iso10819", "--level", "nan"], "--level: must be a finite number > 0 m/s^2, got nan"),
+    (["iso10819", "--amplitude", "-1"], "--amplitude: must be a finite number > 0 m"),
+    (["iso10819", "--grip", "-1"], "--grip: must be a finite number >= 0 N"),
+    (["iso10819", "--params", "nosuch"], "--params: unknown parameter set"),
+    (["iso10819", "--glove-law", "/nonexistent/law.toml"], "cannot read: No such file"),
+    (["exposure", "--tool", "x", "--hours", "-1"], "--hours: must be a finite number > 0 h"),
+    (["exposure", "--tool", "x", "--hours", "25"], "--hours: a daily exposure time must be <= 24 h"),
+    (["exposure", "--tool", "nosuch", "--hours", "2"], "--tool: unknown tool 'nosuch'"),
+    (["exposure", "--tool", "/nonexistent/t.csv", "--hours", "2"], "cannot read: No such file"),
+    (["exposure", "--tool", "grinder-illustrative", "--hours", "2", "--level", "0"], "--level: must be"),
+    (["fit", "gloved", "--data", "missing.csv", "--free", "k2"], "--data file 'missing.csv': cannot read"),
+    (["fit", "nosuch", "--data", "missing.csv", "--free", "k2"], "is neither a built-in model"),
+    (["validate", "missing.xml"], "MJCF 'missing.xml': cannot read: No such file or directory"),
+    (["validate", "gloved", "--tolerance", "nan"], "--tolerance: must be a finite number > 0"),
+    (["validate", "--family", "/nonexistent"], "--family folder '/nonexistent': manifest.csv: cannot read"),
+    (["fit", "gloved", "--data", "x.csv", "--free", "k2", "--starts", "0"], "--starts: must be an integer"),
+    (["fit", "gloved", "--data", "x.csv", "--free", "k2", "--workers", "0"], "--workers: must be"),
+    (["optimize", "--workers", "0"], "--workers: must be an int"),
+    (["optimize", "--scheduler", "x"], "--scheduler: expected an address like tcp://host:8786"),
+    (["population", "--scheduler", "x"], "--scheduler: expected an address like tcp://host:8786"),
 ]
 
 
@@ -136,7 +181,7 @@ def test_a_command_that_computes_still_gets_numpy():
     # the control: the probe sees the imports a command makes when it runs
     result = _run(["frf", "gloved", "--freqs", "10,20", "--format", "json"])
     assert result["code"] == 0, result["stderr"]
-    assert {"numpy", "analytics"} <= _heavy(result)
+    assert "numpy" in _heavy(result) and any(m.startswith("analytics.solvers") for m in _heavy(result))
 
 
 def test_a_command_still_gets_its_options():
