@@ -118,11 +118,36 @@ def harmonics(args: argparse.Namespace, needs: Sequence[str] = ("amplitude",)) -
 
 
 def check_model(args: argparse.Namespace) -> None:
-    """The checks of MODEL and ``--params`` that build nothing (``hand_arm.check_model_argument``):
-    a command makes them before its other cheap checks (``check_frequencies``) and ``mechanism``."""
+    """The checks of MODEL and ``--params`` that build nothing (``hand_arm.check_model_argument``),
+    then ``check_nonlinear``: a command makes them before its other cheap checks
+    (``check_frequencies``) and ``mechanism``."""
     from havmj.hand_arm import check_model_argument
 
     check_model_argument(args.model, args.params)
+    check_nonlinear(args)
+
+
+def check_nonlinear(args: argparse.Namespace) -> None:
+    """The options of ``add_nonlinear`` (those a command has), checked without numpy with the
+    library's own checks and limits: ``--grip`` and ``--push`` (N), ``--amplitude`` (m),
+    ``--harmonics``, ``--timestep`` (s) and the ``--glove-law`` file (read and checked,
+    ``hand_arm.load_glove_law``)."""
+    from havmj.errors import check_integer, check_number
+    from havmj.limits import AMPLITUDE_MAX_M, AMPLITUDE_MIN_M, FORCE_MAX_N, MAX_HARMONICS, check_timestep
+
+    for name in ("grip", "push"):
+        if getattr(args, name, None) is not None:
+            check_number(getattr(args, name), name, "N", positive=False, high=FORCE_MAX_N)
+    if getattr(args, "amplitude", None) is not None:
+        check_number(args.amplitude, "amplitude", "m", low=AMPLITUDE_MIN_M, high=AMPLITUDE_MAX_M)
+    if getattr(args, "harmonics", None) is not None:
+        check_integer(args.harmonics, "harmonics", 1, high=MAX_HARMONICS)
+    if getattr(args, "timestep", None) is not None:
+        check_timestep(args.timestep)
+    if getattr(args, "glove_law", None) not in (None, "illustrative"):
+        from havmj.hand_arm import load_glove_law
+
+        load_glove_law(args.glove_law)
 
 
 def check_params(args: argparse.Namespace) -> None:

@@ -138,21 +138,15 @@ def _exposure_options(p: argparse.ArgumentParser) -> None:
 
 
 def _check_glove(args: argparse.Namespace) -> None:
-    """The checks of ``--params``, ``--level``, ``--amplitude``, ``--grip``, ``--push`` and
-    ``--glove-law`` that need no numpy (the library's own limits), before anything heavy loads."""
+    """The checks of ``--params``, ``--level`` and the nonlinear options (``common.check_nonlinear``)
+    that need no numpy (the library's own limits), before anything heavy loads."""
     from havmj.errors import check_number
-    from havmj.limits import AMPLITUDE_MAX_M, AMPLITUDE_MIN_M, FORCE_MAX_N, LEVEL_MIN_M_S2, MAX_LEVEL_M_S2
+    from havmj.limits import LEVEL_MIN_M_S2, MAX_LEVEL_M_S2
 
     common.check_params(args)
     if args.level is not None:
         check_number(args.level, "level", "m/s^2", low=LEVEL_MIN_M_S2, high=MAX_LEVEL_M_S2)
-    if getattr(args, "amplitude", None) is not None:
-        check_number(args.amplitude, "amplitude", "m", low=AMPLITUDE_MIN_M, high=AMPLITUDE_MAX_M)
-    for name in ("grip", "push"):
-        if getattr(args, name) is not None:
-            check_number(getattr(args, name), name, "N", positive=False, high=FORCE_MAX_N)
-    if args.glove_law not in (None, "illustrative"):
-        common.check_file(args.glove_law, f"--glove-law {args.glove_law!r}")
+    common.check_nonlinear(args)
 
 
 def run_iso10819(args: argparse.Namespace) -> int:
