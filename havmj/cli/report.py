@@ -52,20 +52,20 @@ def register(sub) -> None:
 
 
 def run_figures(args: argparse.Namespace) -> int:
-    from havmj.report import pipeline as pipeline
-
     if not 0 < args.dpi <= 1000:
         raise HavmjError(f"--dpi: must be in (0, 1000] dots per inch, got {args.dpi!r}")
     outputs.check_folder(args.out)
+    from havmj.report import pipeline as pipeline  # after the checks: it loads matplotlib, MuJoCo, ...
+
     done = pipeline.figures(args.out, Steps(), dpi=args.dpi, svg=not args.no_svg, extra=args.extra)
     print(f"wrote {len(done.files)} files into {done.out}", file=sys.stderr)
     return 0
 
 
 def run_report(args: argparse.Namespace) -> int:
-    from havmj.report import pipeline as pipeline
-
     outputs.check_folder(args.out)
+    from havmj.report import pipeline as pipeline  # after the checks
+
     done = pipeline.report(args.out, Steps(), extra=args.extra)
     print(f"wrote {done.out / 'report.html'}", file=sys.stderr)
     return 0
