@@ -4,13 +4,14 @@ from __future__ import annotations
 
 import argparse
 import os
+import stat
 import sys
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 from typing import TYPE_CHECKING
 
 from havmj import outputs
-from havmj.errors import HavmjError, parse_float
+from havmj.errors import HavmjError, check_path, parse_float
 from havmj.limits import check_frequency_list, check_grid_spec
 
 if TYPE_CHECKING:  # the commands import numpy and the models when they run, after their checks
@@ -117,11 +118,63 @@ def harmonics(args: argparse.Namespace, needs: Sequence[str] = ("amplitude",)) -
 
 
 def check_model(args: argparse.Namespace) -> None:
-    """The checks of MODEL and ``--params`` that build nothing (``hand_arm.check_model_argument``):
-    a command makes them before its other cheap checks (``check_frequencies``) and ``mechanism``."""
+    """The checks of MODEL and ``--params`` that build nothing (``hand_arm.check_model_argument``),
+    then ``check_nonlinear``: a command makes them before its other cheap checks
+    (``check_frequencies``) and ``mechanism``."""
     from havmj.hand_arm import check_model_argument
 
     check_model_argument(args.model, args.params)
+    check_nonlinear(args)
+
+
+def check_nonlinear(args: argparse.Namespace) -> None:
+    """The options of ``add_nonlinear`` (those a command has), checked without numpy with the
+    library's own checks and limits: ``--grip`` and ``--push`` (N), ``--amplitude`` (m),
+    ``--harmonics``, ``--timestep`` (s) and the ``--glove-law`` file (read and checked,
+    ``hand_arm.load_glove_law``)."""
+    from havmj.errors import check_integer, check_number
+    from havmj.limits import AMPLITUDE_MAX_M, AMPLITUDE_MIN_M, FORCE_MAX_N, MAX_HARMONICS, check_timestep
+
+    for name in ("grip", "push"):
+        if getattr(args, name, None) is not None:
+            check_number(getattr(args, name), name, "N", positive=False, high=FORCE_MAX_N)
+    if getattr(args, "amplitude", None) is not None:
+        check_number(args.amplitude, "amplitude", "m", low=AMPLITUDE_MIN_M, high=AMPLITUDE_MAX_M)
+    if getattr(args, "harmonics", None) is not None:
+        check_integer(args.harmonics, "harmonics", 1, high=MAX_HARMONICS)
+    if getattr(args, "timestep", None) is not None:
+        check_timestep(args.timestep)
+    if getattr(args, "glove_law", None) not in (None, "illustrative"):
+        from havmj.hand_arm import load_glove_law
+
+        load_glove_law(args.glove_law)
+
+
+def check_params(args: argparse.Namespace) -> None:
+    """``--params`` of a command without MODEL (a parameter set of the built-in models), checked
+    without numpy (``hand_arm.parameters``)."""
+    from havmj.hand_arm import parameters
+
+    parameters(args.params)
+
+
+def check_file(value: str | None, where: str) -> None:
+    """A file the command will read (``value``; None: none) exists and is a regular file, the first
+    checks of ``havmj.mechanism.read_input``, so that a missing one is refused in one line
+    (``where: cannot read: ...``) before anything heavy loads. Its contents are checked by the
+    reader."""
+    if value is None:
+        return
+    path = check_path(value, where)
+    try:
+        mode = os.stat(path).st_mode
+    except OSError as exc:
+        raise HavmjError(f"{where}: cannot read: {exc.strerror or exc}") from None
+    if stat.S_ISDIR(mode):
+        raise HavmjError(f"{where}: cannot read: Is a directory")
+    if not stat.S_ISREG(mode):
+        kind = outputs.file_kind(mode)
+        raise HavmjError(f"{where}: is {kind}, not a regular file; havmj reads regular files only")
 
 
 def mechanism(args: argparse.Namespace) -> Mechanism:
