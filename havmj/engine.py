@@ -34,6 +34,7 @@ import math
 import os
 import signal
 import socket
+import sys
 import threading
 import time
 from collections.abc import Callable, Iterable, Mapping, Sequence
@@ -354,12 +355,15 @@ class Engine:
         index = {f.key: i for i, f in enumerate(futures)}
         out: list[Any] = [None] * len(futures)
         try:
-            for fut in as_completed(futures):
-                i = index[fut.key]
-                out[i] = fut.result()
-                done += tasks[i][2]
-                if progress is not None:
-                    progress(done, total)
+            with _lost_interrupts_redelivered() as interrupts:
+                for fut in as_completed(futures):
+                    interrupts.check()
+                    i = index[fut.key]
+                    out[i] = fut.result()
+                    done += tasks[i][2]
+                    if progress is not None:
+                        progress(done, total)
+                    interrupts.check()
         except BaseException as exc:
             lost = _connection_lost(exc)
             try:
@@ -438,6 +442,36 @@ def _no_gc_callbacks() -> None:
     from distributed.gc import disable_gc_diagnosis
 
     disable_gc_diagnosis(force=True)
+
+
+class _lost_interrupts_redelivered:
+    """While a job runs (main thread only): a KeyboardInterrupt raised where Python ignores
+    exceptions (a ``__del__``, a weakref or gc callback of dask's objects in this process) would be
+    lost and the job would run on. ``sys.unraisablehook`` notes it instead, and ``check`` (after each
+    finished task) raises it; raising it from the hook itself would be ignored as well."""
+
+    def __init__(self) -> None:
+        self.lost = False
+        self.previous = None
+
+    def __enter__(self):
+        if threading.current_thread() is threading.main_thread():
+            self.previous, sys.unraisablehook = sys.unraisablehook, self._hook
+        return self
+
+    def _hook(self, unraisable) -> None:
+        if issubclass(unraisable.exc_type, KeyboardInterrupt):
+            self.lost = True
+            return
+        self.previous(unraisable)
+
+    def check(self) -> None:
+        if self.lost:
+            raise KeyboardInterrupt
+
+    def __exit__(self, *exc):
+        if self.previous is not None:
+            sys.unraisablehook = self.previous
 
 
 class _sigint_ignored:

@@ -124,7 +124,11 @@ def test_ctrl_c_ends_a_long_job_promptly_and_leaves_no_process():
             assert len(children) >= 2  # the two worker processes (and multiprocessing's tracker)
             t0 = time.monotonic()
             os.killpg(proc.pid, signal.SIGINT)
-            code = proc.wait(timeout=30)
+            try:
+                code = proc.wait(timeout=30)
+            except subprocess.TimeoutExpired:
+                os.killpg(proc.pid, signal.SIGKILL)
+                pytest.fail(f"no exit 30 s after SIGINT; stderr: {proc.stderr.read()[-2000:]}")
             elapsed = time.monotonic() - t0
             err = proc.stderr.read()
         finally:
@@ -184,3 +188,29 @@ def test_serial_run_and_bad_settings():
         Engine("localhost")
     with pytest.raises(HavmjError, match="cannot connect"):
         Engine(f"tcp://127.0.0.1:{free_port()}", connect_timeout=0.3).start()
+
+
+class _InterruptedInDel:
+    """An object whose finaliser raises KeyboardInterrupt, as a Ctrl-C landing in a ``__del__`` of
+    dask's objects does: Python reports it to ``sys.unraisablehook`` instead of raising it."""
+
+    def __del__(self):
+        raise KeyboardInterrupt
+
+
+def test_an_interrupt_lost_in_a_finaliser_still_ends_the_job():
+    """A KeyboardInterrupt where Python ignores exceptions (a finaliser, during the job, in the main
+    thread) ends the job at the next point that can raise, instead of being lost while the job
+    runs on; the hook is removed again afterwards."""
+    hook = sys.unraisablehook
+    seen = []
+
+    def tick(done, total):
+        seen.append(done)
+        if done == 3:
+            _InterruptedInDel()  # collected at once: its KeyboardInterrupt is unraisable
+
+    with Engine(workers=2) as engine, pytest.raises(KeyboardInterrupt):
+        engine.map(time.sleep, [0.02] * 400, chunk=1, progress=tick)
+    assert 3 <= max(seen) < 400
+    assert sys.unraisablehook is hook
