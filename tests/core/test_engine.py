@@ -89,8 +89,11 @@ class _HandRows:
         return {k: v[s] for k, v in self.arrays.items()}
 
 
+# The job starts with Python's own SIGINT handler, as under a terminal: a suite launched in the
+# background by a shell without job control inherits SIGINT ignored, and Python keeps that.
 LONG_JOB = """
-import sys, time
+import signal, sys, time
+signal.signal(signal.SIGINT, signal.default_int_handler)
 from havmj.engine import Engine
 
 def tick(done, total):
